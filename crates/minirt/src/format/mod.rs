@@ -1,0 +1,2 @@
+//! The parse stage: `.rt` text → `SceneDesc`, purely syntactic, every field
+//! with its span, every error collected.

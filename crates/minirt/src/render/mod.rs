@@ -1,0 +1,3 @@
+//! The prepare and render stages: `Scene` → `PreparedScene` → `Film`.
+
+pub mod texturing;
