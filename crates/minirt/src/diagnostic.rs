@@ -109,12 +109,24 @@ pub struct Diagnostic {
 impl Diagnostic {
     /// An error of `kind` at `span`.
     pub fn error(kind: DiagnosticKind, span: Option<Span>, message: impl Into<String>) -> Self {
-        Diagnostic { severity: Severity::Error, kind, span, message: message.into(), help: None }
+        Diagnostic {
+            severity: Severity::Error,
+            kind,
+            span,
+            message: message.into(),
+            help: None,
+        }
     }
 
     /// A warning of `kind` at `span`.
     pub fn warning(kind: DiagnosticKind, span: Option<Span>, message: impl Into<String>) -> Self {
-        Diagnostic { severity: Severity::Warning, kind, span, message: message.into(), help: None }
+        Diagnostic {
+            severity: Severity::Warning,
+            kind,
+            span,
+            message: message.into(),
+            help: None,
+        }
     }
 
     /// The same diagnostic with a suggested fix.

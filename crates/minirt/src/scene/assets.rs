@@ -31,7 +31,9 @@ pub struct FileLoader {
 impl FileLoader {
     /// A loader for a scene read from `scene_file`.
     pub fn for_scene_file(scene_file: &Path) -> Self {
-        FileLoader { scene_dir: scene_file.parent().map(Path::to_path_buf) }
+        FileLoader {
+            scene_dir: scene_file.parent().map(Path::to_path_buf),
+        }
     }
 
     fn candidates(&self, path: &str) -> Vec<PathBuf> {
@@ -54,7 +56,10 @@ impl AssetLoader for FileLoader {
         for candidate in &candidates {
             if candidate.is_file() {
                 return std::fs::read(candidate)
-                    .map(|bytes| LoadedAsset { resolved: candidate.display().to_string(), bytes })
+                    .map(|bytes| LoadedAsset {
+                        resolved: candidate.display().to_string(),
+                        bytes,
+                    })
                     .map_err(|e| format!("cannot read `{}`: {e}", candidate.display()));
             }
         }

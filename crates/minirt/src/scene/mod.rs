@@ -26,7 +26,13 @@ impl Scene {
     pub fn from_file(path: impl AsRef<Path>) -> Result<Scene, SceneError> {
         let path = path.as_ref();
         let loader = FileLoader::for_scene_file(path);
-        Scene::from_file_with(path, LoadOptions { camera: None, loader: &loader })
+        Scene::from_file_with(
+            path,
+            LoadOptions {
+                camera: None,
+                loader: &loader,
+            },
+        )
     }
 
     /// Like [`Scene::from_file`], with the caller's camera choice and loader.
@@ -39,7 +45,14 @@ impl Scene {
     /// cannot be loaded (use [`Scene::from_str_with`] with a loader).
     #[allow(clippy::should_implement_trait)]
     pub fn from_str(text: &str, name: &str) -> Result<Scene, SceneError> {
-        Scene::from_str_with(text, name, LoadOptions { camera: None, loader: &NoAssets })
+        Scene::from_str_with(
+            text,
+            name,
+            LoadOptions {
+                camera: None,
+                loader: &NoAssets,
+            },
+        )
     }
 
     /// Parses and resolves scene `text` with the caller's options.
