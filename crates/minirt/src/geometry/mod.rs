@@ -43,4 +43,19 @@ pub struct SurfacePoint {
     pub tangent: Vec3,
     /// Unit bitangent: the direction of increasing v on the surface.
     pub bitangent: Vec3,
+    /// What kind of (u, v) these are, which decides how textures use them.
+    pub mapping: UvMapping,
+}
+
+/// The meaning of a surface point's (u, v).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum UvMapping {
+    /// A sphere's longitude/latitude in [0, 1] (`TUC` uses its own checker here).
+    Sphere,
+    /// Coordinates in [0, 1] that wrap once around the shape or span it
+    /// (cylinder and cone sides, triangles).
+    Unit,
+    /// World-unit distances in a tangent plane (planes, squares, cylinder and
+    /// cone caps): image textures tile every `scale` units.
+    Planar,
 }

@@ -17,10 +17,10 @@ impl Texturing {
         Texturing {}
     }
 
-    /// The color of `texture` at `surface`. `on_sphere` selects the (u, v)
-    /// checker for `TUC` (other shapes use the solid checker).
-    pub fn color(&self, texture: TextureId, on_sphere: bool, surface: &SurfacePoint) -> Vec3 {
-        let _ = (texture, on_sphere, surface);
+    /// The color of `texture` at `surface` (its `mapping` decides how (u, v)
+    /// are used: `TUC` checks (u, v) on spheres only, `TF` tiles planar ones).
+    pub fn color(&self, texture: TextureId, surface: &SurfacePoint) -> Vec3 {
+        let _ = (texture, surface);
         Vec3::splat(0.5)
     }
 
