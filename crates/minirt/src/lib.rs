@@ -15,4 +15,6 @@ pub mod render;
 pub mod scene;
 
 pub use diagnostic::{Diagnostic, DiagnosticKind, SceneError, Severity, Span};
+pub use io::{encode, ImageFormat};
+pub use render::{render, Film, PreparedScene, RenderSettings};
 pub use scene::Scene;

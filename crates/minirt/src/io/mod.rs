@@ -1,1 +1,118 @@
 //! Encoding rendered films to files: PNG, binary PPM (P6) and OpenEXR.
+//! PNG and PPM hold the clamped 8-bit image ([`Film::to_rgb8`]); EXR holds
+//! the linear, unclamped f32 RGB values.
+
+mod exr_file;
+mod ppm;
+
+use crate::render::Film;
+use std::io::Write;
+use std::path::Path;
+
+/// The image file formats [`encode`] writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ImageFormat {
+    /// PNG, 8-bit RGB.
+    Png,
+    /// Binary PPM (`P6`), 8-bit RGB.
+    Ppm,
+    /// OpenEXR, linear f32 RGB.
+    Exr,
+}
+
+impl ImageFormat {
+    /// The format named by `path`'s extension (`.png`, `.ppm`, `.exr`, any
+    /// letter case), or `None` for anything else.
+    pub fn from_path(path: &Path) -> Option<ImageFormat> {
+        let extension = path.extension()?.to_str()?.to_ascii_lowercase();
+        match extension.as_str() {
+            "png" => Some(ImageFormat::Png),
+            "ppm" => Some(ImageFormat::Ppm),
+            "exr" => Some(ImageFormat::Exr),
+            _ => None,
+        }
+    }
+
+    /// The usual file extension, without the dot.
+    pub fn extension(self) -> &'static str {
+        match self {
+            ImageFormat::Png => "png",
+            ImageFormat::Ppm => "ppm",
+            ImageFormat::Exr => "exr",
+        }
+    }
+}
+
+/// Writes `film` to `out` in `format`.
+pub fn encode(film: &Film, format: ImageFormat, out: &mut dyn Write) -> std::io::Result<()> {
+    match format {
+        ImageFormat::Png => encode_png(film, out),
+        ImageFormat::Ppm => ppm::encode_ppm(film, out),
+        ImageFormat::Exr => exr_file::encode_exr(film, out),
+    }
+}
+
+/// PNG through the `image` crate's encoder, 8-bit RGB.
+fn encode_png(film: &Film, out: &mut dyn Write) -> std::io::Result<()> {
+    use image::ImageEncoder;
+    let bytes = film.to_rgb8();
+    image::codecs::png::PngEncoder::new(out)
+        .write_image(&bytes, film.width, film.height, image::ExtendedColorType::Rgb8)
+        .map_err(std::io::Error::other)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec3;
+
+    fn film() -> Film {
+        let mut film = Film::new(3, 2);
+        film.pixels[0] = Vec3::new(1.0, 0.0, 0.0);
+        film.pixels[4] = Vec3::new(0.25, 0.5, 2.0);
+        film
+    }
+
+    #[test]
+    fn formats_from_extensions() {
+        assert_eq!(ImageFormat::from_path(Path::new("a/b.png")), Some(ImageFormat::Png));
+        assert_eq!(ImageFormat::from_path(Path::new("b.PPM")), Some(ImageFormat::Ppm));
+        assert_eq!(ImageFormat::from_path(Path::new("b.Exr")), Some(ImageFormat::Exr));
+        assert_eq!(ImageFormat::from_path(Path::new("b.jpg")), None);
+        assert_eq!(ImageFormat::from_path(Path::new("png")), None);
+    }
+
+    #[test]
+    fn png_round_trips_through_the_decoder() {
+        let film = film();
+        let mut bytes = Vec::new();
+        encode(&film, ImageFormat::Png, &mut bytes).unwrap();
+        let decoded = image::load_from_memory(&bytes).unwrap().to_rgb8();
+        assert_eq!((decoded.width(), decoded.height()), (3, 2));
+        assert_eq!(decoded.into_raw(), film.to_rgb8());
+    }
+
+    #[test]
+    fn exr_keeps_linear_unclamped_values() {
+        let film = film();
+        let mut bytes = Vec::new();
+        encode(&film, ImageFormat::Exr, &mut bytes).unwrap();
+        type Rows = Vec<Vec<(f32, f32, f32)>>;
+        let decoded = exr::prelude::read()
+            .no_deep_data()
+            .largest_resolution_level()
+            .rgb_channels(
+                |resolution, _| -> Rows { vec![vec![(0.0, 0.0, 0.0); resolution.width()]; resolution.height()] },
+                |rows: &mut Rows, position, (r, g, b): (f32, f32, f32)| rows[position.y()][position.x()] = (r, g, b),
+            )
+            .first_valid_layer()
+            .all_attributes()
+            .from_buffered(std::io::Cursor::new(bytes))
+            .unwrap();
+        let rows = &decoded.layer_data.channel_data.pixels;
+        assert_eq!((rows[0].len(), rows.len()), (3, 2));
+        assert_eq!(rows[0][0], (1.0, 0.0, 0.0));
+        assert_eq!(rows[1][1], (0.25, 0.5, 2.0));
+        assert_eq!(rows[1][2], (0.0, 0.0, 0.0));
+    }
+}

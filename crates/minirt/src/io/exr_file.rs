@@ -1,0 +1,21 @@
+//! OpenEXR output through the `exr` crate: one layer, linear f32 R, G, B,
+//! unclamped. The encoder needs a seekable writer, so the file is built in
+//! memory and then copied to the caller's writer.
+
+use crate::render::Film;
+use exr::prelude::{Image, SpecificChannels, Vec2, WritableImage};
+use std::io::{Cursor, Write};
+
+/// Writes `film` as an OpenEXR file with f32 RGB channels.
+pub fn encode_exr(film: &Film, out: &mut dyn Write) -> std::io::Result<()> {
+    let width = film.width as usize;
+    let channels = SpecificChannels::rgb(|Vec2(x, y): Vec2<usize>| {
+        let pixel = film.pixels[y * width + x];
+        (pixel.x, pixel.y, pixel.z)
+    });
+    let image = Image::from_channels((width, film.height as usize), channels);
+    let mut buffer = Cursor::new(Vec::new());
+    image.write().to_buffered(&mut buffer).map_err(std::io::Error::other)?;
+    out.write_all(buffer.get_ref())?;
+    out.flush()
+}
