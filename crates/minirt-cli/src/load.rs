@@ -1,0 +1,30 @@
+//! Reading the scene a command names, and reporting its problems: errors stop
+//! the command (exit status 1), warnings are printed and the command goes on,
+//! unless `--strict` makes them errors.
+
+use crate::args::SceneArgs;
+use crate::exit::{Failure, SCENE_ERRORS};
+use crate::report;
+use minirt::scene::{FileLoader, LoadOptions};
+use minirt::Scene;
+
+/// Reads and resolves the scene of `args`, printing warnings to stderr.
+pub fn load_scene(args: &SceneArgs) -> Result<Scene, Failure> {
+    let loader = FileLoader::for_scene_file(&args.scene);
+    let options = LoadOptions {
+        camera: args.camera.map(|n| n as usize - 1),
+        loader: &loader,
+    };
+    let scene = Scene::from_file_with(&args.scene, options)
+        .map_err(|error| Failure::new(SCENE_ERRORS, report::format_failure(&error)))?;
+    if !scene.warnings.is_empty() {
+        let file = args.scene.display().to_string();
+        let source = std::fs::read_to_string(&args.scene).unwrap_or_default();
+        let text = report::format_diagnostics(&file, &source, &scene.warnings, args.strict);
+        if args.strict {
+            return Err(Failure::new(SCENE_ERRORS, format!("Error\n{text}")));
+        }
+        eprint!("{text}");
+    }
+    Ok(scene)
+}

@@ -1,0 +1,160 @@
+//! `minirt render`: read the scene, apply the command line's overrides, render
+//! with a progress bar, and write the picture in the format its name asks for.
+
+use crate::args::RenderArgs;
+use crate::exit::{Failure, INTERRUPTED, OUTPUT_ERROR, USAGE};
+use crate::load::load_scene;
+use crate::output::PendingOutput;
+use crate::progress_bar::{interrupt_flag, TerminalProgress};
+use minirt::io::ImageFormat;
+use minirt::render::{render, PreparedScene, RenderSettings, RenderStats};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+/// The most threads a render uses (FORMAT.md clamps the camera's field the same way).
+const MAX_THREADS: u32 = 32;
+
+/// Runs `minirt render`.
+pub fn run(args: &RenderArgs) -> Result<(), Failure> {
+    let started = Instant::now();
+    let output_path = args.output.clone().unwrap_or_else(|| default_output(&args.scene.scene));
+    // Check the output name before the (possibly long) read and render.
+    let format = ImageFormat::from_path(&output_path).ok_or_else(|| {
+        Failure::new(
+            USAGE,
+            format!(
+                "error: cannot write {}: unsupported output format; use .png, .ppm or .exr",
+                output_path.display()
+            ),
+        )
+    })?;
+    let scene = load_scene(&args.scene)?;
+    let read_time = started.elapsed();
+
+    let settings = settings_for(&scene, args);
+    let output = PendingOutput::create(&output_path).map_err(|m| Failure::new(OUTPUT_ERROR, format!("error: {m}")))?;
+
+    let prepare_started = Instant::now();
+    let prepared = PreparedScene::new(&scene);
+    let prepare_time = prepare_started.elapsed();
+
+    let interrupted = interrupt_flag();
+    let total_pixels = u64::from(settings.width) * u64::from(settings.height);
+    let progress = TerminalProgress::new(!args.quiet, total_pixels, interrupted.clone());
+    let render_started = Instant::now();
+    let result = render(&prepared, &settings, &progress);
+    progress.finish();
+    let (film, stats) = result.map_err(|_| Failure::new(INTERRUPTED, "interrupted: no picture written"))?;
+    let render_time = render_started.elapsed();
+
+    let write_started = Instant::now();
+    let written_path = output.path().to_path_buf();
+    output
+        .commit(|writer| minirt::io::encode(&film, format, writer))
+        .map_err(|m| Failure::new(OUTPUT_ERROR, format!("error: {m}")))?;
+    let write_time = write_started.elapsed();
+    if interrupted.load(std::sync::atomic::Ordering::Relaxed) {
+        let _ = std::fs::remove_file(&written_path);
+        return Err(Failure::new(INTERRUPTED, "interrupted: no picture written"));
+    }
+
+    if !args.quiet {
+        println!("{}", final_line(&written_path, &settings, &stats, render_time));
+    }
+    if args.stats {
+        let stages = [
+            ("read", read_time),
+            ("prepare", prepare_time),
+            ("render", render_time),
+            ("write", write_time),
+        ];
+        println!("{}", stats_report(&stages, &stats, render_time));
+    }
+    Ok(())
+}
+
+/// `scenes/room.rt` → `room.png` in the current directory.
+fn default_output(scene: &Path) -> PathBuf {
+    let stem = scene
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "render".into());
+    PathBuf::from(format!("{stem}.png"))
+}
+
+/// The scene's settings with the command line's overrides.
+fn settings_for(scene: &minirt::Scene, args: &RenderArgs) -> RenderSettings {
+    let mut settings = RenderSettings::from_scene(scene);
+    if let Some(width) = args.width {
+        settings.width = width;
+    }
+    if let Some(height) = args.height {
+        settings.height = height;
+    }
+    if let Some(samples) = args.samples {
+        settings.samples = samples;
+    }
+    if let Some(bounces) = args.bounces {
+        settings.bounces = bounces;
+    }
+    if let Some(threads) = args.threads {
+        if threads > MAX_THREADS {
+            eprintln!("warning: --threads {threads} is above {MAX_THREADS}; using {MAX_THREADS}");
+        }
+        settings.threads = threads.min(MAX_THREADS) as usize;
+    }
+    settings
+}
+
+fn rays_per_second(rays: u64, time: Duration) -> f64 {
+    rays as f64 / time.as_secs_f64().max(1e-9)
+}
+
+/// `room.png: 1200×800, 100 samples, 3 bounces, 2 threads, 12.34 s, 4.56 Mrays/s`.
+fn final_line(path: &Path, settings: &RenderSettings, stats: &RenderStats, render_time: Duration) -> String {
+    format!(
+        "{}: {}×{}, {} sample{}, {} bounce{}, {} thread{}, {:.2} s, {:.2} Mrays/s",
+        path.display(),
+        settings.width,
+        settings.height,
+        settings.samples,
+        plural(settings.samples),
+        settings.bounces,
+        plural(settings.bounces),
+        settings.threads,
+        plural(settings.threads as u32),
+        render_time.as_secs_f64(),
+        rays_per_second(stats.total_rays(), render_time) / 1e6,
+    )
+}
+
+fn plural(n: u32) -> &'static str {
+    if n == 1 {
+        ""
+    } else {
+        "s"
+    }
+}
+
+/// The `--stats` table: time per stage, rays by kind, throughput.
+fn stats_report(stages: &[(&str, Duration)], stats: &RenderStats, render_time: Duration) -> String {
+    let mut lines = Vec::new();
+    for (name, time) in stages {
+        lines.push(format!("{name:<12}{:>10.3} s", time.as_secs_f64()));
+    }
+    let total: Duration = stages.iter().map(|s| s.1).sum();
+    lines.push(format!("{:<12}{:>10.3} s", "total", total.as_secs_f64()));
+    for (name, count) in [
+        ("camera rays", stats.camera_rays),
+        ("shadow rays", stats.shadow_rays),
+        ("mirror rays", stats.reflection_rays),
+    ] {
+        lines.push(format!("{name:<12}{count:>12}"));
+    }
+    lines.push(format!(
+        "{:<12}{:>10.2} M/s",
+        "rays/s",
+        rays_per_second(stats.total_rays(), render_time) / 1e6
+    ));
+    lines.join("\n")
+}

@@ -1,0 +1,285 @@
+//! Runs the `minirt` binary the way a user would and checks exit statuses,
+//! diagnostics, and the files written (or not written).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const SMALL_SCENE: &str = "\
+A 0.2 255,255,255
+C 0,0,-5 0,0,1 60 1 1
+L -3,3,-3 0.8 255,255,255
+sp 0,0,0 2 255,0,0
+pl 0,-1,0 0,1,0 200,200,200
+";
+
+fn minirt(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_minirt"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the binary runs")
+}
+
+fn write_scene(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let path = dir.join(name);
+    std::fs::write(&path, text).expect("scene written");
+    path
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+fn stdout(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+/// Files in `dir` other than the scenes the test wrote.
+fn outputs_in(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("dir readable")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .filter(|n| !n.ends_with(".rt"))
+        .collect();
+    names.sort();
+    names
+}
+
+fn png_size(path: &Path) -> (u32, u32) {
+    let bytes = std::fs::read(path).expect("png exists");
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "PNG signature");
+    let width = u32::from_be_bytes(bytes[16..20].try_into().expect("4 bytes"));
+    let height = u32::from_be_bytes(bytes[20..24].try_into().expect("4 bytes"));
+    (width, height)
+}
+
+#[test]
+fn check_accepts_a_valid_scene_and_summarises_it() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "ok.rt", SMALL_SCENE);
+    let out = minirt(&["check", "ok.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.contains("ok.rt: ok"), "{text}");
+    assert!(
+        text.contains("1 camera, 1 light, 2 objects (1 sphere, 1 plane)"),
+        "{text}"
+    );
+}
+
+#[test]
+fn check_points_at_a_typo_with_a_suggestion() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene = SMALL_SCENE.replace("sp 0,0,0", "sph 0,0,0");
+    write_scene(dir.path(), "typo.rt", &scene);
+    let out = minirt(&["check", "typo.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+    let text = stderr(&out);
+    assert_eq!(text.lines().next(), Some("Error"), "{text}");
+    assert!(text.contains("typo.rt:4:1: error:"), "{text}");
+    assert!(text.contains("sph 0,0,0 2 255,0,0\n  | ^^^\n"), "{text}");
+    assert!(text.contains("did you mean `sp`?"), "{text}");
+    assert!(stdout(&out).is_empty());
+}
+
+#[test]
+fn every_error_in_the_file_is_reported() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene = "A 1.5 255,255,255\nC 0,0,0 0,0,1 70\nsp 0,0,0 -3 255,0,0\ncy 0,0,0 0, 1, 0 2 2 255,0,0\n";
+    write_scene(dir.path(), "many.rt", scene);
+    let out = minirt(&["check", "many.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+    let text = stderr(&out);
+    assert!(text.contains("many.rt:1:3: error:"), "{text}");
+    assert!(text.contains("many.rt:3:10: error:"), "{text}");
+    assert!(text.contains("many.rt:4:"), "{text}");
+    assert!(text.contains("-3"), "{text}");
+}
+
+#[test]
+fn a_missing_file_is_an_error_not_a_panic() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = minirt(&["check", "nothing-here.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+    let text = stderr(&out);
+    assert_eq!(text.lines().next(), Some("Error"), "{text}");
+    assert!(text.contains("nothing-here.rt"), "{text}");
+    assert!(!text.contains("panicked"), "{text}");
+}
+
+#[test]
+fn a_directory_or_a_binary_file_is_an_error() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    std::fs::create_dir(dir.path().join("folder.rt")).expect("mkdir");
+    let out = minirt(&["check", "folder.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    std::fs::write(dir.path().join("binary.rt"), [0u8, 159, 146, 150, 255, 0, 12]).expect("write");
+    let out = minirt(&["check", "binary.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert!(!stderr(&out).contains("panicked"));
+}
+
+#[test]
+fn warnings_do_not_stop_the_run_but_strict_makes_them_errors() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "wide.rt", &SMALL_SCENE.replace(" 60 1 1", " 180 1 1"));
+    let out = minirt(&["check", "wide.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(stderr(&out).contains("wide.rt:2:"), "{}", stderr(&out));
+    assert!(stderr(&out).contains("warning:"), "{}", stderr(&out));
+
+    let out = minirt(&["check", "--strict", "wide.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+    let text = stderr(&out);
+    assert_eq!(text.lines().next(), Some("Error"), "{text}");
+    assert!(text.contains("wide.rt:2:") && text.contains("error:"), "{text}");
+}
+
+#[test]
+fn a_file_name_without_rt_gets_a_warning() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "scene.txt", SMALL_SCENE);
+    let out = minirt(&["check", "scene.txt"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(stderr(&out).contains("warning:"), "{}", stderr(&out));
+    let out = minirt(&["check", "--strict", "scene.txt"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+}
+
+#[test]
+fn bad_command_lines_exit_with_status_2() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "ok.rt", SMALL_SCENE);
+    for args in [
+        &["render", "ok.rt", "--samples", "0"][..],
+        &["render", "ok.rt", "--width", "100000"],
+        &["render", "ok.rt", "--frobnicate"],
+        &["render"],
+        &["render", "ok.rt", "-o", "picture.jpg"],
+    ] {
+        let out = minirt(args, dir.path());
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+    }
+    assert!(outputs_in(dir.path()).is_empty(), "{:?}", outputs_in(dir.path()));
+}
+
+#[test]
+fn render_writes_a_png_of_the_requested_size() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "ok.rt", SMALL_SCENE);
+    let out = minirt(
+        &["render", "ok.rt", "-o", "out.png", "--width", "40", "--height", "30"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(png_size(&dir.path().join("out.png")), (40, 30));
+    let line = stdout(&out);
+    assert!(line.contains("out.png: 40×30, 1 sample"), "{line}");
+    assert!(line.contains("Mrays/s"), "{line}");
+    assert_eq!(outputs_in(dir.path()), vec!["out.png"]);
+}
+
+#[test]
+fn render_without_output_names_the_picture_after_the_scene() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "room.rt", &format!("{SMALL_SCENE}R 32 20\n"));
+    let out = minirt(&["render", "room.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(png_size(&dir.path().join("room.png")), (32, 20));
+}
+
+#[test]
+fn a_bare_scene_argument_renders() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "bare.rt", SMALL_SCENE);
+    let out = minirt(&["bare.rt", "--width", "16", "--height", "8", "--quiet"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(png_size(&dir.path().join("bare.png")), (16, 8));
+    assert!(stdout(&out).is_empty(), "--quiet prints nothing: {}", stdout(&out));
+}
+
+#[test]
+fn ppm_and_exr_outputs_follow_the_extension() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "ok.rt", SMALL_SCENE);
+    let out = minirt(
+        &[
+            "render", "ok.rt", "-o", "out.ppm", "--width", "20", "--height", "10", "-q",
+        ],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let ppm = std::fs::read(dir.path().join("out.ppm")).expect("ppm");
+    assert!(ppm.starts_with(b"P6\n20 10\n255\n"), "{:?}", &ppm[..16.min(ppm.len())]);
+    assert_eq!(ppm.len(), b"P6\n20 10\n255\n".len() + 20 * 10 * 3);
+
+    let out = minirt(
+        &[
+            "render", "ok.rt", "-o", "out.exr", "--width", "20", "--height", "10", "-q",
+        ],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let exr = std::fs::read(dir.path().join("out.exr")).expect("exr");
+    assert_eq!(&exr[..4], &[0x76, 0x2f, 0x31, 0x01], "OpenEXR magic number");
+}
+
+#[test]
+fn a_scene_with_errors_leaves_no_file_behind() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "bad.rt", &SMALL_SCENE.replace("255,0,0", "256,0,0"));
+    let out = minirt(&["render", "bad.rt", "-o", "bad.png"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(stderr(&out).lines().next(), Some("Error"));
+    assert!(outputs_in(dir.path()).is_empty(), "{:?}", outputs_in(dir.path()));
+}
+
+#[test]
+fn an_unwritable_output_is_reported_before_rendering() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "ok.rt", SMALL_SCENE);
+    let out = minirt(&["render", "ok.rt", "-o", "no/such/folder/out.png"], dir.path());
+    assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
+    assert!(stderr(&out).contains("no/such/folder/out.png"), "{}", stderr(&out));
+}
+
+#[test]
+fn stats_print_every_stage_and_ray_kind() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "ok.rt", SMALL_SCENE);
+    let out = minirt(
+        &["render", "ok.rt", "--width", "10", "--height", "10", "--stats"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    for word in [
+        "read",
+        "prepare",
+        "render",
+        "write",
+        "camera rays",
+        "shadow rays",
+        "mirror rays",
+    ] {
+        assert!(text.contains(word), "{word} missing: {text}");
+    }
+    let camera_line = text.lines().find(|l| l.starts_with("camera rays")).unwrap_or_default();
+    assert_eq!(
+        camera_line.split_whitespace().last(),
+        Some("100"),
+        "10×10 pixels, 1 sample: {text}"
+    );
+}
+
+#[test]
+fn the_camera_flag_picks_one_of_several_old_style_cameras() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene = "A 0.2 255,255,255\nc 0,0,-5 0,0,1 60\nc 0,0,5 0,0,-1 60\nsp 0,0,0 2 255,0,0\n";
+    write_scene(dir.path(), "two.rt", scene);
+    let out = minirt(&["check", "two.rt", "--camera", "2"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(stdout(&out).contains("2 cameras"), "{}", stdout(&out));
+    let out = minirt(&["check", "two.rt", "--camera", "3"], dir.path());
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+}
