@@ -1,2 +1,89 @@
-//! The parse stage: `.rt` text → `SceneDesc`, purely syntactic, every field
-//! with its span, every error collected.
+//! The parse stage: `.rt` text → [`SceneDesc`], purely syntactic, every field
+//! with its span, every error collected (never only the first).
+//!
+//! - [`lexer`]: lines, comments, blank-separated fields, character columns.
+//! - [`fields`]: the typed field readers (Number, integer, V3, RGB, Name, Path).
+//! - `reader`: reads one line's fields in order and reports what is wrong.
+//! - `scene_wide`, `objects`, `appearance`: one function per identifier,
+//!   each documenting its `.rt` line.
+//! - [`desc`]: the [`SceneDesc`] they fill.
+
+pub mod desc;
+pub mod fields;
+pub mod identifiers;
+pub mod lexer;
+
+mod appearance;
+mod objects;
+mod reader;
+mod scene_wide;
+
+pub use desc::{SceneDesc, Spanned};
+
+use crate::diagnostic::{Diagnostic, DiagnosticKind};
+use desc::Unreadable;
+use identifiers::Element;
+use reader::LineReader;
+
+/// What an element function returns: `Ok` when the element was stored,
+/// `Err(name)` when the line had errors (with the name it defines, if readable).
+type ElementResult<'a> = Result<(), Option<&'a str>>;
+
+/// Parses scene `text` into its elements. Problems are appended to
+/// `diagnostics`; elements with problems are left out of the result (and
+/// listed in [`SceneDesc::unreadable`]).
+pub fn parse<'a>(text: &'a str, diagnostics: &mut Vec<Diagnostic>) -> SceneDesc<'a> {
+    let mut desc = SceneDesc::default();
+    for line in lexer::lines(text) {
+        desc.element_lines += 1;
+        let mut fields = line.fields();
+        let Some(first) = fields.next() else { continue };
+        let Some(identifier) = identifiers::find(first.text) else {
+            diagnostics.push(unknown_identifier(first.text, first.span));
+            continue;
+        };
+        let reader = LineReader::new(fields, first.span, identifier.name, identifier.syntax, diagnostics);
+        let span = first.span;
+        let result = match identifier.element {
+            Element::Ambient => scene_wide::ambient(reader, span, &mut desc),
+            Element::Camera => scene_wide::camera(reader, span, &mut desc, false),
+            Element::OldCamera => scene_wide::camera(reader, span, &mut desc, true),
+            Element::Light => scene_wide::light(reader, span, &mut desc),
+            Element::Resolution => scene_wide::resolution(reader, span, &mut desc),
+            Element::Sphere => objects::sphere(reader, span, &mut desc),
+            Element::Plane => objects::plane(reader, span, &mut desc),
+            Element::Cylinder => objects::cylinder(reader, span, &mut desc),
+            Element::Cone => objects::cone(reader, span, &mut desc),
+            Element::Triangle => objects::triangle(reader, span, &mut desc),
+            Element::Square => objects::square(reader, span, &mut desc),
+            Element::Material => appearance::material(reader, span, &mut desc),
+            Element::AdvancedMaterial => appearance::advanced_material(reader, span, &mut desc),
+            Element::ImageTexture => appearance::image_texture(reader, span, &mut desc),
+            Element::CheckerTexture => appearance::checker_texture(reader, span, &mut desc),
+            Element::UvCheckerTexture => appearance::uv_checker_texture(reader, span, &mut desc),
+            Element::BumpMap => appearance::bump_map(reader, span, &mut desc),
+        };
+        if let Err(name) = result {
+            desc.unreadable.push(Unreadable {
+                identifier: identifier.text,
+                name,
+            });
+        }
+    }
+    desc
+}
+
+/// The error for a line starting with an identifier the format does not know.
+fn unknown_identifier(text: &str, span: crate::diagnostic::Span) -> Diagnostic {
+    let diagnostic = Diagnostic::error(
+        DiagnosticKind::UnknownIdentifier,
+        Some(span),
+        format!("unknown identifier `{}`", fields::shown(text)),
+    );
+    match identifiers::suggestion(text) {
+        Some(known) => diagnostic.with_help(format!("did you mean `{known}`?")),
+        None => diagnostic.with_help(
+            "an element line starts with one of A C L R sp pl cy co tr sq M MA TF TC TUC B (or c, l of the older subject)",
+        ),
+    }
+}

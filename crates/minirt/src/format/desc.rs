@@ -1,0 +1,307 @@
+//! `SceneDesc`: the scene as written, element by element, every field with
+//! its [`Span`]. Purely syntactic: numbers are parsed but no range is
+//! checked and no name is looked up (that is the resolve stage's job).
+//! Kept compact (1,000,000 triangles must fit comfortably in memory): names
+//! borrow the scene text, an object's optional names live in one shared list.
+
+use crate::diagnostic::Span;
+use crate::scene::Rgb;
+
+/// A value and where it was written.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Spanned<T> {
+    /// The value.
+    pub value: T,
+    /// The field it came from.
+    pub span: Span,
+}
+
+impl<T> Spanned<T> {
+    /// `value` written at `span`.
+    pub fn new(value: T, span: Span) -> Self {
+        Spanned { value, span }
+    }
+}
+
+/// Every element of a scene file, grouped by kind, each group in file order.
+#[derive(Debug, Clone, Default)]
+pub struct SceneDesc<'a> {
+    /// `A` lines.
+    pub ambients: Vec<AmbientDesc>,
+    /// `C` and `c` lines.
+    pub cameras: Vec<CameraDesc>,
+    /// `L` and `l` lines.
+    pub lights: Vec<LightDesc>,
+    /// `R` lines.
+    pub resolutions: Vec<ResolutionDesc>,
+    /// Object lines (`sp pl cy co tr sq`).
+    pub objects: Vec<ObjectDesc>,
+    /// The names written after objects' colors; each object owns a [`NameRange`] of it.
+    pub object_names: Vec<Spanned<&'a str>>,
+    /// `M` and `MA` lines.
+    pub materials: Vec<MaterialDesc<'a>>,
+    /// `TF`, `TC`, `TUC` and `B` lines.
+    pub textures: Vec<TextureDesc<'a>>,
+    /// Lines that were recognized but could not be read; the resolver uses
+    /// them to avoid follow-up errors (a missing `C` when the `C` line is malformed).
+    pub unreadable: Vec<Unreadable<'a>>,
+    /// Number of lines holding an element (readable or not); 0 means an empty scene.
+    pub element_lines: usize,
+}
+
+/// A recognized line with errors in it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Unreadable<'a> {
+    /// Its identifier (`C`, `M`, …).
+    pub identifier: &'static str,
+    /// The name it defines, when it is a material or texture line and the name was readable.
+    pub name: Option<&'a str>,
+}
+
+/// `A ratio rgb`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AmbientDesc {
+    /// The identifier's span.
+    pub span: Span,
+    /// Brightness.
+    pub ratio: Spanned<f64>,
+    /// Color.
+    pub color: Spanned<Rgb>,
+}
+
+/// `C`/`c position orientation fov [samples] [bounces] [threads]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CameraDesc {
+    /// The identifier's span.
+    pub span: Span,
+    /// True for the older subject's `c` (may repeat), false for `C`.
+    pub lowercase: bool,
+    /// Eye position.
+    pub position: Spanned<[f64; 3]>,
+    /// Viewing direction as written.
+    pub orientation: Spanned<[f64; 3]>,
+    /// Horizontal field of view, degrees.
+    pub fov: Spanned<f64>,
+    /// Samples per pixel.
+    pub samples: Option<Spanned<i64>>,
+    /// Reflection bounces.
+    pub bounces: Option<Spanned<i64>>,
+    /// Render threads.
+    pub threads: Option<Spanned<i64>>,
+}
+
+/// `L`/`l position intensity [rgb]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LightDesc {
+    /// The identifier's span.
+    pub span: Span,
+    /// Position.
+    pub position: Spanned<[f64; 3]>,
+    /// Brightness.
+    pub intensity: Spanned<f64>,
+    /// Color, if written.
+    pub color: Option<Spanned<Rgb>>,
+}
+
+/// `R width height`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ResolutionDesc {
+    /// The identifier's span.
+    pub span: Span,
+    /// Width in pixels.
+    pub width: Spanned<i64>,
+    /// Height in pixels.
+    pub height: Spanned<i64>,
+}
+
+/// Which entries of [`SceneDesc::object_names`] belong to an object (at most 3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct NameRange {
+    /// Index of the first name.
+    pub start: u32,
+    /// How many names (0..=3).
+    pub count: u8,
+}
+
+impl NameRange {
+    /// The names of this range in `desc`.
+    pub fn of<'d, 'a>(self, desc: &'d SceneDesc<'a>) -> &'d [Spanned<&'a str>] {
+        let start = self.start as usize;
+        desc.object_names.get(start..start + usize::from(self.count)).unwrap_or(&[])
+    }
+}
+
+/// An object line: shape fields, then `rgb [material] [texture] [texture]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ObjectDesc {
+    /// The identifier's span.
+    pub span: Span,
+    /// The shape's own fields.
+    pub shape: ShapeDesc,
+    /// The object's color.
+    pub color: Spanned<Rgb>,
+    /// Its material and texture names.
+    pub names: NameRange,
+}
+
+/// The fields of each shape as written.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ShapeDesc {
+    /// `sp center diameter`.
+    Sphere {
+        /// Center.
+        center: Spanned<[f64; 3]>,
+        /// Diameter.
+        diameter: Spanned<f64>,
+    },
+    /// `pl point normal`.
+    Plane {
+        /// A point of the plane.
+        point: Spanned<[f64; 3]>,
+        /// Normal as written.
+        normal: Spanned<[f64; 3]>,
+    },
+    /// `cy center axis diameter height`.
+    Cylinder {
+        /// Midpoint of the axis.
+        center: Spanned<[f64; 3]>,
+        /// Axis as written.
+        axis: Spanned<[f64; 3]>,
+        /// Diameter.
+        diameter: Spanned<f64>,
+        /// Height.
+        height: Spanned<f64>,
+    },
+    /// `co apex axis radius height`.
+    Cone {
+        /// Apex.
+        apex: Spanned<[f64; 3]>,
+        /// Axis (apex to base) as written.
+        axis: Spanned<[f64; 3]>,
+        /// Base radius.
+        radius: Spanned<f64>,
+        /// Height.
+        height: Spanned<f64>,
+    },
+    /// `tr a b c` (one span for the three vertices keeps triangles small).
+    Triangle {
+        /// The vertices.
+        vertices: [[f64; 3]; 3],
+        /// The three vertex fields.
+        vertex_spans: [Span; 3],
+    },
+    /// `sq center normal side`.
+    Square {
+        /// Center.
+        center: Spanned<[f64; 3]>,
+        /// Normal as written.
+        normal: Spanned<[f64; 3]>,
+        /// Edge length.
+        side: Spanned<f64>,
+    },
+}
+
+impl ShapeDesc {
+    /// The element's name in messages ("sphere").
+    pub fn element(&self) -> &'static str {
+        match self {
+            ShapeDesc::Sphere { .. } => "sphere",
+            ShapeDesc::Plane { .. } => "plane",
+            ShapeDesc::Cylinder { .. } => "cylinder",
+            ShapeDesc::Cone { .. } => "cone",
+            ShapeDesc::Triangle { .. } => "triangle",
+            ShapeDesc::Square { .. } => "square",
+        }
+    }
+}
+
+/// `M name rgb reflection` or `MA name rgb reflection diffuse specular shininess`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MaterialDesc<'a> {
+    /// The identifier's span.
+    pub span: Span,
+    /// The name.
+    pub name: Spanned<&'a str>,
+    /// Base color.
+    pub color: Spanned<Rgb>,
+    /// Mirror reflection.
+    pub reflection: Spanned<f64>,
+    /// `MA` only: diffuse, specular, shininess.
+    pub advanced: Option<AdvancedMaterialDesc>,
+}
+
+/// The three extra fields of `MA`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AdvancedMaterialDesc {
+    /// Diffuse weight.
+    pub diffuse: Spanned<f64>,
+    /// Specular weight.
+    pub specular: Spanned<f64>,
+    /// Phong exponent.
+    pub shininess: Spanned<f64>,
+}
+
+/// A texture or bump map line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TextureDesc<'a> {
+    /// The identifier's span.
+    pub span: Span,
+    /// The name.
+    pub name: Spanned<&'a str>,
+    /// The kind-specific fields.
+    pub kind: TextureDescKind<'a>,
+}
+
+/// The fields of each texture kind as written.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TextureDescKind<'a> {
+    /// `TF name path [scale]`.
+    Image {
+        /// Image path as written.
+        path: Spanned<&'a str>,
+        /// Scale, if written.
+        scale: Option<Spanned<f64>>,
+    },
+    /// `TC name rgb rgb scale`.
+    Checker {
+        /// Even cells.
+        even: Spanned<Rgb>,
+        /// Odd cells.
+        odd: Spanned<Rgb>,
+        /// Cube edge.
+        scale: Spanned<f64>,
+    },
+    /// `TUC name rgb rgb scale`.
+    UvChecker {
+        /// Even cells.
+        even: Spanned<Rgb>,
+        /// Odd cells.
+        odd: Spanned<Rgb>,
+        /// Cells each way.
+        scale: Spanned<f64>,
+    },
+    /// `B name path [strength]`.
+    Bump {
+        /// Image path as written.
+        path: Spanned<&'a str>,
+        /// Strength, if written.
+        strength: Option<Spanned<f64>>,
+    },
+}
+
+impl TextureDescKind<'_> {
+    /// The element's name in messages.
+    pub fn element(&self) -> &'static str {
+        match self {
+            TextureDescKind::Image { .. } => "image texture",
+            TextureDescKind::Checker { .. } => "checker texture",
+            TextureDescKind::UvChecker { .. } => "uv checker texture",
+            TextureDescKind::Bump { .. } => "bump map",
+        }
+    }
+
+    /// True for bump maps (`B`), false for color textures.
+    pub fn is_bump(&self) -> bool {
+        matches!(self, TextureDescKind::Bump { .. })
+    }
+}

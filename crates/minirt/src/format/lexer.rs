@@ -1,0 +1,211 @@
+//! The lexical layer of `.rt` files (FORMAT.md §1): splits the text into
+//! lines (`\n` or `\r\n`), each line into blank-separated fields (spaces and
+//! tabs), drops comments (a line starting with `#`, or a `#` after a blank),
+//! and gives every field its [`Span`] in characters. Nothing here allocates.
+
+use crate::diagnostic::Span;
+
+/// One field of a line: its text and where it is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Field<'a> {
+    /// The field's text (never empty, never contains a blank).
+    pub text: &'a str,
+    /// Where it is (line, 1-based character column, length in characters).
+    pub span: Span,
+}
+
+/// One non-empty, non-comment line of the scene.
+#[derive(Debug, Clone, Copy)]
+pub struct Line<'a> {
+    /// 1-based line number.
+    pub number: u32,
+    /// The line's text without its line ending.
+    pub text: &'a str,
+}
+
+impl<'a> Line<'a> {
+    /// The line's fields, comments excluded.
+    pub fn fields(&self) -> Fields<'a> {
+        Fields {
+            text: self.text,
+            position: 0,
+            line: self.number,
+            ascii: self.text.is_ascii(),
+        }
+    }
+}
+
+/// The lines of a scene text that hold at least one field.
+#[derive(Debug, Clone)]
+pub struct Lines<'a> {
+    rest: &'a str,
+    number: u32,
+}
+
+/// The element-bearing lines of `text`, in order.
+pub fn lines(text: &str) -> Lines<'_> {
+    Lines { rest: text, number: 0 }
+}
+
+impl<'a> Iterator for Lines<'a> {
+    type Item = Line<'a>;
+
+    fn next(&mut self) -> Option<Line<'a>> {
+        while !self.rest.is_empty() {
+            self.number = self.number.saturating_add(1);
+            let (raw, rest) = match self.rest.as_bytes().iter().position(|&b| b == b'\n') {
+                Some(end) => (&self.rest[..end], &self.rest[end + 1..]),
+                None => (self.rest, ""),
+            };
+            self.rest = rest;
+            let text = raw.strip_suffix('\r').unwrap_or(raw);
+            let line = Line {
+                number: self.number,
+                text,
+            };
+            if line.fields().next().is_some() {
+                return Some(line);
+            }
+        }
+        None
+    }
+}
+
+/// True for the two blank characters that separate fields.
+fn is_blank(byte: u8) -> bool {
+    byte == b' ' || byte == b'\t'
+}
+
+/// Iterator over the fields of one line. `Clone` gives a cheap look-ahead.
+#[derive(Debug, Clone)]
+pub struct Fields<'a> {
+    text: &'a str,
+    position: usize,
+    line: u32,
+    ascii: bool,
+}
+
+impl<'a> Fields<'a> {
+    /// The 1-based character column of byte offset `byte` in the line.
+    fn column(&self, byte: usize) -> u32 {
+        let chars = if self.ascii {
+            byte
+        } else {
+            self.text[..byte].chars().count()
+        };
+        u32::try_from(chars).unwrap_or(u32::MAX).saturating_add(1)
+    }
+
+    /// A span covering bytes `start..end` of the line.
+    pub fn span_of(&self, start: usize, end: usize) -> Span {
+        let column = self.column(start);
+        let len = if self.ascii {
+            end - start
+        } else {
+            self.text[start..end].chars().count()
+        };
+        Span::new(self.line, column, u32::try_from(len).unwrap_or(u32::MAX))
+    }
+
+    /// A zero-length span just after the last field read so far (where a
+    /// missing field would go).
+    pub fn end_span(&self, after: Option<Span>) -> Span {
+        match after {
+            Some(span) => Span::new(self.line, span.column.saturating_add(span.len), 0),
+            None => Span::new(self.line, 1, 0),
+        }
+    }
+
+    /// The byte offset in the line just after `field` (a field of this line).
+    fn offset_after(&self, field: &Field<'a>) -> usize {
+        field.text.as_ptr() as usize - self.text.as_ptr() as usize + field.text.len()
+    }
+
+    /// The text from the start of `first` to the end of `last` (both fields of this line).
+    pub fn joined(&self, first: &Field<'a>, last: &Field<'a>) -> Field<'a> {
+        let start = first.text.as_ptr() as usize - self.text.as_ptr() as usize;
+        let end = self.offset_after(last);
+        Field {
+            text: &self.text[start..end],
+            span: Span::new(self.line, first.span.column, last.span.column + last.span.len - first.span.column),
+        }
+    }
+}
+
+impl<'a> Iterator for Fields<'a> {
+    type Item = Field<'a>;
+
+    fn next(&mut self) -> Option<Field<'a>> {
+        let bytes = self.text.as_bytes();
+        let mut start = self.position;
+        while start < bytes.len() && is_blank(bytes[start]) {
+            start += 1;
+        }
+        // `#` at the start of the line or after a blank begins a comment.
+        if start >= bytes.len() || bytes[start] == b'#' {
+            self.position = bytes.len();
+            return None;
+        }
+        let mut end = start + 1;
+        while end < bytes.len() && !is_blank(bytes[end]) {
+            end += 1;
+        }
+        self.position = end;
+        Some(Field {
+            text: &self.text[start..end],
+            span: self.span_of(start, end),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn texts(line: &str) -> Vec<&str> {
+        Line { number: 1, text: line }.fields().map(|f| f.text).collect()
+    }
+
+    #[test]
+    fn fields_are_split_on_spaces_and_tabs() {
+        assert_eq!(texts("sp\t0,0,0   5 \t255,0,0\t"), ["sp", "0,0,0", "5", "255,0,0"]);
+    }
+
+    #[test]
+    fn trailing_comment_after_a_blank_is_dropped() {
+        assert_eq!(texts("sp 0,0,0 5 #red one"), ["sp", "0,0,0", "5"]);
+        assert_eq!(texts("M a#b 1,2,3 0"), ["M", "a#b", "1,2,3", "0"]);
+        assert!(texts("   # only a comment").is_empty());
+    }
+
+    #[test]
+    fn columns_are_characters_not_bytes() {
+        let fields: Vec<Field> = Line {
+            number: 3,
+            text: "é\tsp ü",
+        }
+        .fields()
+        .collect();
+        assert_eq!(fields[0].span, Span::new(3, 1, 1));
+        assert_eq!(fields[1].span, Span::new(3, 3, 2));
+        assert_eq!(fields[2].span, Span::new(3, 6, 1));
+    }
+
+    #[test]
+    fn lines_skip_blanks_and_comments_and_strip_cr() {
+        let found: Vec<(u32, &str)> = lines("A 1\r\n\n  \t\n# c\nC 2\r\nL").map(|l| (l.number, l.text)).collect();
+        assert_eq!(found, [(1, "A 1"), (5, "C 2"), (6, "L")]);
+    }
+
+    #[test]
+    fn joined_field_covers_both_ends() {
+        let line = Line {
+            number: 1,
+            text: "sp 0, 0, 1 5",
+        };
+        let fields: Vec<Field> = line.fields().collect();
+        let joined = line.fields().joined(&fields[1], &fields[3]);
+        assert_eq!(joined.text, "0, 0, 1");
+        assert_eq!(joined.span, Span::new(1, 4, 7));
+    }
+}

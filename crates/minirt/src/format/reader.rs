@@ -1,0 +1,250 @@
+//! `LineReader`: reads the fields of one element line in order, turning each
+//! into a typed value with [`fields`](super::fields) and reporting every
+//! problem (malformed field, missing field, extra field) as a diagnostic.
+//! An element function asks for its fields one by one and keeps the element
+//! only when all of them were readable.
+
+use super::desc::{NameRange, SceneDesc, Spanned};
+use super::fields::{self, shown, Problem, BLANKS_AFTER_COMMAS};
+use super::lexer::{Field, Fields};
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Span};
+use crate::scene::Rgb;
+
+/// Cursor over the fields after an element's identifier.
+pub struct LineReader<'a, 'd> {
+    fields: Fields<'a>,
+    /// The element's name in messages ("sphere").
+    element: &'static str,
+    /// The element's syntax, shown as help for missing fields.
+    syntax: &'static str,
+    /// The last field read (for the position of a missing field).
+    last: Span,
+    /// Set when any field could not be read.
+    failed: bool,
+    /// Set once a missing field has been reported (only the first is).
+    missing: bool,
+    diagnostics: &'d mut Vec<Diagnostic>,
+}
+
+impl<'a, 'd> LineReader<'a, 'd> {
+    /// A reader for the fields after `identifier` of an element called `element`.
+    pub fn new(
+        fields: Fields<'a>,
+        identifier: Span,
+        element: &'static str,
+        syntax: &'static str,
+        diagnostics: &'d mut Vec<Diagnostic>,
+    ) -> Self {
+        LineReader {
+            fields,
+            element,
+            syntax,
+            last: identifier,
+            failed: false,
+            missing: false,
+            diagnostics,
+        }
+    }
+
+    /// True when every field read so far was valid and present.
+    pub fn ok(&self) -> bool {
+        !self.failed
+    }
+
+    /// Reports `problem` with field `field` at `span`.
+    fn report(&mut self, field: &str, span: Span, problem: Problem) {
+        self.failed = true;
+        let mut diagnostic = Diagnostic::error(
+            problem.kind,
+            Some(span),
+            format!("{} {} {}", self.element, field, problem.detail),
+        );
+        diagnostic.help = problem.help;
+        self.diagnostics.push(diagnostic);
+    }
+
+    /// The next field, if the line has one.
+    fn next(&mut self) -> Option<Field<'a>> {
+        let field = self.fields.next()?;
+        self.last = field.span;
+        Some(field)
+    }
+
+    /// The next field, or a `MissingField` error naming `field`.
+    fn required(&mut self, field: &str) -> Option<Field<'a>> {
+        if let Some(found) = self.next() {
+            return Some(found);
+        }
+        self.failed = true;
+        if !self.missing {
+            self.missing = true;
+            let at = self.fields.end_span(Some(self.last));
+            self.diagnostics.push(
+                Diagnostic::error(
+                    DiagnosticKind::MissingField,
+                    Some(at),
+                    format!("{} {} is missing", self.element, field),
+                )
+                .with_help(format!("the line reads `{}`", self.syntax)),
+            );
+        }
+        None
+    }
+
+    /// True when another field follows.
+    fn has_more(&self) -> bool {
+        self.fields.clone().next().is_some()
+    }
+
+    /// Extends a comma-joined field that blanks split in several fields
+    /// (`0, 0, 1`): absorbs following fields while the text ends with a comma
+    /// or the next field starts with one.
+    fn joined(&mut self, first: Field<'a>) -> Field<'a> {
+        let mut last = first;
+        let mut commas = first.text.matches(',').count();
+        while commas < 2 || last.text.ends_with(',') {
+            let mut look = self.fields.clone();
+            let Some(next) = look.next() else { break };
+            if !(last.text.ends_with(',') || next.text.starts_with(',')) {
+                break;
+            }
+            commas += next.text.matches(',').count();
+            self.fields = look;
+            self.last = next.span;
+            last = next;
+        }
+        if last.span == first.span {
+            first
+        } else {
+            self.fields.joined(&first, &last)
+        }
+    }
+
+    /// A required number.
+    pub fn number(&mut self, field: &str) -> Option<Spanned<f64>> {
+        let found = self.required(field)?;
+        self.typed(field, found, fields::number)
+    }
+
+    /// An optional number: `None` when the line has ended (or the field is malformed).
+    pub fn optional_number(&mut self, field: &str) -> Option<Spanned<f64>> {
+        let found = self.next()?;
+        self.typed(field, found, fields::number)
+    }
+
+    /// An optional integer.
+    pub fn optional_integer(&mut self, field: &str) -> Option<Spanned<i64>> {
+        let found = self.next()?;
+        self.typed(field, found, fields::integer)
+    }
+
+    /// A required integer.
+    pub fn integer(&mut self, field: &str) -> Option<Spanned<i64>> {
+        let found = self.required(field)?;
+        self.typed(field, found, fields::integer)
+    }
+
+    /// A required V3 (blank-split vectors are reported once, as one field).
+    pub fn vector(&mut self, field: &str) -> Option<Spanned<[f64; 3]>> {
+        let found = self.required(field)?;
+        let found = self.joined(found);
+        self.typed(field, found, fields::vector)
+    }
+
+    /// A required RGB.
+    pub fn color(&mut self, field: &str) -> Option<Spanned<Rgb>> {
+        let found = self.required(field)?;
+        let found = self.joined(found);
+        self.typed(field, found, fields::color)
+    }
+
+    /// An optional RGB.
+    pub fn optional_color(&mut self, field: &str) -> Option<Spanned<Rgb>> {
+        let found = self.next()?;
+        let found = self.joined(found);
+        self.typed(field, found, fields::color)
+    }
+
+    /// A required Name.
+    pub fn name(&mut self, field: &str) -> Option<Spanned<&'a str>> {
+        let found = self.required(field)?;
+        self.typed(field, found, fields::name)
+    }
+
+    /// A required Path.
+    pub fn path(&mut self, field: &str) -> Option<Spanned<&'a str>> {
+        let found = self.required(field)?;
+        self.typed(field, found, fields::path)
+    }
+
+    /// Applies `read` to `found`, reporting its problem.
+    fn typed<T>(
+        &mut self,
+        field: &str,
+        found: Field<'a>,
+        read: impl FnOnce(&'a str) -> Result<T, Problem>,
+    ) -> Option<Spanned<T>> {
+        match read(found.text) {
+            Ok(value) => Some(Spanned::new(value, found.span)),
+            Err(problem) => {
+                self.report(field, found.span, problem);
+                None
+            }
+        }
+    }
+
+    /// An object's `rgb [material] [texture] [texture]`: the color, and the
+    /// names appended to `desc.object_names`.
+    pub fn appearance(&mut self, desc: &mut SceneDesc<'a>) -> Option<(Spanned<Rgb>, NameRange)> {
+        let color = self.color("color");
+        let start = desc.object_names.len();
+        let mut count = 0u8;
+        const SLOTS: [&str; 3] = ["material", "texture", "second texture"];
+        while count < 3 && self.has_more() {
+            let field = SLOTS[usize::from(count)];
+            if let Some(name) = self.next().and_then(|found| self.typed(field, found, fields::name)) {
+                desc.object_names.push(name);
+            }
+            count += 1;
+        }
+        if !self.ok() {
+            desc.object_names.truncate(start);
+            return None;
+        }
+        let start = u32::try_from(start).ok()?;
+        Some((color?, NameRange { start, count }))
+    }
+
+    /// Ends the line: any field left is an `ExtraField` error (reported once).
+    /// Returns true when the whole line was valid.
+    pub fn finish(mut self) -> bool {
+        if let Some(extra) = self.next() {
+            let extra = self.joined(extra);
+            let remaining = self.fields.clone().count();
+            let more = match remaining {
+                0 => String::new(),
+                1 => " (and 1 more field)".to_string(),
+                n => format!(" (and {n} more fields)"),
+            };
+            self.failed = true;
+            self.diagnostics.push(
+                Diagnostic::error(
+                    DiagnosticKind::ExtraField,
+                    Some(extra.span),
+                    format!("{} has an extra field `{}`{more}", self.element, shown(extra.text)),
+                )
+                .with_help(extra_help(self.syntax, extra.text)),
+            );
+        }
+        !self.failed
+    }
+}
+
+/// Help for an extra field: the syntax, or the blank-after-comma hint.
+fn extra_help(syntax: &str, extra: &str) -> String {
+    if extra.starts_with(',') || extra.contains(", ") {
+        BLANKS_AFTER_COMMAS.to_string()
+    } else {
+        format!("the line reads `{syntax}`")
+    }
+}
