@@ -1,12 +1,27 @@
 //! The resolve stage and the scene model: `SceneDesc` (syntax) → [`Scene`]
 //! (names looked up, defaults filled, directions normalized, ranges checked,
 //! images decoded through an [`AssetLoader`]).
+//!
+//! - [`model`](self): the resolved [`Scene`] every later stage shares.
+//! - `resolve`: the orchestration; `scene_wide`, `shapes`, `names`, `images`,
+//!   `checks`: its parts.
+//! - [`read`](Scene::from_file_with): reading the file itself (I/O, UTF-8, empty file).
 
 mod assets;
+mod checks;
+mod images;
 mod model;
+mod names;
+mod read;
+mod resolve;
+mod scene_wide;
+mod shapes;
 
 pub use assets::{AssetLoader, FileLoader, LoadedAsset, NoAssets};
+pub use images::{MAX_DECODER_BYTES, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE};
 pub use model::*;
+pub use names::{DEFAULT_BUMP_STRENGTH, DEFAULT_IMAGE_SCALE};
+pub use scene_wide::{MAX_RENDERED_FOV, MAX_RESOLUTION, MAX_THREADS};
 
 use crate::diagnostic::SceneError;
 use std::path::Path;
@@ -36,9 +51,11 @@ impl Scene {
     }
 
     /// Like [`Scene::from_file`], with the caller's camera choice and loader.
+    /// A file that is missing, a directory, unreadable or not UTF-8 gives an
+    /// `Io` error; an empty one `EmptyFile`; a name not ending in `.rt` a
+    /// `FileExtension` warning.
     pub fn from_file_with(path: impl AsRef<Path>, options: LoadOptions<'_>) -> Result<Scene, SceneError> {
-        let _ = (path.as_ref(), options);
-        todo!("resolve stage")
+        read::from_file(path.as_ref(), options)
     }
 
     /// Parses and resolves scene `text`; `name` is used in messages. Images
@@ -55,9 +72,10 @@ impl Scene {
         )
     }
 
-    /// Parses and resolves scene `text` with the caller's options.
+    /// Parses and resolves scene `text` with the caller's options. On
+    /// success the scene's warnings are in [`Scene::warnings`]; on failure
+    /// every error and warning is in the [`SceneError`], sorted by position.
     pub fn from_str_with(text: &str, name: &str, options: LoadOptions<'_>) -> Result<Scene, SceneError> {
-        let _ = (text, name, options);
-        todo!("resolve stage")
+        read::from_text(text, name, options, Vec::new())
     }
 }

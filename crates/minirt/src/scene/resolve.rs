@@ -1,0 +1,87 @@
+//! The resolve stage: [`SceneDesc`] → [`Scene`]. Checks what syntax cannot:
+//! ranges, counts of scene-wide elements, directions, names (forward
+//! references allowed) and images; fills defaults. Reports every problem.
+
+use super::images::ImageCache;
+use super::model::{Material, Object, Scene};
+use super::names::Names;
+use super::{scene_wide, shapes, LoadOptions};
+use crate::diagnostic::{Diagnostic, DiagnosticKind};
+use crate::format::desc::SceneDesc;
+
+/// Resolves `desc` (the scene called `name`). Returns the scene when no
+/// error was found; every error and warning is appended to `diagnostics`.
+pub fn resolve(
+    desc: &SceneDesc<'_>,
+    name: &str,
+    options: LoadOptions<'_>,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Option<Scene> {
+    let errors_before = diagnostics.iter().filter(|d| d.is_error()).count();
+    let ambient = scene_wide::ambient(desc, diagnostics);
+    let cameras = scene_wide::cameras(desc, options.camera, diagnostics);
+    let lights = scene_wide::lights(desc, diagnostics);
+    let resolution = scene_wide::resolution(desc, diagnostics);
+    let mut images = ImageCache::new(options.loader);
+    let names = Names::resolve(desc, &mut images, diagnostics);
+    let objects = objects(desc, &names, diagnostics);
+    let errors_after = diagnostics.iter().filter(|d| d.is_error()).count();
+    let (Some(ambient), Some((cameras, active_camera)), true) = (ambient, cameras, errors_after == errors_before)
+    else {
+        return None;
+    };
+    Some(Scene {
+        name: name.to_string(),
+        cameras,
+        active_camera,
+        ambient,
+        lights,
+        resolution,
+        objects,
+        materials: names.resolved_materials,
+        textures: names.resolved_textures,
+        bumps: names.resolved_bumps,
+        images: images.images,
+        warnings: Vec::new(),
+    })
+}
+
+/// Every object line: its shape and its name slots.
+fn objects(desc: &SceneDesc<'_>, names: &Names<'_>, diagnostics: &mut Vec<Diagnostic>) -> Vec<Object> {
+    let mut objects = Vec::with_capacity(desc.objects.len());
+    for object in &desc.objects {
+        let shape = shapes::shape(&object.shape, diagnostics);
+        let slots = names.slots(object.shape.element(), object.names.of(desc), diagnostics);
+        let (Some(shape), Ok(slots)) = (shape, slots) else {
+            continue;
+        };
+        if let (Some((_, texture_span)), Some(material)) = (slots.texture, slots.material) {
+            if names.reflection(material) >= 1.0 {
+                diagnostics.push(ineffective_on_mirror(object.shape.element(), texture_span, names.material_name(material)));
+            }
+        }
+        objects.push(Object {
+            shape,
+            color: object.color.value,
+            material: slots.material,
+            texture: slots.texture.map(|(id, _)| id),
+            bump: slots.bump,
+            span: object.span,
+        });
+    }
+    objects
+}
+
+/// The warning for a color texture on a perfect mirror (reflection 1), whose
+/// local color is weighted by 1 − reflection = 0 and so never seen.
+fn ineffective_on_mirror(element: &str, span: crate::diagnostic::Span, material: &str) -> Diagnostic {
+    Diagnostic::warning(
+        DiagnosticKind::IneffectiveTexture,
+        Some(span),
+        format!("this texture has no effect on the {element}: its material `{material}` is a perfect mirror (reflection 1)"),
+    )
+    .with_help(format!(
+        "a mirror shows only what it reflects; lower the reflection of `{material}` below 1 to see the texture (default {})",
+        Material::DEFAULT_REFLECTION
+    ))
+}

@@ -1,0 +1,216 @@
+//! Resolving the scene-wide elements: exactly one `A`; one `C` or any number
+//! of `c` (not both); at most one `R`; lights. Ranges, defaults, clamping
+//! warnings (FOV 180, threads above 32) and the caller's camera choice.
+
+use super::checks::{self, Rule};
+use super::model::{Ambient, Camera, Light, Resolution, Rgb};
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Span};
+use crate::format::desc::{AmbientDesc, CameraDesc, LightDesc, ResolutionDesc, SceneDesc};
+
+/// The widest field of view rendered; 180 is clamped to it.
+pub const MAX_RENDERED_FOV: f64 = 179.9;
+/// Threads above this are clamped to it.
+pub const MAX_THREADS: u32 = 32;
+/// The largest width or height `R` accepts.
+pub const MAX_RESOLUTION: i64 = 16384;
+
+/// True when `desc` holds a line with `identifier` that could not be read.
+fn unreadable(desc: &SceneDesc<'_>, identifiers: &[&str]) -> bool {
+    desc.unreadable.iter().any(|u| identifiers.contains(&u.identifier))
+}
+
+/// A `DuplicateElement` error at `span` pointing back at the first definition.
+fn duplicate(span: Span, what: &str, first: Span, rule: &str) -> Diagnostic {
+    Diagnostic::error(
+        DiagnosticKind::DuplicateElement,
+        Some(span),
+        format!("{what} is defined more than once"),
+    )
+    .with_help(format!("the first is on line {}; {rule}", first.line))
+}
+
+/// The ambient light: exactly one `A`.
+pub fn ambient(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Option<Ambient> {
+    let Some(first) = desc.ambients.first() else {
+        if !unreadable(desc, &["A"]) {
+            diagnostics.push(
+                Diagnostic::error(DiagnosticKind::MissingElement, None, "the scene has no ambient light")
+                    .with_help("add a line such as `A 0.2 255,255,255`"),
+            );
+        }
+        return None;
+    };
+    for extra in &desc.ambients[1..] {
+        diagnostics.push(duplicate(extra.span, "the ambient light `A`", first.span, "a scene has exactly one"));
+    }
+    let AmbientDesc { ratio, color, .. } = *first;
+    let ratio = checks::number(diagnostics, "ambient light", "ratio", ratio, Rule::Unit)?;
+    Some(Ambient {
+        ratio,
+        color: color.value,
+    })
+}
+
+/// The cameras to keep (one `C`, or every `c`) and the index of the active one.
+pub fn cameras(
+    desc: &SceneDesc<'_>,
+    chosen: Option<usize>,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Option<(Vec<Camera>, usize)> {
+    let upper: Vec<&CameraDesc> = desc.cameras.iter().filter(|c| !c.lowercase).collect();
+    let lower: Vec<&CameraDesc> = desc.cameras.iter().filter(|c| c.lowercase).collect();
+    if desc.cameras.is_empty() {
+        if !unreadable(desc, &["C", "c"]) {
+            diagnostics.push(
+                Diagnostic::error(DiagnosticKind::MissingElement, None, "the scene has no camera")
+                    .with_help("add a line such as `C 0,0,-10 0,0,1 70`"),
+            );
+        }
+        return None;
+    }
+    let mut valid = true;
+    if let (Some(first_upper), Some(first_lower)) = (upper.first(), lower.first()) {
+        let (later, earlier, later_id, earlier_id) = if first_upper.span.line > first_lower.span.line {
+            (first_upper, first_lower, "C", "c")
+        } else {
+            (first_lower, first_upper, "c", "C")
+        };
+        diagnostics.push(
+            Diagnostic::error(
+                DiagnosticKind::DuplicateElement,
+                Some(later.span),
+                format!("camera `{later_id}` cannot be used together with `{earlier_id}`"),
+            )
+            .with_help(format!(
+                "line {} already has a camera; use either one `C` or any number of `c`",
+                earlier.span.line
+            )),
+        );
+        valid = false;
+    }
+    if let Some((first, extras)) = upper.split_first() {
+        for extra in extras {
+            diagnostics.push(duplicate(
+                extra.span,
+                "the camera `C`",
+                first.span,
+                "use `c` lines for several cameras",
+            ));
+            valid = false;
+        }
+    }
+    let kept = if upper.is_empty() { &lower } else { &upper[..1] };
+    let mut cameras = Vec::with_capacity(kept.len());
+    for camera in kept {
+        match resolve_camera(camera, diagnostics) {
+            Some(camera) => cameras.push(camera),
+            None => valid = false,
+        }
+    }
+    let active = chosen.unwrap_or(0);
+    if active >= kept.len() {
+        diagnostics.push(
+            Diagnostic::error(
+                DiagnosticKind::NoSuchCamera,
+                None,
+                format!(
+                    "camera index {active} does not exist: the scene has {} camera{}",
+                    kept.len(),
+                    if kept.len() == 1 { "" } else { "s" }
+                ),
+            )
+            .with_help(format!("cameras are numbered from 0 to {}, in file order", kept.len() - 1)),
+        );
+        return None;
+    }
+    valid.then_some((cameras, active))
+}
+
+/// One camera line: direction, FOV, samples, bounces, threads.
+fn resolve_camera(camera: &CameraDesc, diagnostics: &mut Vec<Diagnostic>) -> Option<Camera> {
+    let direction = checks::direction(diagnostics, "camera", "orientation", camera.orientation);
+    let mut fov = checks::number(diagnostics, "camera", "field of view", camera.fov, Rule::UpTo(180.0));
+    if fov == Some(180.0) {
+        diagnostics.push(
+            Diagnostic::warning(
+                DiagnosticKind::FovClamped,
+                Some(camera.fov.span),
+                "camera field of view 180 would make the image plane infinite; rendering with 179.9",
+            )
+            .with_help("use a field of view below 180"),
+        );
+        fov = Some(MAX_RENDERED_FOV);
+    }
+    let mut ok = true;
+    let mut optional = |value: Option<crate::format::Spanned<i64>>, field: &str, min: i64, max: Option<i64>| {
+        value.and_then(|v| {
+            let checked = checks::integer(diagnostics, "camera", field, v, min, max);
+            ok &= checked.is_some();
+            checked
+        })
+    };
+    let samples = optional(camera.samples, "samples", 1, Some(4096));
+    let bounces = optional(camera.bounces, "bounces", 0, Some(64));
+    let requested_threads = camera.threads.map(|t| (t.value, t.span));
+    let mut threads = optional(camera.threads, "threads", 1, None);
+    if let (Some(count), Some((_, span))) = (threads, requested_threads) {
+        if count > MAX_THREADS {
+            diagnostics.push(
+                Diagnostic::warning(
+                    DiagnosticKind::ThreadsClamped,
+                    Some(span),
+                    format!("camera threads {count} is more than {MAX_THREADS}; using {MAX_THREADS}"),
+                )
+                .with_help(format!("ask for at most {MAX_THREADS} threads")),
+            );
+            threads = Some(MAX_THREADS);
+        }
+    }
+    if !ok {
+        return None;
+    }
+    Some(Camera {
+        position: glam::DVec3::from_array(camera.position.value),
+        direction: direction?,
+        fov_degrees: fov?,
+        samples,
+        bounces,
+        threads,
+        span: camera.span,
+    })
+}
+
+/// Every light line.
+pub fn lights(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Vec<Light> {
+    let mut lights = Vec::with_capacity(desc.lights.len());
+    for LightDesc {
+        position,
+        intensity,
+        color,
+        ..
+    } in &desc.lights
+    {
+        if let Some(intensity) = checks::number(diagnostics, "light", "intensity", *intensity, Rule::Unit) {
+            lights.push(Light {
+                position: glam::DVec3::from_array(position.value),
+                intensity,
+                color: color.map_or(Rgb::WHITE, |c| c.value),
+            });
+        }
+    }
+    lights
+}
+
+/// The `R` line, if any (at most one).
+pub fn resolution(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Option<Resolution> {
+    let first: &ResolutionDesc = desc.resolutions.first()?;
+    for extra in &desc.resolutions[1..] {
+        diagnostics.push(duplicate(extra.span, "the resolution `R`", first.span, "a scene has at most one"));
+    }
+    let width = checks::integer(diagnostics, "resolution", "width", first.width, 1, Some(MAX_RESOLUTION));
+    let height = checks::integer(diagnostics, "resolution", "height", first.height, 1, Some(MAX_RESOLUTION));
+    Some(Resolution {
+        width: width?,
+        height: height?,
+    })
+}
