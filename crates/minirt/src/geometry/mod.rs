@@ -3,8 +3,40 @@
 //! BVH, and the one rule for offsetting secondary rays.
 //!
 //! Dispatch over shapes happens here and only here.
+//!
+//! Typical use: build [`Shape`]s with [`Shape::from_scene`], hand them to
+//! [`Accelerator::new`], find hits with [`Accelerator::nearest`] /
+//! [`Accelerator::occluded`], then ask the hit shape for its
+//! [`Shape::surface`]; start secondary rays at [`offset_origin`].
 
-use glam::{Vec2, Vec3};
+mod aabb;
+mod accelerator;
+mod bvh;
+pub mod cone;
+pub mod cylinder;
+mod frame;
+mod offset;
+mod plane;
+mod quadratic;
+mod sphere;
+mod square;
+#[cfg(test)]
+mod testing;
+mod triangle;
+
+pub use aabb::{safe_inverse, Aabb};
+pub use accelerator::Accelerator;
+pub use cone::Cone;
+pub use cylinder::Cylinder;
+pub use frame::{tangent_frame, turn_fraction};
+pub use offset::{offset_distance, offset_origin, ABSOLUTE_OFFSET, MIN_DISTANCE, RELATIVE_OFFSET};
+pub use plane::Plane;
+pub use sphere::Sphere;
+pub use square::Square;
+pub use triangle::Triangle;
+
+use crate::scene;
+use glam::{DVec3, Vec2, Vec3};
 
 /// A ray `origin + t * direction`; `direction` is unit length.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,4 +90,194 @@ pub enum UvMapping {
     /// World-unit distances in a tangent plane (planes, squares, cylinder and
     /// cone caps): image textures tile every `scale` units.
     Planar,
+}
+
+/// A shape in f32 with its precomputed constants: what the render path
+/// intersects. One variant per `.rt` shape; all dispatch is in this `impl`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Shape {
+    /// `sp`.
+    Sphere(Sphere),
+    /// `pl` (unbounded).
+    Plane(Plane),
+    /// `cy`.
+    Cylinder(Cylinder),
+    /// `co`.
+    Cone(Cone),
+    /// `tr`.
+    Triangle(Triangle),
+    /// `sq`.
+    Square(Square),
+}
+
+impl Shape {
+    /// The f32 shape, with its constants precomputed (in f64 where that is
+    /// more accurate, e.g. triangle edges), from the resolved scene shape.
+    pub fn from_scene(shape: &scene::Shape) -> Shape {
+        let single = |v: DVec3| v.as_vec3();
+        match *shape {
+            scene::Shape::Sphere { center, radius } => Shape::Sphere(Sphere::new(single(center), radius as f32)),
+            scene::Shape::Plane { point, normal } => Shape::Plane(Plane::new(single(point), single(normal))),
+            scene::Shape::Cylinder {
+                center,
+                axis,
+                radius,
+                height,
+            } => Shape::Cylinder(Cylinder::new(
+                single(center),
+                single(axis),
+                radius as f32,
+                height as f32,
+            )),
+            scene::Shape::Cone {
+                apex,
+                axis,
+                radius,
+                height,
+            } => Shape::Cone(Cone {
+                apex: single(apex),
+                axis: single(axis),
+                radius: radius as f32,
+                height: height as f32,
+                slope: (radius / height) as f32,
+            }),
+            scene::Shape::Triangle { vertices: [a, b, c] } => Shape::Triangle(Triangle {
+                origin: single(a),
+                edge_b: single(b - a),
+                edge_c: single(c - a),
+            }),
+            scene::Shape::Square { center, normal, side } => {
+                Shape::Square(Square::new(single(center), single(normal), side as f32))
+            }
+        }
+    }
+
+    /// Nearest hit with `t` in `(t_min, t_max)`: `(t, part, extra)`, where
+    /// `part` says which piece was hit (see [`cylinder`] and [`cone`]; 0 for
+    /// one-piece shapes) and `extra` holds the barycentrics of `b` and `c` for
+    /// triangles (zero otherwise).
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<(f32, u8, Vec2)> {
+        match self {
+            Shape::Sphere(sphere) => sphere.intersect(ray, t_min, t_max).map(|t| (t, 0, Vec2::ZERO)),
+            Shape::Plane(plane) => plane.intersect(ray, t_min, t_max).map(|t| (t, 0, Vec2::ZERO)),
+            Shape::Cylinder(cylinder) => cylinder
+                .intersect(ray, t_min, t_max)
+                .map(|(t, part)| (t, part, Vec2::ZERO)),
+            Shape::Cone(cone) => cone.intersect(ray, t_min, t_max).map(|(t, part)| (t, part, Vec2::ZERO)),
+            Shape::Triangle(triangle) => triangle
+                .intersect(ray, t_min, t_max)
+                .map(|(t, barycentrics)| (t, 0, barycentrics)),
+            Shape::Square(square) => square.intersect(ray, t_min, t_max).map(|t| (t, 0, Vec2::ZERO)),
+        }
+    }
+
+    /// Full surface information for a hit of `ray` on this shape found by
+    /// [`Shape::intersect`] or [`Accelerator::nearest`]. The point is
+    /// projected back onto the surface; the normal is the outward geometric
+    /// normal (never flipped towards the ray).
+    pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
+        match self {
+            Shape::Sphere(sphere) => sphere.surface(ray, hit),
+            Shape::Plane(plane) => plane.surface(ray, hit),
+            Shape::Cylinder(cylinder) => cylinder.surface(ray, hit),
+            Shape::Cone(cone) => cone.surface(ray, hit),
+            Shape::Triangle(triangle) => triangle.surface(hit),
+            Shape::Square(square) => square.surface(ray, hit),
+        }
+    }
+
+    /// Bounding box, `None` for unbounded shapes (planes).
+    pub fn bounds(&self) -> Option<Aabb> {
+        match self {
+            Shape::Sphere(sphere) => Some(sphere.bounds()),
+            Shape::Plane(_) => None,
+            Shape::Cylinder(cylinder) => Some(cylinder.bounds()),
+            Shape::Cone(cone) => Some(cone.bounds()),
+            Shape::Triangle(triangle) => Some(triangle.bounds()),
+            Shape::Square(square) => Some(square.bounds()),
+        }
+    }
+
+    /// True for spheres (the only shape `TUC` checks in (u, v)).
+    pub fn is_sphere(&self) -> bool {
+        matches!(self, Shape::Sphere(_))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn from_scene_converts_every_kind() {
+        let triangle = Shape::from_scene(&scene::Shape::Triangle {
+            vertices: [
+                DVec3::new(1.0, 0.0, 0.0),
+                DVec3::new(3.0, 0.0, 0.0),
+                DVec3::new(1.0, 2.0, 0.0),
+            ],
+        });
+        assert_eq!(
+            triangle,
+            Shape::Triangle(Triangle::new(
+                Vec3::X,
+                Vec3::new(3.0, 0.0, 0.0),
+                Vec3::new(1.0, 2.0, 0.0)
+            ))
+        );
+        let cone = Shape::from_scene(&scene::Shape::Cone {
+            apex: DVec3::ZERO,
+            axis: DVec3::NEG_Y,
+            radius: 1.0,
+            height: 4.0,
+        });
+        assert_eq!(cone, Shape::Cone(Cone::new(Vec3::ZERO, Vec3::NEG_Y, 1.0, 4.0)));
+        let cylinder = Shape::from_scene(&scene::Shape::Cylinder {
+            center: DVec3::ONE,
+            axis: DVec3::Z,
+            radius: 0.5,
+            height: 2.0,
+        });
+        assert_eq!(cylinder, Shape::Cylinder(Cylinder::new(Vec3::ONE, Vec3::Z, 0.5, 2.0)));
+        let plane = Shape::from_scene(&scene::Shape::Plane {
+            point: DVec3::ZERO,
+            normal: DVec3::NEG_Y,
+        });
+        assert!(plane.bounds().is_none() && !plane.is_sphere());
+        let sphere = Shape::from_scene(&scene::Shape::Sphere {
+            center: DVec3::ZERO,
+            radius: 2.0,
+        });
+        assert!(sphere.is_sphere());
+        assert_eq!(sphere.bounds().map(|b| b.max.x > 2.0 && b.max.x < 2.001), Some(true));
+        let square = Shape::from_scene(&scene::Shape::Square {
+            center: DVec3::ZERO,
+            normal: DVec3::Y,
+            side: 2.0,
+        });
+        assert_eq!(square, Shape::Square(Square::new(Vec3::ZERO, Vec3::Y, 2.0)));
+    }
+
+    #[test]
+    fn dispatch_reports_parts_and_barycentrics() {
+        let ray = Ray {
+            origin: Vec3::new(0.25, 0.25, 5.0),
+            direction: Vec3::NEG_Z,
+        };
+        let triangle = Shape::Triangle(Triangle::new(Vec3::ZERO, Vec3::X, Vec3::Y));
+        let (t, part, extra) = triangle.intersect(&ray, 0.0, f32::INFINITY).unwrap();
+        assert_eq!((t, part), (5.0, 0));
+        assert!((extra - Vec2::new(0.25, 0.25)).length() < 1e-6);
+        let cylinder = Shape::Cylinder(Cylinder::new(Vec3::ZERO, Vec3::Z, 1.0, 2.0));
+        let (t, part, _) = cylinder.intersect(&ray, 0.0, f32::INFINITY).unwrap();
+        assert_eq!((t, part), (4.0, cylinder::TOP_CAP));
+        let hit = Hit {
+            t,
+            shape: 0,
+            part,
+            extra: Vec2::ZERO,
+        };
+        assert!((cylinder.surface(&ray, &hit).normal - Vec3::Z).length() < 1e-6);
+    }
 }

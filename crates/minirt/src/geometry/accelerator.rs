@@ -1,0 +1,252 @@
+//! The scene's ray queries: a BVH over the bounded shapes plus a linear list
+//! of the unbounded ones (planes). Nearest hit for shading, any hit for
+//! shadows, and brute-force versions of both for tests.
+//!
+//! Ties (two shapes hit at exactly the same distance) go to the lower shape
+//! index, in every query, so that the BVH and the linear scan agree exactly.
+
+use super::bvh::{Bvh, Visit};
+use super::offset::MIN_DISTANCE;
+use super::{Hit, Ray, Shape};
+
+/// Shapes prepared for ray queries. Read-only once built; `Send + Sync`.
+#[derive(Debug, Clone)]
+pub struct Accelerator {
+    /// Every shape, in the caller's order (what `Hit::shape` indexes).
+    shapes: Vec<Shape>,
+    /// The bounded shapes again, in BVH leaf order (for cache-friendly leaves).
+    ordered: Vec<Shape>,
+    /// For each entry of `ordered`, its index in `shapes`.
+    ordered_index: Vec<u32>,
+    /// Indices in `shapes` of the unbounded shapes, tested one by one.
+    unbounded: Vec<u32>,
+    /// Hierarchy over `ordered`.
+    bvh: Bvh,
+}
+
+impl Accelerator {
+    /// Builds the BVH (binned SAH) over the bounded shapes; planes go to a
+    /// separate list. `Hit::shape` in every answer is an index into `shapes`.
+    pub fn new(shapes: Vec<Shape>) -> Accelerator {
+        let mut bounded_index = Vec::new();
+        let mut boxes = Vec::new();
+        let mut unbounded = Vec::new();
+        for (index, shape) in shapes.iter().enumerate() {
+            match shape.bounds() {
+                Some(bounds) => {
+                    bounded_index.push(index as u32);
+                    boxes.push(bounds);
+                }
+                None => unbounded.push(index as u32),
+            }
+        }
+        let (bvh, order) = Bvh::build(&boxes);
+        drop(boxes);
+        let ordered_index: Vec<u32> = order.iter().map(|&k| bounded_index[k as usize]).collect();
+        drop(order);
+        drop(bounded_index);
+        let ordered = ordered_index.iter().map(|&index| shapes[index as usize]).collect();
+        Accelerator {
+            shapes,
+            ordered,
+            ordered_index,
+            unbounded,
+            bvh,
+        }
+    }
+
+    /// Every shape, in the order given to [`Accelerator::new`].
+    pub fn shapes(&self) -> &[Shape] {
+        &self.shapes
+    }
+
+    /// The nearest hit with `0 < t < t_max`.
+    pub fn nearest(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
+        let mut nearest = Nearest::new(t_max);
+        for &index in &self.unbounded {
+            nearest.consider(&self.shapes[index as usize], index, ray);
+        }
+        self.bvh.traverse(ray, nearest.search_limit(), |first, count, _| {
+            for position in first..first + count {
+                nearest.consider(&self.ordered[position], self.ordered_index[position], ray);
+            }
+            Visit::Continue(nearest.search_limit())
+        });
+        nearest.hit
+    }
+
+    /// True when anything is hit with `0 < t < t_max` (shadow rays); stops at the first hit found.
+    pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        if self.unbounded.iter().any(|&index| {
+            self.shapes[index as usize]
+                .intersect(ray, MIN_DISTANCE, t_max)
+                .is_some()
+        }) {
+            return true;
+        }
+        let mut found = false;
+        self.bvh.traverse(ray, t_max, |first, count, limit| {
+            if self.ordered[first..first + count]
+                .iter()
+                .any(|shape| shape.intersect(ray, MIN_DISTANCE, t_max).is_some())
+            {
+                found = true;
+                Visit::Stop
+            } else {
+                Visit::Continue(limit)
+            }
+        });
+        found
+    }
+
+    /// [`Accelerator::nearest`] by testing every shape (reference for tests).
+    pub fn nearest_linear(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
+        let mut nearest = Nearest::new(t_max);
+        for (index, shape) in self.shapes.iter().enumerate() {
+            nearest.consider(shape, index as u32, ray);
+        }
+        nearest.hit
+    }
+
+    /// [`Accelerator::occluded`] by testing every shape (reference for tests).
+    pub fn occluded_linear(&self, ray: &Ray, t_max: f32) -> bool {
+        self.shapes
+            .iter()
+            .any(|shape| shape.intersect(ray, MIN_DISTANCE, t_max).is_some())
+    }
+}
+
+/// The nearest hit so far, with the lower-index rule for ties.
+struct Nearest {
+    t_max: f32,
+    hit: Option<Hit>,
+}
+
+impl Nearest {
+    fn new(t_max: f32) -> Nearest {
+        Nearest { t_max, hit: None }
+    }
+
+    /// Exclusive distance limit for further tests: `t_max` before any hit,
+    /// then just above the best distance so that equal-distance hits are
+    /// still seen (and resolved by index).
+    #[inline]
+    fn search_limit(&self) -> f32 {
+        match self.hit {
+            Some(hit) => next_above(hit.t).min(self.t_max),
+            None => self.t_max,
+        }
+    }
+
+    #[inline]
+    fn consider(&mut self, shape: &Shape, index: u32, ray: &Ray) {
+        if let Some((t, part, extra)) = shape.intersect(ray, MIN_DISTANCE, self.search_limit()) {
+            let better = match self.hit {
+                Some(best) => t < best.t || (t == best.t && index < best.shape),
+                None => true,
+            };
+            if better {
+                self.hit = Some(Hit {
+                    t,
+                    shape: index,
+                    part,
+                    extra,
+                });
+            }
+        }
+    }
+}
+
+/// The smallest f32 above the positive finite `t` (`t` itself for ∞).
+#[inline]
+fn next_above(t: f32) -> f32 {
+    if t.is_finite() && t >= 0.0 {
+        f32::from_bits(t.to_bits() + 1)
+    } else {
+        t
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{Plane, Sphere, Triangle};
+    use glam::Vec3;
+
+    fn scene() -> Vec<Shape> {
+        vec![
+            Shape::Sphere(Sphere::new(Vec3::new(0.0, 0.0, -10.0), 1.0)),
+            Shape::Plane(Plane::new(Vec3::new(0.0, -1.0, 0.0), Vec3::Y)),
+            Shape::Sphere(Sphere::new(Vec3::new(0.0, 0.0, -5.0), 1.0)),
+            Shape::Triangle(Triangle::new(
+                Vec3::new(-1.0, -1.0, -20.0),
+                Vec3::new(1.0, -1.0, -20.0),
+                Vec3::new(0.0, 1.0, -20.0),
+            )),
+        ]
+    }
+
+    #[test]
+    fn nearest_reports_original_indices() {
+        let accelerator = Accelerator::new(scene());
+        let forward = Ray {
+            origin: Vec3::ZERO,
+            direction: Vec3::NEG_Z,
+        };
+        let hit = accelerator.nearest(&forward, f32::INFINITY).unwrap();
+        assert_eq!((hit.shape, hit.t), (2, 4.0));
+        let down = Ray {
+            origin: Vec3::ZERO,
+            direction: Vec3::NEG_Y,
+        };
+        assert_eq!(accelerator.nearest(&down, f32::INFINITY).unwrap().shape, 1);
+        assert!(accelerator.nearest(&down, 1.0).is_none());
+        let up = Ray {
+            origin: Vec3::ZERO,
+            direction: Vec3::Y,
+        };
+        assert!(accelerator.nearest(&up, f32::INFINITY).is_none());
+        assert_eq!(accelerator.shapes().len(), 4);
+    }
+
+    #[test]
+    fn occluded_respects_t_max() {
+        let accelerator = Accelerator::new(scene());
+        let forward = Ray {
+            origin: Vec3::ZERO,
+            direction: Vec3::NEG_Z,
+        };
+        assert!(accelerator.occluded(&forward, 100.0));
+        assert!(!accelerator.occluded(&forward, 4.0));
+        assert!(accelerator.occluded_linear(&forward, 4.5));
+        assert!(!accelerator.occluded_linear(&forward, 4.0));
+    }
+
+    #[test]
+    fn equal_distance_hits_go_to_the_lower_index() {
+        let square_a = Triangle::new(
+            Vec3::new(-1.0, -1.0, -3.0),
+            Vec3::new(1.0, -1.0, -3.0),
+            Vec3::new(0.0, 1.0, -3.0),
+        );
+        let shapes: Vec<Shape> = (0..20).map(|_| Shape::Triangle(square_a)).collect();
+        let accelerator = Accelerator::new(shapes);
+        let forward = Ray {
+            origin: Vec3::ZERO,
+            direction: Vec3::NEG_Z,
+        };
+        assert_eq!(accelerator.nearest(&forward, f32::INFINITY).unwrap().shape, 0);
+        assert_eq!(accelerator.nearest_linear(&forward, f32::INFINITY).unwrap().shape, 0);
+    }
+
+    #[test]
+    fn empty_scene_hits_nothing() {
+        let accelerator = Accelerator::new(Vec::new());
+        let ray = Ray {
+            origin: Vec3::ZERO,
+            direction: Vec3::X,
+        };
+        assert!(accelerator.nearest(&ray, f32::INFINITY).is_none());
+        assert!(!accelerator.occluded(&ray, f32::INFINITY));
+    }
+}

@@ -1,0 +1,181 @@
+//! Sphere (`sp center diameter`).
+//!
+//! Mapping ([`UvMapping::Sphere`]): with `n` the unit outward normal,
+//! `u = 0.5 − atan2(n_z, n_x) / 2π` (longitude, 0..1) and `v = acos(n_y) / π`
+//! (0 at the +Y pole, 1 at the −Y pole). The tangent is the direction of
+//! increasing u, `normalize(n_z, 0, −n_x)`, and the bitangent (increasing v,
+//! i.e. southwards) is `tangent × n`; at the poles the tangent is +X.
+
+use super::quadratic::{first_root_in, quadratic_roots};
+use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping};
+use glam::{Vec2, Vec3};
+use std::f32::consts::PI;
+
+/// A sphere in f32.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sphere {
+    /// Center.
+    pub center: Vec3,
+    /// Radius (> 0).
+    pub radius: f32,
+}
+
+impl Sphere {
+    /// A sphere of `radius` around `center`.
+    pub fn new(center: Vec3, radius: f32) -> Sphere {
+        Sphere { center, radius }
+    }
+
+    /// Nearest hit distance in `(t_min, t_max)`. The ray is recentered on the
+    /// sphere and the discriminant computed as `r² − |O − (O·D)D|²`, which
+    /// stays accurate for distant spheres and large coordinates.
+    pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<f32> {
+        let offset = ray.origin - self.center;
+        let a = ray.direction.length_squared();
+        let half_b = offset.dot(ray.direction);
+        let c = offset.length_squared() - self.radius * self.radius;
+        let closest = offset - ray.direction * (half_b / a);
+        let discriminant = a * (self.radius * self.radius - closest.length_squared());
+        let roots = quadratic_roots(a, half_b, c, discriminant)?;
+        first_root_in(roots, t_min, t_max, |_| true)
+    }
+
+    /// Surface information at `hit`; the point is projected back onto the sphere.
+    pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
+        let raw = ray.origin + ray.direction * hit.t;
+        let normal = (raw - self.center).try_normalize().unwrap_or(Vec3::Y);
+        let point = self.center + normal * self.radius;
+        let u = 0.5 - normal.z.atan2(normal.x) / (2.0 * PI);
+        let v = normal.y.clamp(-1.0, 1.0).acos() / PI;
+        let tangent = Vec3::new(normal.z, 0.0, -normal.x).try_normalize().unwrap_or(Vec3::X);
+        let bitangent = tangent.cross(normal).normalize();
+        SurfacePoint {
+            point,
+            normal,
+            uv: Vec2::new(u, v),
+            tangent,
+            bitangent,
+            mapping: UvMapping::Sphere,
+        }
+    }
+
+    /// Bounding box.
+    pub fn bounds(&self) -> Aabb {
+        Aabb::from_corners(self.center - self.radius, self.center + self.radius).padded()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::testing::{assert_close, assert_near, assert_unit_frame, ray};
+
+    fn unit_sphere() -> Sphere {
+        Sphere::new(Vec3::ZERO, 1.0)
+    }
+
+    fn surface_towards(sphere: &Sphere, origin: [f32; 3], direction: [f32; 3]) -> SurfacePoint {
+        let r = ray(origin, direction);
+        let t = sphere.intersect(&r, 0.0, f32::INFINITY).expect("hit");
+        sphere.surface(
+            &r,
+            &Hit {
+                t,
+                shape: 0,
+                part: 0,
+                extra: Vec2::ZERO,
+            },
+        )
+    }
+
+    #[test]
+    fn hit_from_outside_is_the_near_side() {
+        let t = unit_sphere().intersect(&ray([0.0, 0.0, -5.0], [0.0, 0.0, 1.0]), 0.0, f32::INFINITY);
+        assert_close(t.unwrap(), 4.0, 1e-6);
+    }
+
+    #[test]
+    fn miss_behind_and_beyond_t_max() {
+        let s = unit_sphere();
+        assert!(s
+            .intersect(&ray([0.0, 2.0, -5.0], [0.0, 0.0, 1.0]), 0.0, f32::INFINITY)
+            .is_none());
+        assert!(s
+            .intersect(&ray([0.0, 0.0, 5.0], [0.0, 0.0, 1.0]), 0.0, f32::INFINITY)
+            .is_none());
+        assert!(s.intersect(&ray([0.0, 0.0, -5.0], [0.0, 0.0, 1.0]), 0.0, 4.0).is_none());
+    }
+
+    #[test]
+    fn grazing_rays_hit_just_inside_and_miss_just_outside() {
+        let s = unit_sphere();
+        assert!(s
+            .intersect(&ray([0.999, 0.0, -5.0], [0.0, 0.0, 1.0]), 0.0, f32::INFINITY)
+            .is_some());
+        assert!(s
+            .intersect(&ray([1.001, 0.0, -5.0], [0.0, 0.0, 1.0]), 0.0, f32::INFINITY)
+            .is_none());
+        if let Some(t) = s.intersect(&ray([1.0, 0.0, -5.0], [0.0, 0.0, 1.0]), 0.0, f32::INFINITY) {
+            assert_close(t, 5.0, 1e-2);
+        }
+    }
+
+    #[test]
+    fn ray_from_inside_hits_the_far_side_with_outward_normal() {
+        let s = unit_sphere();
+        let surface = surface_towards(&s, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0]);
+        assert_near(surface.point, Vec3::Y, 1e-6);
+        assert_near(surface.normal, Vec3::Y, 1e-6);
+    }
+
+    #[test]
+    fn normal_is_unit_outward_and_point_in_bounds() {
+        let s = Sphere::new(Vec3::new(3.0, -2.0, 7.0), 2.5);
+        let surface = surface_towards(&s, [0.0, 0.0, 0.0], [3.5, -1.0, 7.0]);
+        assert_unit_frame(&surface);
+        assert!(surface.normal.dot(surface.point - s.center) > 0.0);
+        assert_close((surface.point - s.center).length(), 2.5, 1e-5);
+        assert!(s.bounds().contains(surface.point));
+    }
+
+    #[test]
+    fn uv_at_known_points() {
+        let s = unit_sphere();
+        // Facing −Z: n = (0, 0, −1), u = 0.5 − atan2(−1, 0)/2π = 0.75, on the equator.
+        let front = surface_towards(&s, [0.0, 0.0, -5.0], [0.0, 0.0, 1.0]);
+        assert_close(front.uv.x, 0.75, 1e-6);
+        assert_close(front.uv.y, 0.5, 1e-6);
+        // n = +X: u = 0.5.
+        assert_close(surface_towards(&s, [5.0, 0.0, 0.0], [-1.0, 0.0, 0.0]).uv.x, 0.5, 1e-6);
+        // n = +Z: u = 0.25, tangent +X (u grows to the right of a camera looking along −Z), bitangent −Y.
+        let back = surface_towards(&s, [0.0, 0.0, 5.0], [0.0, 0.0, -1.0]);
+        assert_close(back.uv.x, 0.25, 1e-6);
+        assert_near(back.tangent, Vec3::X, 1e-6);
+        assert_near(back.bitangent, Vec3::NEG_Y, 1e-6);
+        // Poles.
+        let north = surface_towards(&s, [0.0, 5.0, 0.0], [0.0, -1.0, 0.0]);
+        assert_close(north.uv.y, 0.0, 1e-6);
+        assert_unit_frame(&north);
+        assert_close(surface_towards(&s, [0.0, -5.0, 0.0], [0.0, 1.0, 0.0]).uv.y, 1.0, 1e-6);
+    }
+
+    #[test]
+    fn tangent_points_towards_increasing_u() {
+        let s = unit_sphere();
+        let here = surface_towards(&s, [4.0, 1.0, -3.0], [-4.0, -1.0, 3.0]);
+        let moved_normal = (here.point + here.tangent * 1e-3).normalize();
+        let moved_u = 0.5 - moved_normal.z.atan2(moved_normal.x) / (2.0 * PI);
+        assert!(moved_u > here.uv.x);
+        let moved_normal = (here.point + here.bitangent * 1e-3).normalize();
+        assert!(moved_normal.y.acos() / PI > here.uv.y);
+    }
+
+    #[test]
+    fn distant_sphere_at_large_coordinates() {
+        let s = Sphere::new(Vec3::new(1.0e4, -1.0e4, 5.0e3), 3.0);
+        let origin = [0.0, 0.0, 0.0];
+        let direction = (s.center - Vec3::new(0.0, 0.0, 0.0)).to_array();
+        let surface = surface_towards(&s, origin, direction);
+        assert_close((surface.point - s.center).length(), 3.0, 1e-2);
+    }
+}
