@@ -60,6 +60,11 @@ impl Accelerator {
         &self.shapes
     }
 
+    /// Number of BVH nodes (statistics for benchmarks and logs).
+    pub fn bvh_node_count(&self) -> usize {
+        self.bvh.node_count()
+    }
+
     /// The nearest hit with `0 < t < t_max`.
     pub fn nearest(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
         let mut nearest = Nearest::new(t_max);
