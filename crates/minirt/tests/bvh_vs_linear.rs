@@ -1,0 +1,177 @@
+//! The BVH must be an exact optimization: for random scenes of mixed shapes
+//! (planes included) and thousands of random rays, `nearest` equals
+//! `nearest_linear` (same shape, same distance, same part) and `occluded`
+//! equals `occluded_linear`.
+
+use glam::Vec3;
+use minirt::geometry::{Accelerator, Cone, Cylinder, Plane, Ray, Shape, Sphere, Square, Triangle};
+
+/// A small deterministic generator (SplitMix64), so failures reproduce.
+struct Rng(u64);
+
+impl Rng {
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [low, high).
+    fn range(&mut self, low: f32, high: f32) -> f32 {
+        let unit = (self.next_u64() >> 40) as f32 / (1u64 << 24) as f32;
+        low + (high - low) * unit
+    }
+
+    fn point(&mut self, extent: f32) -> Vec3 {
+        Vec3::new(
+            self.range(-extent, extent),
+            self.range(-extent, extent),
+            self.range(-extent, extent),
+        )
+    }
+
+    fn unit(&mut self) -> Vec3 {
+        loop {
+            let v = self.point(1.0);
+            if v.length_squared() > 1e-4 && v.length_squared() <= 1.0 {
+                return v.normalize();
+            }
+        }
+    }
+
+    /// A unit direction; one time in eight an axis direction (zero components).
+    fn direction(&mut self) -> Vec3 {
+        if self.next_u64() % 8 == 0 {
+            let axes = [Vec3::X, Vec3::NEG_X, Vec3::Y, Vec3::NEG_Y, Vec3::Z, Vec3::NEG_Z];
+            axes[(self.next_u64() % 6) as usize]
+        } else {
+            self.unit()
+        }
+    }
+}
+
+/// One random shape around `center` of size about `size`.
+fn random_shape(rng: &mut Rng, center: Vec3, size: f32) -> Shape {
+    let scale = size * rng.range(0.1, 1.0);
+    match rng.next_u64() % 5 {
+        0 => Shape::Sphere(Sphere::new(center, scale)),
+        1 => Shape::Cylinder(Cylinder::new(center, rng.unit(), scale * 0.5, scale * 2.0)),
+        2 => Shape::Cone(Cone::new(center, rng.unit(), scale * 0.7, scale * 1.5)),
+        3 => {
+            let a = center + rng.point(scale);
+            let b = center + rng.point(scale);
+            let c = center + rng.point(scale);
+            if (b - a).cross(c - a).length_squared() < 1e-6 * scale * scale * scale * scale {
+                Shape::Sphere(Sphere::new(center, scale))
+            } else {
+                Shape::Triangle(Triangle::new(a, b, c))
+            }
+        }
+        _ => Shape::Square(Square::new(center, rng.unit(), scale * 1.5)),
+    }
+}
+
+/// `count` random shapes in a cube of half-edge `extent` around `offset`, plus a few planes.
+fn random_scene(rng: &mut Rng, count: usize, extent: f32, offset: Vec3, size: f32) -> Vec<Shape> {
+    let mut shapes: Vec<Shape> = (0..count)
+        .map(|_| {
+            let center = offset + rng.point(extent);
+            random_shape(rng, center, size)
+        })
+        .collect();
+    for _ in 0..3 {
+        let position = rng.range(0.0, count as f32) as usize;
+        let plane = Shape::Plane(Plane::new(offset + rng.point(extent), rng.unit()));
+        shapes.insert(position.min(shapes.len()), plane);
+    }
+    // An axis-aligned triangle and an exact duplicate: flat boxes and ties.
+    let a = offset + Vec3::new(-size, 0.0, -size);
+    let flat = Shape::Triangle(Triangle::new(a, a + Vec3::X * 2.0 * size, a + Vec3::Z * 2.0 * size));
+    shapes.push(flat);
+    shapes.push(flat);
+    shapes
+}
+
+/// Compares the BVH against the linear scan for `ray_count` random rays.
+fn compare(shapes: Vec<Shape>, rng: &mut Rng, ray_count: usize, extent: f32, offset: Vec3) {
+    let accelerator = Accelerator::new(shapes);
+    let mut hits = 0;
+    for ray_number in 0..ray_count {
+        let ray = Ray {
+            origin: offset + rng.point(extent * 1.2),
+            direction: rng.direction(),
+        };
+        let t_max = if ray_number % 3 == 0 {
+            f32::INFINITY
+        } else {
+            rng.range(0.0, extent * 2.0)
+        };
+        let fast = accelerator.nearest(&ray, t_max);
+        let slow = accelerator.nearest_linear(&ray, t_max);
+        assert_eq!(
+            fast, slow,
+            "nearest differs for ray {ray_number}: {ray:?}, t_max {t_max}"
+        );
+        assert_eq!(
+            accelerator.occluded(&ray, t_max),
+            accelerator.occluded_linear(&ray, t_max),
+            "occluded differs for ray {ray_number}: {ray:?}, t_max {t_max}"
+        );
+        assert_eq!(accelerator.occluded(&ray, t_max), slow.is_some());
+        if let Some(hit) = slow {
+            hits += 1;
+            assert!(hit.t > 0.0 && hit.t < t_max);
+            // A shadow ray ending exactly at the hit must not count the hit itself.
+            assert_eq!(
+                accelerator.occluded(&ray, hit.t),
+                accelerator.occluded_linear(&ray, hit.t)
+            );
+        }
+    }
+    // The scenes are dense enough that a good share of rays hit something.
+    assert!(hits > ray_count / 10, "only {hits} of {ray_count} rays hit");
+}
+
+#[test]
+fn mixed_scenes_near_the_origin() {
+    let mut rng = Rng(1);
+    for _ in 0..4 {
+        let shapes = random_scene(&mut rng, 400, 50.0, Vec3::ZERO, 5.0);
+        compare(shapes, &mut rng, 3000, 50.0, Vec3::ZERO);
+    }
+}
+
+#[test]
+fn mixed_scene_at_large_coordinates() {
+    let mut rng = Rng(2);
+    let offset = Vec3::new(-1.0e4, 1.0e4, 0.5e4);
+    let shapes = random_scene(&mut rng, 500, 200.0, offset, 20.0);
+    compare(shapes, &mut rng, 4000, 200.0, offset);
+}
+
+#[test]
+fn small_and_dense_scenes() {
+    let mut rng = Rng(3);
+    for count in [0, 1, 2, 5, 9, 33] {
+        let shapes = random_scene(&mut rng, count, 3.0, Vec3::ZERO, 2.0);
+        compare(shapes, &mut rng, 500, 3.0, Vec3::ZERO);
+    }
+}
+
+#[test]
+fn triangle_soup() {
+    let mut rng = Rng(4);
+    let shapes: Vec<Shape> = (0..5000)
+        .map(|_| {
+            let center = rng.point(30.0);
+            Shape::Triangle(Triangle::new(
+                center + rng.point(1.5),
+                center + rng.point(1.5),
+                center + rng.point(1.5),
+            ))
+        })
+        .collect();
+    compare(shapes, &mut rng, 5000, 30.0, Vec3::ZERO);
+}
