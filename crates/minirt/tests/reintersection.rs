@@ -201,7 +201,7 @@ fn mirror_rays_inside_a_sphere_travel_a_chord() {
                 t,
                 shape: 0,
                 part,
-                extra: Vec2::ZERO.max(extra),
+                extra,
             },
         );
         let inward = -surface.normal;
