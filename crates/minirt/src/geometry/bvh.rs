@@ -60,17 +60,25 @@ impl Bvh {
     /// indices into `boxes`.
     pub fn build(boxes: &[Aabb]) -> (Bvh, Vec<u32>) {
         let mut builder = Builder {
-            boxes,
-            centroids: boxes.iter().map(Aabb::center).collect(),
-            order: (0..boxes.len() as u32).collect(),
+            primitives: boxes
+                .iter()
+                .enumerate()
+                .map(|(index, &bounds)| Primitive {
+                    bounds,
+                    index: index as u32,
+                })
+                .collect(),
             nodes: Vec::with_capacity(boxes.len() / 2 + 1),
         };
         if !boxes.is_empty() {
             builder.build_node(0, boxes.len(), 0);
         }
-        let Builder { order, mut nodes, .. } = builder;
+        let Builder { primitives, mut nodes } = builder;
         nodes.shrink_to_fit();
-        (Bvh { nodes }, order)
+        (
+            Bvh { nodes },
+            primitives.iter().map(|primitive| primitive.index).collect(),
+        )
     }
 
     /// Number of nodes (for tests and statistics).
@@ -142,12 +150,25 @@ impl Bvh {
     }
 }
 
-/// Build state: the primitives' boxes and centroids, the order being sorted
-/// into leaves, and the nodes so far.
-struct Builder<'a> {
-    boxes: &'a [Aabb],
-    centroids: Vec<Vec3>,
-    order: Vec<u32>,
+/// A primitive being sorted into leaves: its box and its index in the input.
+/// The records themselves are partitioned, so the build reads memory in order.
+#[derive(Clone, Copy)]
+struct Primitive {
+    bounds: Aabb,
+    index: u32,
+}
+
+impl Primitive {
+    /// Twice the centroid (the factor does not matter for binning and saves a multiply).
+    #[inline]
+    fn doubled_centroid(&self) -> Vec3 {
+        self.bounds.min + self.bounds.max
+    }
+}
+
+/// Build state: the primitive records being sorted into leaves and the nodes so far.
+struct Builder {
+    primitives: Vec<Primitive>,
     nodes: Vec<Node>,
 }
 
@@ -158,15 +179,15 @@ struct Bin {
     count: u32,
 }
 
-impl Builder<'_> {
-    /// Builds the subtree over `order[start..end]`, returning its node index.
+impl Builder {
+    /// Builds the subtree over `primitives[start..end]`, returning its node index.
     fn build_node(&mut self, start: usize, end: usize, depth: usize) -> u32 {
         let node_index = self.nodes.len();
         let mut bounds = Aabb::EMPTY;
         let mut centroid_bounds = Aabb::EMPTY;
-        for &primitive in &self.order[start..end] {
-            bounds = bounds.union(self.boxes[primitive as usize]);
-            centroid_bounds = centroid_bounds.grown(self.centroids[primitive as usize]);
+        for primitive in &self.primitives[start..end] {
+            bounds = bounds.union(primitive.bounds);
+            centroid_bounds = centroid_bounds.grown(primitive.doubled_centroid());
         }
         self.nodes.push(Node {
             min: bounds.min,
@@ -186,42 +207,40 @@ impl Builder<'_> {
         node_index as u32
     }
 
-    /// Reorders `order[start..end]` into two non-empty halves and returns
+    /// Reorders `primitives[start..end]` into two non-empty halves and returns
     /// where the second starts: at the cheapest SAH bin boundary, or at the
     /// median when binning cannot separate the centroids or the tree is deep.
     fn split(&mut self, start: usize, end: usize, depth: usize, centroid_bounds: &Aabb) -> usize {
         let axis = centroid_bounds.longest_axis();
         let low = centroid_bounds.min[axis];
         let extent = centroid_bounds.max[axis] - low;
+        let range = &mut self.primitives[start..end];
         if extent > 0.0 && depth < MEDIAN_DEPTH {
             let scale = BIN_COUNT as f32 / extent;
-            let bin_of = |centroid: Vec3| (((centroid[axis] - low) * scale) as usize).min(BIN_COUNT - 1);
+            let bin_of = |primitive: &Primitive| {
+                (((primitive.doubled_centroid()[axis] - low) * scale) as usize).min(BIN_COUNT - 1)
+            };
             let mut bins = [Bin {
                 bounds: Aabb::EMPTY,
                 count: 0,
             }; BIN_COUNT];
-            for &primitive in &self.order[start..end] {
-                let bin = &mut bins[bin_of(self.centroids[primitive as usize])];
-                bin.bounds = bin.bounds.union(self.boxes[primitive as usize]);
+            for primitive in range.iter() {
+                let bin = &mut bins[bin_of(primitive)];
+                bin.bounds = bin.bounds.union(primitive.bounds);
                 bin.count += 1;
             }
             if let Some(boundary) = cheapest_boundary(&bins) {
-                let centroids = &self.centroids;
-                let middle = start
-                    + partition(&mut self.order[start..end], |p| {
-                        bin_of(centroids[p as usize]) < boundary
-                    });
-                if middle > start && middle < end {
-                    return middle;
+                let count = partition(range, |primitive| bin_of(primitive) < boundary);
+                if count > 0 && count < range.len() {
+                    return start + count;
                 }
             }
         }
-        let middle = start + (end - start) / 2;
-        let centroids = &self.centroids;
-        self.order[start..end].select_nth_unstable_by(middle - start, |&a, &b| {
-            centroids[a as usize][axis].total_cmp(&centroids[b as usize][axis])
+        let half = range.len() / 2;
+        range.select_nth_unstable_by(half, |a, b| {
+            a.doubled_centroid()[axis].total_cmp(&b.doubled_centroid()[axis])
         });
-        middle
+        start + half
     }
 }
 
@@ -256,10 +275,10 @@ fn cheapest_boundary(bins: &[Bin; BIN_COUNT]) -> Option<usize> {
 }
 
 /// Moves the items satisfying `goes_left` to the front; returns how many there are.
-fn partition(items: &mut [u32], mut goes_left: impl FnMut(u32) -> bool) -> usize {
+fn partition<T>(items: &mut [T], mut goes_left: impl FnMut(&T) -> bool) -> usize {
     let mut boundary = 0;
     for index in 0..items.len() {
-        if goes_left(items[index]) {
+        if goes_left(&items[index]) {
             items.swap(boundary, index);
             boundary += 1;
         }
