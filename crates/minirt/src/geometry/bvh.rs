@@ -1,6 +1,7 @@
 //! Bounding volume hierarchy over primitive boxes: built with binned SAH,
-//! stored as a flat array of 32-byte nodes, traversed iteratively with a
-//! small stack, nearer child first.
+//! stored as a flat array of 64-byte nodes (one cache line holding both
+//! children's boxes), traversed iteratively with a small stack, nearer child
+//! first.
 //!
 //! The BVH knows nothing about shapes: it orders primitive indices and
 //! calls back for each leaf's range; [`super::Accelerator`] does the rest.
@@ -19,31 +20,48 @@ const MEDIAN_DEPTH: usize = 40;
 /// Traversal stack capacity: `MEDIAN_DEPTH + 32` covers any u32 primitive count.
 const STACK_SIZE: usize = MEDIAN_DEPTH + 34;
 
-/// One node: a box, and either two children (`count == 0`; the left child
-/// follows the node, `index` is the right child) or a leaf of `count`
-/// primitives starting at `index` in the primitive order.
-#[derive(Debug, Clone, Copy)]
-struct Node {
-    min: Vec3,
+/// A reference to a subtree: an interior node (`count == 0`, `index` into
+/// the nodes) or a leaf of `count ≥ 1` primitives starting at `index` in the
+/// primitive order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Child {
     index: u32,
-    max: Vec3,
     count: u32,
+}
+
+impl Child {
+    #[inline]
+    fn is_leaf(self) -> bool {
+        self.count > 0
+    }
+}
+
+/// An interior node: the boxes of its two children side by side, so one
+/// cache line answers both slab tests.
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(64))]
+struct Node {
+    min: [Vec3; 2],
+    max: [Vec3; 2],
+    children: [Child; 2],
 }
 
 impl Node {
     #[inline]
-    fn bounds(&self) -> Aabb {
+    fn bounds(&self, side: usize) -> Aabb {
         Aabb {
-            min: self.min,
-            max: self.max,
+            min: self.min[side],
+            max: self.max[side],
         }
     }
 }
 
 /// A built hierarchy.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct Bvh {
     nodes: Vec<Node>,
+    root: Child,
+    root_bounds: Aabb,
 }
 
 /// What a leaf callback tells the traversal.
@@ -70,82 +88,79 @@ impl Bvh {
                 .collect(),
             nodes: Vec::with_capacity(boxes.len() / 2 + 1),
         };
-        if !boxes.is_empty() {
-            builder.build_node(0, boxes.len(), 0);
-        }
+        let (root, root_bounds) = if boxes.is_empty() {
+            (Child { index: 0, count: 0 }, Aabb::EMPTY)
+        } else {
+            builder.build_subtree(0, boxes.len(), 0)
+        };
         let Builder { primitives, mut nodes } = builder;
         nodes.shrink_to_fit();
-        (
-            Bvh { nodes },
-            primitives.iter().map(|primitive| primitive.index).collect(),
-        )
+        let bvh = Bvh {
+            nodes,
+            root,
+            root_bounds,
+        };
+        (bvh, primitives.iter().map(|primitive| primitive.index).collect())
     }
 
-    /// Number of nodes (for tests and statistics).
+    /// Number of interior nodes (for tests and statistics).
     pub fn node_count(&self) -> usize {
         self.nodes.len()
     }
 
     /// Visits, nearer first, every leaf whose box `ray` crosses within
-    /// `(0, t_max]`, calling `leaf(first, count, t_max)`; the callback returns
+    /// `[0, t_max]`, calling `leaf(first, count, t_max)`; the callback returns
     /// the new limit or asks to stop.
     #[inline]
     pub fn traverse(&self, ray: &Ray, t_max: f32, mut leaf: impl FnMut(usize, usize, f32) -> Visit) {
-        let Some(root) = self.nodes.first() else {
+        if self.root_bounds.is_empty() {
             return;
-        };
+        }
         let inverse = safe_inverse(ray.direction);
         let origin = ray.origin;
         let mut limit = t_max;
-        if root.bounds().hit_distance(origin, inverse, 0.0, limit).is_none() {
+        if self.root_bounds.hit_distance(origin, inverse, 0.0, limit).is_none() {
             return;
         }
-        let mut stack = [(0u32, 0.0f32); STACK_SIZE];
+        let mut stack = [(self.root, 0.0f32); STACK_SIZE];
         let mut depth = 0;
-        let mut current = 0usize;
+        let mut next = Some(self.root);
         loop {
-            let node = &self.nodes[current];
-            if node.count > 0 {
-                match leaf(node.index as usize, node.count as usize, limit) {
+            // Find the next subtree to enter: the chosen child, else the stack.
+            let child = match next.take() {
+                Some(child) => child,
+                None => loop {
+                    if depth == 0 {
+                        return;
+                    }
+                    depth -= 1;
+                    let (child, entry) = stack[depth];
+                    if entry <= limit {
+                        break child;
+                    }
+                },
+            };
+            if child.is_leaf() {
+                match leaf(child.index as usize, child.count as usize, limit) {
                     Visit::Continue(new_limit) => limit = new_limit,
                     Visit::Stop => return,
                 }
-            } else {
-                let left = current + 1;
-                let right = node.index as usize;
-                let left_entry = self.nodes[left].bounds().hit_distance(origin, inverse, 0.0, limit);
-                let right_entry = self.nodes[right].bounds().hit_distance(origin, inverse, 0.0, limit);
-                match (left_entry, right_entry) {
-                    (Some(l), Some(r)) => {
-                        let (near, far, far_entry) = if l <= r { (left, right, r) } else { (right, left, l) };
-                        stack[depth] = (far as u32, far_entry);
-                        depth += 1;
-                        current = near;
-                        continue;
-                    }
-                    (Some(_), None) => {
-                        current = left;
-                        continue;
-                    }
-                    (None, Some(_)) => {
-                        current = right;
-                        continue;
-                    }
-                    (None, None) => {}
-                }
+                continue;
             }
-            // Pop the next node still in reach.
-            loop {
-                if depth == 0 {
-                    return;
+            let node = &self.nodes[child.index as usize];
+            let first = node.bounds(0).hit_distance(origin, inverse, 0.0, limit);
+            let second = node.bounds(1).hit_distance(origin, inverse, 0.0, limit);
+            next = match (first, second) {
+                (Some(a), Some(b)) => {
+                    let (near, far, far_entry) = if a <= b { (0, 1, b) } else { (1, 0, a) };
+                    stack[depth] = (node.children[far], far_entry);
+                    depth += 1;
+                    Some(node.children[near])
                 }
-                depth -= 1;
-                let (node, entry) = stack[depth];
-                if entry <= limit {
-                    current = node as usize;
-                    break;
-                }
-            }
+                (Some(_), None) => Some(node.children[0]),
+                (None, Some(_)) => Some(node.children[1]),
+                (None, None) => None,
+            };
         }
     }
 }
@@ -180,31 +195,40 @@ struct Bin {
 }
 
 impl Builder {
-    /// Builds the subtree over `primitives[start..end]`, returning its node index.
-    fn build_node(&mut self, start: usize, end: usize, depth: usize) -> u32 {
-        let node_index = self.nodes.len();
+    /// Builds the subtree over `primitives[start..end]`, returning it and its box.
+    fn build_subtree(&mut self, start: usize, end: usize, depth: usize) -> (Child, Aabb) {
         let mut bounds = Aabb::EMPTY;
         let mut centroid_bounds = Aabb::EMPTY;
         for primitive in &self.primitives[start..end] {
             bounds = bounds.union(primitive.bounds);
             centroid_bounds = centroid_bounds.grown(primitive.doubled_centroid());
         }
-        self.nodes.push(Node {
-            min: bounds.min,
-            index: start as u32,
-            max: bounds.max,
-            count: (end - start) as u32,
-        });
         if end - start <= MAX_LEAF_SIZE {
-            return node_index as u32;
+            let leaf = Child {
+                index: start as u32,
+                count: (end - start) as u32,
+            };
+            return (leaf, bounds);
         }
         let middle = self.split(start, end, depth, &centroid_bounds);
-        self.build_node(start, middle, depth + 1);
-        let right = self.build_node(middle, end, depth + 1);
-        let node = &mut self.nodes[node_index];
-        node.index = right;
-        node.count = 0;
-        node_index as u32
+        let node_index = self.nodes.len();
+        self.nodes.push(Node {
+            min: [Vec3::ZERO; 2],
+            max: [Vec3::ZERO; 2],
+            children: [Child { index: 0, count: 0 }; 2],
+        });
+        let (left, left_bounds) = self.build_subtree(start, middle, depth + 1);
+        let (right, right_bounds) = self.build_subtree(middle, end, depth + 1);
+        self.nodes[node_index] = Node {
+            min: [left_bounds.min, right_bounds.min],
+            max: [left_bounds.max, right_bounds.max],
+            children: [left, right],
+        };
+        let node = Child {
+            index: node_index as u32,
+            count: 0,
+        };
+        (node, bounds)
     }
 
     /// Reorders `primitives[start..end]` into two non-empty halves and returns
@@ -302,24 +326,26 @@ mod tests {
     }
 
     /// Checks the tree: every primitive in exactly one leaf, leaves small,
-    /// every child box inside its parent's box.
+    /// every primitive inside its leaf's box, every child box inside its parent's.
     fn check(bvh: &Bvh, order: &[u32], boxes: &[Aabb]) {
         let mut seen = vec![false; boxes.len()];
-        let mut stack = vec![(0usize, bvh.nodes[0].bounds())];
-        while let Some((index, parent)) = stack.pop() {
-            let node = bvh.nodes[index];
-            assert!(parent.contains(node.min) && parent.contains(node.max));
-            if node.count > 0 {
-                assert!(node.count as usize <= MAX_LEAF_SIZE);
-                for &primitive in &order[node.index as usize..(node.index + node.count) as usize] {
+        let mut stack = vec![(bvh.root, bvh.root_bounds)];
+        while let Some((child, child_bounds)) = stack.pop() {
+            if child.is_leaf() {
+                assert!(child.count as usize <= MAX_LEAF_SIZE);
+                for &primitive in &order[child.index as usize..(child.index + child.count) as usize] {
                     assert!(!seen[primitive as usize], "primitive {primitive} twice");
                     seen[primitive as usize] = true;
                     let b = boxes[primitive as usize];
-                    assert!(node.bounds().contains(b.min) && node.bounds().contains(b.max));
+                    assert!(child_bounds.contains(b.min) && child_bounds.contains(b.max));
                 }
             } else {
-                stack.push((index + 1, node.bounds()));
-                stack.push((node.index as usize, node.bounds()));
+                let node = bvh.nodes[child.index as usize];
+                for side in 0..2 {
+                    let inner = node.bounds(side);
+                    assert!(child_bounds.contains(inner.min) && child_bounds.contains(inner.max));
+                    stack.push((node.children[side], inner));
+                }
             }
         }
         assert!(seen.iter().all(|&s| s), "some primitive is in no leaf");
@@ -339,7 +365,8 @@ mod tests {
         let boxes = vec![Aabb::from_corners(Vec3::ZERO, Vec3::ONE); 1000];
         let (bvh, order) = Bvh::build(&boxes);
         check(&bvh, &order, &boxes);
-        assert!(bvh.node_count() >= 2 * (1000 / MAX_LEAF_SIZE) - 1);
+        assert!(bvh.node_count() >= 1000 / MAX_LEAF_SIZE - 1);
+        assert_eq!(std::mem::size_of::<Node>(), 64);
     }
 
     #[test]
