@@ -91,7 +91,8 @@ impl Bvh {
         let (root, root_bounds) = if boxes.is_empty() {
             (Child { index: 0, count: 0 }, Aabb::EMPTY)
         } else {
-            builder.build_subtree(0, boxes.len(), 0)
+            let range = RangeBounds::of(&builder.primitives);
+            builder.build_subtree(0, boxes.len(), 0, range)
         };
         let Builder { primitives, mut nodes } = builder;
         nodes.shrink_to_fit();
@@ -187,38 +188,74 @@ struct Builder {
     nodes: Vec<Node>,
 }
 
-/// One SAH bin: the box of the primitives whose centroid falls in it and their number.
+/// One SAH bin: the box of the primitives whose centroid falls in it, the
+/// box of those (doubled) centroids, and their number.
 #[derive(Clone, Copy)]
 struct Bin {
     bounds: Aabb,
+    centroid_bounds: Aabb,
     count: u32,
 }
 
-impl Builder {
-    /// Builds the subtree over `primitives[start..end]`, returning it and its box.
-    fn build_subtree(&mut self, start: usize, end: usize, depth: usize) -> (Child, Aabb) {
-        let mut bounds = Aabb::EMPTY;
-        let mut centroid_bounds = Aabb::EMPTY;
-        for primitive in &self.primitives[start..end] {
-            bounds = bounds.union(primitive.bounds);
-            centroid_bounds = centroid_bounds.grown(primitive.doubled_centroid());
+impl Bin {
+    const EMPTY: Bin = Bin {
+        bounds: Aabb::EMPTY,
+        centroid_bounds: Aabb::EMPTY,
+        count: 0,
+    };
+
+    fn merged(self, other: Bin) -> Bin {
+        Bin {
+            bounds: self.bounds.union(other.bounds),
+            centroid_bounds: self.centroid_bounds.union(other.centroid_bounds),
+            count: self.count + other.count,
         }
+    }
+}
+
+/// The boxes of a range of primitives, known before it is built.
+#[derive(Clone, Copy)]
+struct RangeBounds {
+    /// Box of the primitives.
+    bounds: Aabb,
+    /// Box of their doubled centroids.
+    centroid_bounds: Aabb,
+}
+
+impl RangeBounds {
+    fn of(primitives: &[Primitive]) -> RangeBounds {
+        let mut range = RangeBounds {
+            bounds: Aabb::EMPTY,
+            centroid_bounds: Aabb::EMPTY,
+        };
+        for primitive in primitives {
+            range.bounds = range.bounds.union(primitive.bounds);
+            range.centroid_bounds = range.centroid_bounds.grown(primitive.doubled_centroid());
+        }
+        range
+    }
+}
+
+impl Builder {
+    /// Builds the subtree over `primitives[start..end]` (whose boxes are
+    /// `range`), returning it and its box.
+    fn build_subtree(&mut self, start: usize, end: usize, depth: usize, range: RangeBounds) -> (Child, Aabb) {
         if end - start <= MAX_LEAF_SIZE {
             let leaf = Child {
                 index: start as u32,
                 count: (end - start) as u32,
             };
-            return (leaf, bounds);
+            return (leaf, range.bounds);
         }
-        let middle = self.split(start, end, depth, &centroid_bounds);
+        let (middle, left_range, right_range) = self.split(start, end, depth, &range.centroid_bounds);
         let node_index = self.nodes.len();
         self.nodes.push(Node {
             min: [Vec3::ZERO; 2],
             max: [Vec3::ZERO; 2],
             children: [Child { index: 0, count: 0 }; 2],
         });
-        let (left, left_bounds) = self.build_subtree(start, middle, depth + 1);
-        let (right, right_bounds) = self.build_subtree(middle, end, depth + 1);
+        let (left, left_bounds) = self.build_subtree(start, middle, depth + 1, left_range);
+        let (right, right_bounds) = self.build_subtree(middle, end, depth + 1, right_range);
         self.nodes[node_index] = Node {
             min: [left_bounds.min, right_bounds.min],
             max: [left_bounds.max, right_bounds.max],
@@ -228,13 +265,20 @@ impl Builder {
             index: node_index as u32,
             count: 0,
         };
-        (node, bounds)
+        (node, range.bounds)
     }
 
     /// Reorders `primitives[start..end]` into two non-empty halves and returns
-    /// where the second starts: at the cheapest SAH bin boundary, or at the
-    /// median when binning cannot separate the centroids or the tree is deep.
-    fn split(&mut self, start: usize, end: usize, depth: usize, centroid_bounds: &Aabb) -> usize {
+    /// where the second starts, with both halves' boxes: at the cheapest SAH
+    /// bin boundary, or at the median when binning cannot separate the
+    /// centroids or the tree is deep.
+    fn split(
+        &mut self,
+        start: usize,
+        end: usize,
+        depth: usize,
+        centroid_bounds: &Aabb,
+    ) -> (usize, RangeBounds, RangeBounds) {
         let axis = centroid_bounds.longest_axis();
         let low = centroid_bounds.min[axis];
         let extent = centroid_bounds.max[axis] - low;
@@ -244,19 +288,23 @@ impl Builder {
             let bin_of = |primitive: &Primitive| {
                 (((primitive.doubled_centroid()[axis] - low) * scale) as usize).min(BIN_COUNT - 1)
             };
-            let mut bins = [Bin {
-                bounds: Aabb::EMPTY,
-                count: 0,
-            }; BIN_COUNT];
+            let mut bins = [Bin::EMPTY; BIN_COUNT];
             for primitive in range.iter() {
                 let bin = &mut bins[bin_of(primitive)];
                 bin.bounds = bin.bounds.union(primitive.bounds);
+                bin.centroid_bounds = bin.centroid_bounds.grown(primitive.doubled_centroid());
                 bin.count += 1;
             }
             if let Some(boundary) = cheapest_boundary(&bins) {
                 let count = partition(range, |primitive| bin_of(primitive) < boundary);
-                if count > 0 && count < range.len() {
-                    return start + count;
+                let left = bins[..boundary].iter().fold(Bin::EMPTY, |a, &b| a.merged(b));
+                let right = bins[boundary..].iter().fold(Bin::EMPTY, |a, &b| a.merged(b));
+                if count > 0 && count < range.len() && count == left.count as usize {
+                    let as_range = |bin: Bin| RangeBounds {
+                        bounds: bin.bounds,
+                        centroid_bounds: bin.centroid_bounds,
+                    };
+                    return (start + count, as_range(left), as_range(right));
                 }
             }
         }
@@ -264,7 +312,8 @@ impl Builder {
         range.select_nth_unstable_by(half, |a, b| {
             a.doubled_centroid()[axis].total_cmp(&b.doubled_centroid()[axis])
         });
-        start + half
+        let (left, right) = range.split_at(half);
+        (start + half, RangeBounds::of(left), RangeBounds::of(right))
     }
 }
 
@@ -300,14 +349,21 @@ fn cheapest_boundary(bins: &[Bin; BIN_COUNT]) -> Option<usize> {
 
 /// Moves the items satisfying `goes_left` to the front; returns how many there are.
 fn partition<T>(items: &mut [T], mut goes_left: impl FnMut(&T) -> bool) -> usize {
-    let mut boundary = 0;
-    for index in 0..items.len() {
-        if goes_left(&items[index]) {
-            items.swap(boundary, index);
-            boundary += 1;
+    let (mut front, mut back) = (0, items.len());
+    loop {
+        while front < back && goes_left(&items[front]) {
+            front += 1;
         }
+        while front < back && !goes_left(&items[back - 1]) {
+            back -= 1;
+        }
+        if front >= back {
+            return front;
+        }
+        items.swap(front, back - 1);
+        front += 1;
+        back -= 1;
     }
-    boundary
 }
 
 #[cfg(test)]
