@@ -1,0 +1,481 @@
+//! Bounding volume hierarchy over primitive boxes: built with binned SAH,
+//! stored as a flat array of 64-byte nodes (one cache line holding both
+//! children's boxes), traversed iteratively with a small stack, nearer child
+//! first.
+//!
+//! The BVH knows nothing about shapes: it orders primitive indices and
+//! calls back for each leaf's range; [`super::Accelerator`] does the rest.
+
+use super::aabb::{safe_inverse, Aabb};
+use super::Ray;
+use glam::Vec3;
+
+/// Largest number of primitives in a leaf.
+pub const MAX_LEAF_SIZE: usize = 4;
+/// Number of SAH bins per axis.
+const BIN_COUNT: usize = 12;
+/// Depth beyond which nodes are split at the median (halving the count), which
+/// bounds the tree depth by `MEDIAN_DEPTH + log2(n)` and so the traversal stack.
+const MEDIAN_DEPTH: usize = 40;
+/// Traversal stack capacity: `MEDIAN_DEPTH + 32` covers any u32 primitive count.
+const STACK_SIZE: usize = MEDIAN_DEPTH + 34;
+
+/// A reference to a subtree: an interior node (`count == 0`, `index` into
+/// the nodes) or a leaf of `count ≥ 1` primitives starting at `index` in the
+/// primitive order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Child {
+    index: u32,
+    count: u32,
+}
+
+impl Child {
+    #[inline]
+    fn is_leaf(self) -> bool {
+        self.count > 0
+    }
+}
+
+/// An interior node: the boxes of its two children side by side, so one
+/// cache line answers both slab tests.
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(64))]
+struct Node {
+    min: [Vec3; 2],
+    max: [Vec3; 2],
+    children: [Child; 2],
+}
+
+impl Node {
+    #[inline]
+    fn bounds(&self, side: usize) -> Aabb {
+        Aabb {
+            min: self.min[side],
+            max: self.max[side],
+        }
+    }
+}
+
+/// A built hierarchy.
+#[derive(Debug, Clone)]
+pub struct Bvh {
+    nodes: Vec<Node>,
+    root: Child,
+    root_bounds: Aabb,
+}
+
+/// What a leaf callback tells the traversal.
+pub enum Visit {
+    /// Keep going, with this (possibly shrunk) distance limit.
+    Continue(f32),
+    /// Stop the traversal (any-hit found).
+    Stop,
+}
+
+impl Bvh {
+    /// Builds the hierarchy over one box per primitive. Returns it and the
+    /// primitive order: leaf ranges index into that order, whose entries are
+    /// indices into `boxes`.
+    pub fn build(boxes: &[Aabb]) -> (Bvh, Vec<u32>) {
+        let mut builder = Builder {
+            primitives: boxes
+                .iter()
+                .enumerate()
+                .map(|(index, &bounds)| Primitive {
+                    bounds,
+                    index: index as u32,
+                })
+                .collect(),
+            nodes: Vec::with_capacity(boxes.len() / 2 + 1),
+        };
+        let (root, root_bounds) = if boxes.is_empty() {
+            (Child { index: 0, count: 0 }, Aabb::EMPTY)
+        } else {
+            let range = RangeBounds::of(&builder.primitives);
+            builder.build_subtree(0, boxes.len(), 0, range)
+        };
+        let Builder { primitives, mut nodes } = builder;
+        nodes.shrink_to_fit();
+        let bvh = Bvh {
+            nodes,
+            root,
+            root_bounds,
+        };
+        (bvh, primitives.iter().map(|primitive| primitive.index).collect())
+    }
+
+    /// Number of interior nodes (for tests and statistics).
+    pub fn node_count(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Visits, nearer first, every leaf whose box `ray` crosses within
+    /// `[0, t_max]`, calling `leaf(first, count, t_max)`; the callback returns
+    /// the new limit or asks to stop.
+    #[inline]
+    pub fn traverse(&self, ray: &Ray, t_max: f32, mut leaf: impl FnMut(usize, usize, f32) -> Visit) {
+        if self.root_bounds.is_empty() {
+            return;
+        }
+        let inverse = safe_inverse(ray.direction);
+        let origin = ray.origin;
+        let mut limit = t_max;
+        if self.root_bounds.hit_distance(origin, inverse, 0.0, limit).is_none() {
+            return;
+        }
+        let mut stack = [(self.root, 0.0f32); STACK_SIZE];
+        let mut depth = 0;
+        let mut next = Some(self.root);
+        loop {
+            // Find the next subtree to enter: the chosen child, else the stack.
+            let child = match next.take() {
+                Some(child) => child,
+                None => loop {
+                    if depth == 0 {
+                        return;
+                    }
+                    depth -= 1;
+                    let (child, entry) = stack[depth];
+                    if entry <= limit {
+                        break child;
+                    }
+                },
+            };
+            if child.is_leaf() {
+                match leaf(child.index as usize, child.count as usize, limit) {
+                    Visit::Continue(new_limit) => limit = new_limit,
+                    Visit::Stop => return,
+                }
+                continue;
+            }
+            let node = &self.nodes[child.index as usize];
+            let first = node.bounds(0).hit_distance(origin, inverse, 0.0, limit);
+            let second = node.bounds(1).hit_distance(origin, inverse, 0.0, limit);
+            next = match (first, second) {
+                (Some(a), Some(b)) => {
+                    let (near, far, far_entry) = if a <= b { (0, 1, b) } else { (1, 0, a) };
+                    stack[depth] = (node.children[far], far_entry);
+                    depth += 1;
+                    Some(node.children[near])
+                }
+                (Some(_), None) => Some(node.children[0]),
+                (None, Some(_)) => Some(node.children[1]),
+                (None, None) => None,
+            };
+        }
+    }
+}
+
+/// A primitive being sorted into leaves: its box and its index in the input.
+/// The records themselves are partitioned, so the build reads memory in order.
+#[derive(Clone, Copy)]
+struct Primitive {
+    bounds: Aabb,
+    index: u32,
+}
+
+impl Primitive {
+    /// Twice the centroid (the factor does not matter for binning and saves a multiply).
+    #[inline]
+    fn doubled_centroid(&self) -> Vec3 {
+        self.bounds.min + self.bounds.max
+    }
+}
+
+/// Build state: the primitive records being sorted into leaves and the nodes so far.
+struct Builder {
+    primitives: Vec<Primitive>,
+    nodes: Vec<Node>,
+}
+
+/// One SAH bin: the box of the primitives whose centroid falls in it, the
+/// box of those (doubled) centroids, and their number.
+#[derive(Clone, Copy)]
+struct Bin {
+    bounds: Aabb,
+    centroid_bounds: Aabb,
+    count: u32,
+}
+
+impl Bin {
+    const EMPTY: Bin = Bin {
+        bounds: Aabb::EMPTY,
+        centroid_bounds: Aabb::EMPTY,
+        count: 0,
+    };
+
+    fn merged(self, other: Bin) -> Bin {
+        Bin {
+            bounds: self.bounds.union(other.bounds),
+            centroid_bounds: self.centroid_bounds.union(other.centroid_bounds),
+            count: self.count + other.count,
+        }
+    }
+}
+
+/// The boxes of a range of primitives, known before it is built.
+#[derive(Clone, Copy)]
+struct RangeBounds {
+    /// Box of the primitives.
+    bounds: Aabb,
+    /// Box of their doubled centroids.
+    centroid_bounds: Aabb,
+}
+
+impl RangeBounds {
+    fn of(primitives: &[Primitive]) -> RangeBounds {
+        let mut range = RangeBounds {
+            bounds: Aabb::EMPTY,
+            centroid_bounds: Aabb::EMPTY,
+        };
+        for primitive in primitives {
+            range.bounds = range.bounds.union(primitive.bounds);
+            range.centroid_bounds = range.centroid_bounds.grown(primitive.doubled_centroid());
+        }
+        range
+    }
+}
+
+impl Builder {
+    /// Builds the subtree over `primitives[start..end]` (whose boxes are
+    /// `range`), returning it and its box.
+    fn build_subtree(&mut self, start: usize, end: usize, depth: usize, range: RangeBounds) -> (Child, Aabb) {
+        if end - start <= MAX_LEAF_SIZE {
+            let leaf = Child {
+                index: start as u32,
+                count: (end - start) as u32,
+            };
+            return (leaf, range.bounds);
+        }
+        let (middle, left_range, right_range) = self.split(start, end, depth, &range.centroid_bounds);
+        let node_index = self.nodes.len();
+        self.nodes.push(Node {
+            min: [Vec3::ZERO; 2],
+            max: [Vec3::ZERO; 2],
+            children: [Child { index: 0, count: 0 }; 2],
+        });
+        let (left, left_bounds) = self.build_subtree(start, middle, depth + 1, left_range);
+        let (right, right_bounds) = self.build_subtree(middle, end, depth + 1, right_range);
+        self.nodes[node_index] = Node {
+            min: [left_bounds.min, right_bounds.min],
+            max: [left_bounds.max, right_bounds.max],
+            children: [left, right],
+        };
+        let node = Child {
+            index: node_index as u32,
+            count: 0,
+        };
+        (node, range.bounds)
+    }
+
+    /// Reorders `primitives[start..end]` into two non-empty halves and returns
+    /// where the second starts, with both halves' boxes: at the cheapest SAH
+    /// bin boundary, or at the median when binning cannot separate the
+    /// centroids or the tree is deep.
+    fn split(
+        &mut self,
+        start: usize,
+        end: usize,
+        depth: usize,
+        centroid_bounds: &Aabb,
+    ) -> (usize, RangeBounds, RangeBounds) {
+        let axis = centroid_bounds.longest_axis();
+        let low = centroid_bounds.min[axis];
+        let extent = centroid_bounds.max[axis] - low;
+        let range = &mut self.primitives[start..end];
+        if extent > 0.0 && depth < MEDIAN_DEPTH {
+            let scale = BIN_COUNT as f32 / extent;
+            let bin_of = |primitive: &Primitive| {
+                (((primitive.doubled_centroid()[axis] - low) * scale) as usize).min(BIN_COUNT - 1)
+            };
+            let mut bins = [Bin::EMPTY; BIN_COUNT];
+            for primitive in range.iter() {
+                let bin = &mut bins[bin_of(primitive)];
+                bin.bounds = bin.bounds.union(primitive.bounds);
+                bin.centroid_bounds = bin.centroid_bounds.grown(primitive.doubled_centroid());
+                bin.count += 1;
+            }
+            if let Some(boundary) = cheapest_boundary(&bins) {
+                let count = partition(range, |primitive| bin_of(primitive) < boundary);
+                let left = bins[..boundary].iter().fold(Bin::EMPTY, |a, &b| a.merged(b));
+                let right = bins[boundary..].iter().fold(Bin::EMPTY, |a, &b| a.merged(b));
+                if count > 0 && count < range.len() && count == left.count as usize {
+                    let as_range = |bin: Bin| RangeBounds {
+                        bounds: bin.bounds,
+                        centroid_bounds: bin.centroid_bounds,
+                    };
+                    return (start + count, as_range(left), as_range(right));
+                }
+            }
+        }
+        let half = range.len() / 2;
+        range.select_nth_unstable_by(half, |a, b| {
+            a.doubled_centroid()[axis].total_cmp(&b.doubled_centroid()[axis])
+        });
+        let (left, right) = range.split_at(half);
+        (start + half, RangeBounds::of(left), RangeBounds::of(right))
+    }
+}
+
+/// The bin boundary (1..BIN_COUNT) minimizing `area_left·count_left +
+/// area_right·count_right`, or `None` if every split leaves a side empty.
+fn cheapest_boundary(bins: &[Bin; BIN_COUNT]) -> Option<usize> {
+    let mut right_costs = [f32::INFINITY; BIN_COUNT];
+    let mut right = Aabb::EMPTY;
+    let mut right_count = 0u32;
+    for boundary in (1..BIN_COUNT).rev() {
+        right = right.union(bins[boundary].bounds);
+        right_count += bins[boundary].count;
+        if right_count > 0 {
+            right_costs[boundary] = right.half_area() * right_count as f32;
+        }
+    }
+    let mut left = Aabb::EMPTY;
+    let mut left_count = 0u32;
+    let mut best: Option<(usize, f32)> = None;
+    for boundary in 1..BIN_COUNT {
+        left = left.union(bins[boundary - 1].bounds);
+        left_count += bins[boundary - 1].count;
+        if left_count == 0 || !right_costs[boundary].is_finite() {
+            continue;
+        }
+        let cost = left.half_area() * left_count as f32 + right_costs[boundary];
+        if best.map_or(true, |(_, best_cost)| cost < best_cost) {
+            best = Some((boundary, cost));
+        }
+    }
+    best.map(|(boundary, _)| boundary)
+}
+
+/// Moves the items satisfying `goes_left` to the front; returns how many there are.
+fn partition<T>(items: &mut [T], mut goes_left: impl FnMut(&T) -> bool) -> usize {
+    let (mut front, mut back) = (0, items.len());
+    loop {
+        while front < back && goes_left(&items[front]) {
+            front += 1;
+        }
+        while front < back && !goes_left(&items[back - 1]) {
+            back -= 1;
+        }
+        if front >= back {
+            return front;
+        }
+        items.swap(front, back - 1);
+        front += 1;
+        back -= 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit_boxes_along_x(count: usize) -> Vec<Aabb> {
+        (0..count)
+            .map(|i| {
+                Aabb::from_corners(
+                    Vec3::new(i as f32 * 2.0, 0.0, 0.0),
+                    Vec3::new(i as f32 * 2.0 + 1.0, 1.0, 1.0),
+                )
+            })
+            .collect()
+    }
+
+    /// Checks the tree: every primitive in exactly one leaf, leaves small,
+    /// every primitive inside its leaf's box, every child box inside its parent's.
+    fn check(bvh: &Bvh, order: &[u32], boxes: &[Aabb]) {
+        let mut seen = vec![false; boxes.len()];
+        let mut stack = vec![(bvh.root, bvh.root_bounds)];
+        while let Some((child, child_bounds)) = stack.pop() {
+            if child.is_leaf() {
+                assert!(child.count as usize <= MAX_LEAF_SIZE);
+                for &primitive in &order[child.index as usize..(child.index + child.count) as usize] {
+                    assert!(!seen[primitive as usize], "primitive {primitive} twice");
+                    seen[primitive as usize] = true;
+                    let b = boxes[primitive as usize];
+                    assert!(child_bounds.contains(b.min) && child_bounds.contains(b.max));
+                }
+            } else {
+                let node = bvh.nodes[child.index as usize];
+                for side in 0..2 {
+                    let inner = node.bounds(side);
+                    assert!(child_bounds.contains(inner.min) && child_bounds.contains(inner.max));
+                    stack.push((node.children[side], inner));
+                }
+            }
+        }
+        assert!(seen.iter().all(|&s| s), "some primitive is in no leaf");
+    }
+
+    #[test]
+    fn build_covers_every_primitive_once() {
+        for count in [1, 3, 4, 5, 17, 100, 1000] {
+            let boxes = unit_boxes_along_x(count);
+            let (bvh, order) = Bvh::build(&boxes);
+            check(&bvh, &order, &boxes);
+        }
+    }
+
+    #[test]
+    fn identical_boxes_still_split_into_small_leaves() {
+        let boxes = vec![Aabb::from_corners(Vec3::ZERO, Vec3::ONE); 1000];
+        let (bvh, order) = Bvh::build(&boxes);
+        check(&bvh, &order, &boxes);
+        assert!(bvh.node_count() >= 1000 / MAX_LEAF_SIZE - 1);
+        assert_eq!(std::mem::size_of::<Node>(), 64);
+    }
+
+    #[test]
+    fn exponentially_spaced_boxes_keep_the_depth_bounded() {
+        let boxes: Vec<Aabb> = (0..120)
+            .map(|i| {
+                let x = 1.3f32.powi(i);
+                Aabb::from_corners(Vec3::splat(x), Vec3::splat(x * 1.01))
+            })
+            .collect();
+        let (bvh, order) = Bvh::build(&boxes);
+        check(&bvh, &order, &boxes);
+        // Every leaf is reachable by traversal along the diagonal (no stack overflow).
+        let ray = Ray {
+            origin: Vec3::splat(-1.0),
+            direction: Vec3::ONE.normalize(),
+        };
+        let mut visited = 0;
+        bvh.traverse(&ray, f32::INFINITY, |_, count, limit| {
+            visited += count;
+            Visit::Continue(limit)
+        });
+        assert_eq!(visited, 120);
+    }
+
+    #[test]
+    fn traversal_visits_crossed_leaves_nearest_first_and_stops() {
+        let boxes = unit_boxes_along_x(64);
+        let (bvh, order) = Bvh::build(&boxes);
+        let ray = Ray {
+            origin: Vec3::new(-5.0, 0.5, 0.5),
+            direction: Vec3::X,
+        };
+        let mut firsts = Vec::new();
+        let mut visited = 0;
+        bvh.traverse(&ray, f32::INFINITY, |first, count, limit| {
+            firsts.push(order[first..first + count].iter().copied().min().unwrap());
+            visited += count;
+            Visit::Continue(limit)
+        });
+        assert_eq!(visited, 64);
+        assert!(firsts.windows(2).all(|w| w[0] < w[1]), "{firsts:?}");
+        let mut calls = 0;
+        bvh.traverse(&ray, f32::INFINITY, |_, _, _| {
+            calls += 1;
+            Visit::Stop
+        });
+        assert_eq!(calls, 1);
+        // A ray above every box visits nothing.
+        let above = Ray {
+            origin: Vec3::new(-5.0, 3.0, 0.5),
+            direction: Vec3::X,
+        };
+        bvh.traverse(&above, f32::INFINITY, |_, _, _| panic!("no leaf is crossed"));
+    }
+}
