@@ -6,7 +6,6 @@
 
 pub mod camera;
 pub mod film;
-mod geometry_link;
 pub mod prepared;
 pub mod progress;
 pub mod sampler;

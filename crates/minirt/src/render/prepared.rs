@@ -3,8 +3,8 @@
 //! object's shape, per-object shading parameters, lights, ambient term,
 //! camera frame and textures.
 
+use crate::geometry::{Accelerator, Shape};
 use crate::render::camera::CameraBasis;
-use crate::render::geometry_link::{Accelerator, Shape};
 use crate::render::texturing::Texturing;
 use crate::scene::{BumpId, Material, Object, Scene, TextureId};
 use glam::Vec3;

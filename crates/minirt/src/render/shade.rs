@@ -21,8 +21,8 @@
 //!   black as the reflected color: color = (1 − r) · local. A ray that hits
 //!   nothing is black.
 
+use crate::geometry::offset_origin;
 use crate::geometry::Ray;
-use crate::render::geometry_link::offset_origin;
 use crate::render::prepared::{PreparedScene, SurfaceLook};
 use crate::render::tiles::RenderStats;
 use glam::Vec3;
