@@ -97,6 +97,7 @@ mod tests {
         let film = film();
         let mut bytes = Vec::new();
         encode(&film, ImageFormat::Exr, &mut bytes).unwrap();
+        use exr::prelude::{ReadChannels, ReadLayers};
         type Rows = Vec<Vec<(f32, f32, f32)>>;
         let decoded = exr::prelude::read()
             .no_deep_data()

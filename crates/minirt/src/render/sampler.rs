@@ -30,8 +30,8 @@ pub fn sample_offset(x: u32, y: u32, index: u32, samples: u32, grid: (u32, u32))
     let row = index / columns;
     let column = index % columns;
     let bits = hash_pixel_sample(x, y, index);
-    let jitter_x = unit_float((bits >> 40) as u32);
-    let jitter_y = unit_float((bits >> 16) as u32);
+    let jitter_x = unit_float((bits >> 32) as u32);
+    let jitter_y = unit_float(bits as u32);
     let offset_x = (column as f32 + jitter_x) / columns as f32;
     let offset_y = (row as f32 + jitter_y) / rows as f32;
     // Guard against rounding up to exactly 1.0 in f32.
