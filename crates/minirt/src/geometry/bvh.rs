@@ -1,6 +1,7 @@
 //! Bounding volume hierarchy over primitive boxes: built with binned SAH,
-//! stored as a flat array of 32-byte nodes, traversed iteratively with a
-//! small stack, nearer child first.
+//! stored as a flat array of 64-byte nodes (one cache line holding both
+//! children's boxes), traversed iteratively with a small stack, nearer child
+//! first.
 //!
 //! The BVH knows nothing about shapes: it orders primitive indices and
 //! calls back for each leaf's range; [`super::Accelerator`] does the rest.
@@ -19,31 +20,48 @@ const MEDIAN_DEPTH: usize = 40;
 /// Traversal stack capacity: `MEDIAN_DEPTH + 32` covers any u32 primitive count.
 const STACK_SIZE: usize = MEDIAN_DEPTH + 34;
 
-/// One node: a box, and either two children (`count == 0`; the left child
-/// follows the node, `index` is the right child) or a leaf of `count`
-/// primitives starting at `index` in the primitive order.
-#[derive(Debug, Clone, Copy)]
-struct Node {
-    min: Vec3,
+/// A reference to a subtree: an interior node (`count == 0`, `index` into
+/// the nodes) or a leaf of `count ≥ 1` primitives starting at `index` in the
+/// primitive order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Child {
     index: u32,
-    max: Vec3,
     count: u32,
+}
+
+impl Child {
+    #[inline]
+    fn is_leaf(self) -> bool {
+        self.count > 0
+    }
+}
+
+/// An interior node: the boxes of its two children side by side, so one
+/// cache line answers both slab tests.
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(64))]
+struct Node {
+    min: [Vec3; 2],
+    max: [Vec3; 2],
+    children: [Child; 2],
 }
 
 impl Node {
     #[inline]
-    fn bounds(&self) -> Aabb {
+    fn bounds(&self, side: usize) -> Aabb {
         Aabb {
-            min: self.min,
-            max: self.max,
+            min: self.min[side],
+            max: self.max[side],
         }
     }
 }
 
 /// A built hierarchy.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct Bvh {
     nodes: Vec<Node>,
+    root: Child,
+    root_bounds: Aabb,
 }
 
 /// What a leaf callback tells the traversal.
@@ -60,168 +78,242 @@ impl Bvh {
     /// indices into `boxes`.
     pub fn build(boxes: &[Aabb]) -> (Bvh, Vec<u32>) {
         let mut builder = Builder {
-            boxes,
-            centroids: boxes.iter().map(Aabb::center).collect(),
-            order: (0..boxes.len() as u32).collect(),
+            primitives: boxes
+                .iter()
+                .enumerate()
+                .map(|(index, &bounds)| Primitive {
+                    bounds,
+                    index: index as u32,
+                })
+                .collect(),
             nodes: Vec::with_capacity(boxes.len() / 2 + 1),
         };
-        if !boxes.is_empty() {
-            builder.build_node(0, boxes.len(), 0);
-        }
-        let Builder { order, mut nodes, .. } = builder;
+        let (root, root_bounds) = if boxes.is_empty() {
+            (Child { index: 0, count: 0 }, Aabb::EMPTY)
+        } else {
+            let range = RangeBounds::of(&builder.primitives);
+            builder.build_subtree(0, boxes.len(), 0, range)
+        };
+        let Builder { primitives, mut nodes } = builder;
         nodes.shrink_to_fit();
-        (Bvh { nodes }, order)
+        let bvh = Bvh {
+            nodes,
+            root,
+            root_bounds,
+        };
+        (bvh, primitives.iter().map(|primitive| primitive.index).collect())
     }
 
-    /// Number of nodes (for tests and statistics).
+    /// Number of interior nodes (for tests and statistics).
     pub fn node_count(&self) -> usize {
         self.nodes.len()
     }
 
     /// Visits, nearer first, every leaf whose box `ray` crosses within
-    /// `(0, t_max]`, calling `leaf(first, count, t_max)`; the callback returns
+    /// `[0, t_max]`, calling `leaf(first, count, t_max)`; the callback returns
     /// the new limit or asks to stop.
     #[inline]
     pub fn traverse(&self, ray: &Ray, t_max: f32, mut leaf: impl FnMut(usize, usize, f32) -> Visit) {
-        let Some(root) = self.nodes.first() else {
+        if self.root_bounds.is_empty() {
             return;
-        };
+        }
         let inverse = safe_inverse(ray.direction);
         let origin = ray.origin;
         let mut limit = t_max;
-        if root.bounds().hit_distance(origin, inverse, 0.0, limit).is_none() {
+        if self.root_bounds.hit_distance(origin, inverse, 0.0, limit).is_none() {
             return;
         }
-        let mut stack = [(0u32, 0.0f32); STACK_SIZE];
+        let mut stack = [(self.root, 0.0f32); STACK_SIZE];
         let mut depth = 0;
-        let mut current = 0usize;
+        let mut next = Some(self.root);
         loop {
-            let node = &self.nodes[current];
-            if node.count > 0 {
-                match leaf(node.index as usize, node.count as usize, limit) {
+            // Find the next subtree to enter: the chosen child, else the stack.
+            let child = match next.take() {
+                Some(child) => child,
+                None => loop {
+                    if depth == 0 {
+                        return;
+                    }
+                    depth -= 1;
+                    let (child, entry) = stack[depth];
+                    if entry <= limit {
+                        break child;
+                    }
+                },
+            };
+            if child.is_leaf() {
+                match leaf(child.index as usize, child.count as usize, limit) {
                     Visit::Continue(new_limit) => limit = new_limit,
                     Visit::Stop => return,
                 }
-            } else {
-                let left = current + 1;
-                let right = node.index as usize;
-                let left_entry = self.nodes[left].bounds().hit_distance(origin, inverse, 0.0, limit);
-                let right_entry = self.nodes[right].bounds().hit_distance(origin, inverse, 0.0, limit);
-                match (left_entry, right_entry) {
-                    (Some(l), Some(r)) => {
-                        let (near, far, far_entry) = if l <= r { (left, right, r) } else { (right, left, l) };
-                        stack[depth] = (far as u32, far_entry);
-                        depth += 1;
-                        current = near;
-                        continue;
-                    }
-                    (Some(_), None) => {
-                        current = left;
-                        continue;
-                    }
-                    (None, Some(_)) => {
-                        current = right;
-                        continue;
-                    }
-                    (None, None) => {}
-                }
+                continue;
             }
-            // Pop the next node still in reach.
-            loop {
-                if depth == 0 {
-                    return;
+            let node = &self.nodes[child.index as usize];
+            let first = node.bounds(0).hit_distance(origin, inverse, 0.0, limit);
+            let second = node.bounds(1).hit_distance(origin, inverse, 0.0, limit);
+            next = match (first, second) {
+                (Some(a), Some(b)) => {
+                    let (near, far, far_entry) = if a <= b { (0, 1, b) } else { (1, 0, a) };
+                    stack[depth] = (node.children[far], far_entry);
+                    depth += 1;
+                    Some(node.children[near])
                 }
-                depth -= 1;
-                let (node, entry) = stack[depth];
-                if entry <= limit {
-                    current = node as usize;
-                    break;
-                }
-            }
+                (Some(_), None) => Some(node.children[0]),
+                (None, Some(_)) => Some(node.children[1]),
+                (None, None) => None,
+            };
         }
     }
 }
 
-/// Build state: the primitives' boxes and centroids, the order being sorted
-/// into leaves, and the nodes so far.
-struct Builder<'a> {
-    boxes: &'a [Aabb],
-    centroids: Vec<Vec3>,
-    order: Vec<u32>,
+/// A primitive being sorted into leaves: its box and its index in the input.
+/// The records themselves are partitioned, so the build reads memory in order.
+#[derive(Clone, Copy)]
+struct Primitive {
+    bounds: Aabb,
+    index: u32,
+}
+
+impl Primitive {
+    /// Twice the centroid (the factor does not matter for binning and saves a multiply).
+    #[inline]
+    fn doubled_centroid(&self) -> Vec3 {
+        self.bounds.min + self.bounds.max
+    }
+}
+
+/// Build state: the primitive records being sorted into leaves and the nodes so far.
+struct Builder {
+    primitives: Vec<Primitive>,
     nodes: Vec<Node>,
 }
 
-/// One SAH bin: the box of the primitives whose centroid falls in it and their number.
+/// One SAH bin: the box of the primitives whose centroid falls in it, the
+/// box of those (doubled) centroids, and their number.
 #[derive(Clone, Copy)]
 struct Bin {
     bounds: Aabb,
+    centroid_bounds: Aabb,
     count: u32,
 }
 
-impl Builder<'_> {
-    /// Builds the subtree over `order[start..end]`, returning its node index.
-    fn build_node(&mut self, start: usize, end: usize, depth: usize) -> u32 {
-        let node_index = self.nodes.len();
-        let mut bounds = Aabb::EMPTY;
-        let mut centroid_bounds = Aabb::EMPTY;
-        for &primitive in &self.order[start..end] {
-            bounds = bounds.union(self.boxes[primitive as usize]);
-            centroid_bounds = centroid_bounds.grown(self.centroids[primitive as usize]);
+impl Bin {
+    const EMPTY: Bin = Bin {
+        bounds: Aabb::EMPTY,
+        centroid_bounds: Aabb::EMPTY,
+        count: 0,
+    };
+
+    fn merged(self, other: Bin) -> Bin {
+        Bin {
+            bounds: self.bounds.union(other.bounds),
+            centroid_bounds: self.centroid_bounds.union(other.centroid_bounds),
+            count: self.count + other.count,
         }
-        self.nodes.push(Node {
-            min: bounds.min,
-            index: start as u32,
-            max: bounds.max,
-            count: (end - start) as u32,
-        });
+    }
+}
+
+/// The boxes of a range of primitives, known before it is built.
+#[derive(Clone, Copy)]
+struct RangeBounds {
+    /// Box of the primitives.
+    bounds: Aabb,
+    /// Box of their doubled centroids.
+    centroid_bounds: Aabb,
+}
+
+impl RangeBounds {
+    fn of(primitives: &[Primitive]) -> RangeBounds {
+        let mut range = RangeBounds {
+            bounds: Aabb::EMPTY,
+            centroid_bounds: Aabb::EMPTY,
+        };
+        for primitive in primitives {
+            range.bounds = range.bounds.union(primitive.bounds);
+            range.centroid_bounds = range.centroid_bounds.grown(primitive.doubled_centroid());
+        }
+        range
+    }
+}
+
+impl Builder {
+    /// Builds the subtree over `primitives[start..end]` (whose boxes are
+    /// `range`), returning it and its box.
+    fn build_subtree(&mut self, start: usize, end: usize, depth: usize, range: RangeBounds) -> (Child, Aabb) {
         if end - start <= MAX_LEAF_SIZE {
-            return node_index as u32;
+            let leaf = Child {
+                index: start as u32,
+                count: (end - start) as u32,
+            };
+            return (leaf, range.bounds);
         }
-        let middle = self.split(start, end, depth, &centroid_bounds);
-        self.build_node(start, middle, depth + 1);
-        let right = self.build_node(middle, end, depth + 1);
-        let node = &mut self.nodes[node_index];
-        node.index = right;
-        node.count = 0;
-        node_index as u32
+        let (middle, left_range, right_range) = self.split(start, end, depth, &range.centroid_bounds);
+        let node_index = self.nodes.len();
+        self.nodes.push(Node {
+            min: [Vec3::ZERO; 2],
+            max: [Vec3::ZERO; 2],
+            children: [Child { index: 0, count: 0 }; 2],
+        });
+        let (left, left_bounds) = self.build_subtree(start, middle, depth + 1, left_range);
+        let (right, right_bounds) = self.build_subtree(middle, end, depth + 1, right_range);
+        self.nodes[node_index] = Node {
+            min: [left_bounds.min, right_bounds.min],
+            max: [left_bounds.max, right_bounds.max],
+            children: [left, right],
+        };
+        let node = Child {
+            index: node_index as u32,
+            count: 0,
+        };
+        (node, range.bounds)
     }
 
-    /// Reorders `order[start..end]` into two non-empty halves and returns
-    /// where the second starts: at the cheapest SAH bin boundary, or at the
-    /// median when binning cannot separate the centroids or the tree is deep.
-    fn split(&mut self, start: usize, end: usize, depth: usize, centroid_bounds: &Aabb) -> usize {
+    /// Reorders `primitives[start..end]` into two non-empty halves and returns
+    /// where the second starts, with both halves' boxes: at the cheapest SAH
+    /// bin boundary, or at the median when binning cannot separate the
+    /// centroids or the tree is deep.
+    fn split(
+        &mut self,
+        start: usize,
+        end: usize,
+        depth: usize,
+        centroid_bounds: &Aabb,
+    ) -> (usize, RangeBounds, RangeBounds) {
         let axis = centroid_bounds.longest_axis();
         let low = centroid_bounds.min[axis];
         let extent = centroid_bounds.max[axis] - low;
+        let range = &mut self.primitives[start..end];
         if extent > 0.0 && depth < MEDIAN_DEPTH {
             let scale = BIN_COUNT as f32 / extent;
-            let bin_of = |centroid: Vec3| (((centroid[axis] - low) * scale) as usize).min(BIN_COUNT - 1);
-            let mut bins = [Bin {
-                bounds: Aabb::EMPTY,
-                count: 0,
-            }; BIN_COUNT];
-            for &primitive in &self.order[start..end] {
-                let bin = &mut bins[bin_of(self.centroids[primitive as usize])];
-                bin.bounds = bin.bounds.union(self.boxes[primitive as usize]);
+            let bin_of = |primitive: &Primitive| {
+                (((primitive.doubled_centroid()[axis] - low) * scale) as usize).min(BIN_COUNT - 1)
+            };
+            let mut bins = [Bin::EMPTY; BIN_COUNT];
+            for primitive in range.iter() {
+                let bin = &mut bins[bin_of(primitive)];
+                bin.bounds = bin.bounds.union(primitive.bounds);
+                bin.centroid_bounds = bin.centroid_bounds.grown(primitive.doubled_centroid());
                 bin.count += 1;
             }
             if let Some(boundary) = cheapest_boundary(&bins) {
-                let centroids = &self.centroids;
-                let middle = start
-                    + partition(&mut self.order[start..end], |p| {
-                        bin_of(centroids[p as usize]) < boundary
-                    });
-                if middle > start && middle < end {
-                    return middle;
+                let count = partition(range, |primitive| bin_of(primitive) < boundary);
+                let left = bins[..boundary].iter().fold(Bin::EMPTY, |a, &b| a.merged(b));
+                let right = bins[boundary..].iter().fold(Bin::EMPTY, |a, &b| a.merged(b));
+                if count > 0 && count < range.len() && count == left.count as usize {
+                    let as_range = |bin: Bin| RangeBounds {
+                        bounds: bin.bounds,
+                        centroid_bounds: bin.centroid_bounds,
+                    };
+                    return (start + count, as_range(left), as_range(right));
                 }
             }
         }
-        let middle = start + (end - start) / 2;
-        let centroids = &self.centroids;
-        self.order[start..end].select_nth_unstable_by(middle - start, |&a, &b| {
-            centroids[a as usize][axis].total_cmp(&centroids[b as usize][axis])
+        let half = range.len() / 2;
+        range.select_nth_unstable_by(half, |a, b| {
+            a.doubled_centroid()[axis].total_cmp(&b.doubled_centroid()[axis])
         });
-        middle
+        let (left, right) = range.split_at(half);
+        (start + half, RangeBounds::of(left), RangeBounds::of(right))
     }
 }
 
@@ -256,15 +348,22 @@ fn cheapest_boundary(bins: &[Bin; BIN_COUNT]) -> Option<usize> {
 }
 
 /// Moves the items satisfying `goes_left` to the front; returns how many there are.
-fn partition(items: &mut [u32], mut goes_left: impl FnMut(u32) -> bool) -> usize {
-    let mut boundary = 0;
-    for index in 0..items.len() {
-        if goes_left(items[index]) {
-            items.swap(boundary, index);
-            boundary += 1;
+fn partition<T>(items: &mut [T], mut goes_left: impl FnMut(&T) -> bool) -> usize {
+    let (mut front, mut back) = (0, items.len());
+    loop {
+        while front < back && goes_left(&items[front]) {
+            front += 1;
         }
+        while front < back && !goes_left(&items[back - 1]) {
+            back -= 1;
+        }
+        if front >= back {
+            return front;
+        }
+        items.swap(front, back - 1);
+        front += 1;
+        back -= 1;
     }
-    boundary
 }
 
 #[cfg(test)]
@@ -283,24 +382,26 @@ mod tests {
     }
 
     /// Checks the tree: every primitive in exactly one leaf, leaves small,
-    /// every child box inside its parent's box.
+    /// every primitive inside its leaf's box, every child box inside its parent's.
     fn check(bvh: &Bvh, order: &[u32], boxes: &[Aabb]) {
         let mut seen = vec![false; boxes.len()];
-        let mut stack = vec![(0usize, bvh.nodes[0].bounds())];
-        while let Some((index, parent)) = stack.pop() {
-            let node = bvh.nodes[index];
-            assert!(parent.contains(node.min) && parent.contains(node.max));
-            if node.count > 0 {
-                assert!(node.count as usize <= MAX_LEAF_SIZE);
-                for &primitive in &order[node.index as usize..(node.index + node.count) as usize] {
+        let mut stack = vec![(bvh.root, bvh.root_bounds)];
+        while let Some((child, child_bounds)) = stack.pop() {
+            if child.is_leaf() {
+                assert!(child.count as usize <= MAX_LEAF_SIZE);
+                for &primitive in &order[child.index as usize..(child.index + child.count) as usize] {
                     assert!(!seen[primitive as usize], "primitive {primitive} twice");
                     seen[primitive as usize] = true;
                     let b = boxes[primitive as usize];
-                    assert!(node.bounds().contains(b.min) && node.bounds().contains(b.max));
+                    assert!(child_bounds.contains(b.min) && child_bounds.contains(b.max));
                 }
             } else {
-                stack.push((index + 1, node.bounds()));
-                stack.push((node.index as usize, node.bounds()));
+                let node = bvh.nodes[child.index as usize];
+                for side in 0..2 {
+                    let inner = node.bounds(side);
+                    assert!(child_bounds.contains(inner.min) && child_bounds.contains(inner.max));
+                    stack.push((node.children[side], inner));
+                }
             }
         }
         assert!(seen.iter().all(|&s| s), "some primitive is in no leaf");
@@ -320,7 +421,8 @@ mod tests {
         let boxes = vec![Aabb::from_corners(Vec3::ZERO, Vec3::ONE); 1000];
         let (bvh, order) = Bvh::build(&boxes);
         check(&bvh, &order, &boxes);
-        assert!(bvh.node_count() >= 2 * (1000 / MAX_LEAF_SIZE) - 1);
+        assert!(bvh.node_count() >= 1000 / MAX_LEAF_SIZE - 1);
+        assert_eq!(std::mem::size_of::<Node>(), 64);
     }
 
     #[test]
