@@ -1,0 +1,432 @@
+//! End-to-end texture tests: scenes from text (images supplied in memory)
+//! rendered through the whole pipeline, compared with what FORMAT.md §4
+//! prescribes, computed here independently from the formulas (camera ray,
+//! analytic hit, (u, v), bilinear lookup or checker parity).
+//!
+//! The scenes use only an ambient light of ratio 1 and color 255,255,255 and
+//! one sample per pixel, so a pixel's linear value is exactly the base color
+//! of the surface point its center sees.
+
+use glam::DVec3;
+use minirt::diagnostic::DiagnosticKind;
+use minirt::render::{render, Film, NoProgress, PreparedScene, RenderSettings};
+use minirt::scene::{AssetLoader, LoadOptions, LoadedAsset};
+use minirt::Scene;
+use std::f64::consts::PI;
+
+// ---------------------------------------------------------------- support
+
+/// Images by path, in memory.
+struct MemoryAssets(Vec<(&'static str, Vec<u8>)>);
+
+impl AssetLoader for MemoryAssets {
+    fn load(&self, path: &str) -> Result<LoadedAsset, String> {
+        self.0
+            .iter()
+            .find(|(name, _)| *name == path)
+            .map(|(name, bytes)| LoadedAsset {
+                resolved: name.to_string(),
+                bytes: bytes.clone(),
+            })
+            .ok_or_else(|| format!("no such test image `{path}`"))
+    }
+}
+
+fn png(width: u32, height: u32, texel: impl Fn(u32, u32) -> [u8; 3]) -> Vec<u8> {
+    let image = image::RgbImage::from_fn(width, height, |x, y| image::Rgb(texel(x, y)));
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    image
+        .write_to(&mut bytes, image::ImageFormat::Png)
+        .expect("encoding a test PNG");
+    bytes.into_inner()
+}
+
+/// 256×256, red = column, green = row: the color tells where it came from.
+fn coordinate_png() -> Vec<u8> {
+    png(256, 256, |x, y| [x as u8, y as u8, 0])
+}
+
+/// 64×64 of fixed pseudo-random gray levels.
+fn noise_png() -> Vec<u8> {
+    let mut state: u32 = 0x1234_5678;
+    let mut levels = Vec::new();
+    for _ in 0..64 * 64 {
+        state ^= state << 13;
+        state ^= state >> 17;
+        state ^= state << 5;
+        levels.push((state >> 24) as u8);
+    }
+    png(64, 64, |x, y| [levels[(y * 64 + x) as usize]; 3])
+}
+
+fn flat_png() -> Vec<u8> {
+    png(16, 16, |_, _| [140, 140, 140])
+}
+
+fn assets() -> MemoryAssets {
+    MemoryAssets(vec![
+        ("coords.png", coordinate_png()),
+        ("noise.png", noise_png()),
+        ("flat.png", flat_png()),
+        ("garbage.png", b"this is not an image".to_vec()),
+    ])
+}
+
+fn load(text: &str) -> Result<Scene, minirt::SceneError> {
+    let loader = assets();
+    Scene::from_str_with(
+        text,
+        "textures.rt",
+        LoadOptions {
+            camera: None,
+            loader: &loader,
+        },
+    )
+}
+
+fn render_text(text: &str) -> Film {
+    let scene = match load(text) {
+        Ok(scene) => scene,
+        Err(error) => panic!("test scene does not load:\n{error}\n{text}"),
+    };
+    let prepared = PreparedScene::new(&scene);
+    let settings = RenderSettings::from_scene(&scene);
+    match render(&prepared, &settings, &NoProgress) {
+        Ok((film, _)) => film,
+        Err(_) => panic!("render cancelled"),
+    }
+}
+
+/// The primary ray direction through the center of pixel (x, y), from
+/// FORMAT.md §2, in f64.
+fn camera_ray(direction: DVec3, fov_degrees: f64, width: u32, height: u32, x: u32, y: u32) -> DVec3 {
+    let forward = direction.normalize();
+    let world_up = if forward.cross(DVec3::Y).length() < 1e-9 {
+        DVec3::Z
+    } else {
+        DVec3::Y
+    };
+    let up = (world_up - forward * world_up.dot(forward)).normalize();
+    let right = forward.cross(up);
+    let half_width = (fov_degrees.to_radians() / 2.0).tan();
+    let half_height = half_width * height as f64 / width as f64;
+    let horizontal = (2.0 * (x as f64 + 0.5) / width as f64 - 1.0) * half_width;
+    let vertical = (1.0 - 2.0 * (y as f64 + 0.5) / height as f64) * half_height;
+    (forward + right * horizontal + up * vertical).normalize()
+}
+
+/// The coordinate image's bilinear value at texture coordinates (u, v),
+/// clamped in v, as (red, green) in 0..=255 units (valid away from the u seam).
+fn coordinate_texel(u: f64, v: f64) -> (f64, f64) {
+    let red = 256.0 * u - 0.5;
+    let green = (256.0 * v - 0.5).clamp(0.0, 255.0);
+    (red, green)
+}
+
+const WIDTH: u32 = 64;
+const HEIGHT: u32 = 48;
+const FOV: f64 = 50.0;
+
+fn header(eye: &str, direction: &str) -> String {
+    format!("R {WIDTH} {HEIGHT}\nC {eye} {direction} {FOV} 1 0 2\nA 1 255,255,255\nM flat 255,255,255 0\n")
+}
+
+/// Checks every `step`-th pixel of `film`: `expected` gives, for a camera ray
+/// direction, the expected (red, green) in 0..=255 units or `None` to skip.
+fn assert_red_green(film: &Film, direction: DVec3, expected: impl Fn(DVec3) -> Option<(f64, f64)>) -> usize {
+    let mut checked = 0;
+    for y in (0..HEIGHT).step_by(3) {
+        for x in (0..WIDTH).step_by(3) {
+            let ray = camera_ray(direction, FOV, WIDTH, HEIGHT, x, y);
+            let Some((red, green)) = expected(ray) else {
+                continue;
+            };
+            let pixel = film.pixels[(y * WIDTH + x) as usize] * 255.0;
+            assert!(
+                (pixel.x as f64 - red).abs() <= 1.5 && (pixel.y as f64 - green).abs() <= 1.5,
+                "pixel ({x}, {y}): rendered r,g = {:.2},{:.2}, expected {red:.2},{green:.2}",
+                pixel.x,
+                pixel.y
+            );
+            checked += 1;
+        }
+    }
+    checked
+}
+
+fn fraction(value: f64) -> f64 {
+    value - value.floor()
+}
+
+// ---------------------------------------------------------- exact mapping
+
+#[test]
+fn image_on_a_sphere_follows_the_equirectangular_formula() {
+    let eye = DVec3::new(0.3, 0.8, 3.0);
+    let direction = (DVec3::new(0.0, 0.0, 0.0) - eye).normalize();
+    let text = header("0.3,0.8,3", &format!("{},{},{}", direction.x, direction.y, direction.z))
+        + "TF coords coords.png\nsp 0,0,0 2 255,255,255 flat coords\n";
+    let film = render_text(&text);
+    let checked = assert_red_green(&film, direction, |ray| {
+        // |eye + t ray| = 1
+        let b = eye.dot(ray);
+        let c = eye.length_squared() - 1.0;
+        let discriminant = b * b - c;
+        if discriminant <= 0.0 {
+            return None;
+        }
+        let t = -b - discriminant.sqrt();
+        let normal = (eye + ray * t).normalize();
+        if normal.dot(-ray) < 0.2 {
+            return None; // near the outline
+        }
+        let u = 0.5 - normal.z.atan2(normal.x) / (2.0 * PI);
+        let v = normal.y.clamp(-1.0, 1.0).acos() / PI;
+        if !(2.0 / 256.0..=1.0 - 2.0 / 256.0).contains(&u) {
+            return None; // the seam, where bilinear wraps
+        }
+        Some(coordinate_texel(u, v))
+    });
+    assert!(checked > 30, "only {checked} pixels on the sphere");
+}
+
+#[test]
+fn image_on_a_triangle_follows_barycentric_weights() {
+    let eye = DVec3::new(0.0, 0.0, 3.0);
+    let [a, b, c] = [
+        DVec3::new(-1.2, -1.0, 0.0),
+        DVec3::new(1.3, -0.9, 0.2),
+        DVec3::new(0.1, 1.1, -0.3),
+    ];
+    let text = header("0,0,3", "0,0,-1")
+        + "TF coords coords.png\ntr -1.2,-1,0 1.3,-0.9,0.2 0.1,1.1,-0.3 255,255,255 flat coords\n";
+    let film = render_text(&text);
+    let checked = assert_red_green(&film, DVec3::NEG_Z, |ray| {
+        let normal = (b - a).cross(c - a);
+        let t = (a - eye).dot(normal) / ray.dot(normal);
+        let point = eye + ray * t;
+        // Barycentric weights of b and c by areas.
+        let area = normal.length();
+        let weight_b = (point - a).cross(c - a).dot(normal) / (area * area);
+        let weight_c = (b - a).cross(point - a).dot(normal) / (area * area);
+        let inside = 0.02;
+        if weight_b < inside || weight_c < inside || weight_b + weight_c > 1.0 - inside {
+            return None;
+        }
+        Some(coordinate_texel(weight_b, weight_c))
+    });
+    assert!(checked > 30, "only {checked} pixels on the triangle");
+}
+
+#[test]
+fn image_on_a_cylinder_wraps_once_around_with_v_along_the_axis() {
+    // Vertical cylinder, radius 1, axis +Y from y = −1 (v = 0) to y = 1 (v = 1).
+    // Angle 0 is the tangent of the plane frame of the axis (+X for +Y), a
+    // quarter turn its bitangent (−Z): u = atan2(−z, x) / 2π in [0, 1).
+    let eye = DVec3::new(0.0, 0.4, 4.0);
+    let direction = DVec3::new(0.0, -0.1, -1.0).normalize();
+    let text = header("0,0.4,4", &format!("{},{},{}", direction.x, direction.y, direction.z))
+        + "TF coords coords.png\ncy 0,0,0 0,1,0 2 2 255,255,255 flat coords\n";
+    let film = render_text(&text);
+    let checked = assert_red_green(&film, direction, |ray| {
+        let a = ray.x * ray.x + ray.z * ray.z;
+        let b = eye.x * ray.x + eye.z * ray.z;
+        let c = eye.x * eye.x + eye.z * eye.z - 1.0;
+        let discriminant = b * b - a * c;
+        if discriminant <= 0.0 {
+            return None;
+        }
+        let point = eye + ray * ((-b - discriminant.sqrt()) / a);
+        if point.y.abs() > 0.97 || DVec3::new(point.x, 0.0, point.z).dot(-ray) < 0.25 {
+            return None; // caps, outline
+        }
+        let u = fraction((-point.z).atan2(point.x) / (2.0 * PI));
+        if !(2.0 / 256.0..=1.0 - 2.0 / 256.0).contains(&u) {
+            return None;
+        }
+        Some(coordinate_texel(u, (point.y + 1.0) / 2.0))
+    });
+    assert!(checked > 30, "only {checked} pixels on the cylinder side");
+}
+
+#[test]
+fn image_on_a_plane_tiles_every_scale_units() {
+    // Floor through (0,−1,0) with normal +Y: u along +X, v along −Z (the plane
+    // tangent frame); one copy of the image every 4 units, wrapping both ways.
+    let eye = DVec3::new(0.7, 2.0, 3.0);
+    let direction = DVec3::new(0.1, -0.8, -1.0).normalize();
+    let text = header("0.7,2,3", &format!("{},{},{}", direction.x, direction.y, direction.z))
+        + "TF coords coords.png 4\npl 0,-1,0 0,1,0 255,255,255 flat coords\n";
+    let film = render_text(&text);
+    let checked = assert_red_green(&film, direction, |ray| {
+        if ray.y >= -0.05 {
+            return None;
+        }
+        let point = eye + ray * ((-1.0 - eye.y) / ray.y);
+        let (u, v) = (fraction(point.x / 4.0), fraction(-point.z / 4.0));
+        let inside = |value: f64| (2.0 / 256.0..=1.0 - 2.0 / 256.0).contains(&value);
+        if !inside(u) || !inside(v) {
+            return None; // tile edges, where bilinear wraps
+        }
+        Some(coordinate_texel(u, v))
+    });
+    assert!(checked > 100, "only {checked} floor pixels");
+}
+
+// --------------------------------------------------------------- checkers
+
+#[test]
+fn uv_checker_on_a_sphere_is_clean() {
+    let eye = DVec3::new(0.0, 1.2, 3.0);
+    let direction = (-eye).normalize();
+    let cells = 6.0;
+    let text = header("0,1.2,3", &format!("{},{},{}", direction.x, direction.y, direction.z))
+        + "TUC cells 255,0,0 0,255,0 6\nsp 0,0,0 2 255,255,255 flat cells\n";
+    let film = render_text(&text);
+    let checked = assert_red_green(&film, direction, |ray| {
+        let b = eye.dot(ray);
+        let discriminant = b * b - (eye.length_squared() - 1.0);
+        if discriminant <= 0.0 {
+            return None;
+        }
+        let normal = (eye + ray * (-b - discriminant.sqrt())).normalize();
+        let u = 0.5 - normal.z.atan2(normal.x) / (2.0 * PI);
+        let v = normal.y.clamp(-1.0, 1.0).acos() / PI;
+        let near_edge = |value: f64| (fraction(value * cells) - 0.5).abs() > 0.45;
+        if near_edge(u) || near_edge(v) || normal.dot(-ray) < 0.15 {
+            return None;
+        }
+        let odd = ((u * cells).floor() + (v * cells).floor()) as i64 % 2 == 1;
+        Some(if odd { (0.0, 255.0) } else { (255.0, 0.0) })
+    });
+    assert!(checked > 30);
+}
+
+#[test]
+fn solid_checker_on_a_plane_lying_on_cell_boundaries_is_clean() {
+    // pl 0,0,0 0,1,0 with cube edge 1: every point is on a boundary in y; the
+    // nudge along +Y puts them all in layer y = 0, so the cell is ⌊x⌋ + ⌊z⌋.
+    let eye = DVec3::new(0.3, 3.0, 4.0);
+    let direction = DVec3::new(0.0, -0.7, -1.0).normalize();
+    for (normal, flipped) in [("0,1,0", false), ("0,-1,0", true)] {
+        let text = header("0.3,3,4", &format!("{},{},{}", direction.x, direction.y, direction.z))
+            + &format!("TC cubes 255,0,0 0,255,0 1\npl 0,0,0 {normal} 255,255,255 flat cubes\n");
+        let film = render_text(&text);
+        let checked = assert_red_green(&film, direction, |ray| {
+            if ray.y >= -0.05 {
+                return None;
+            }
+            let point = eye + ray * (-eye.y / ray.y);
+            let near_edge = |value: f64| (fraction(value) - 0.5).abs() > 0.47;
+            if near_edge(point.x) || near_edge(point.z) {
+                return None;
+            }
+            // Nudged below the plane (normal −Y), the layer is y = −1: parity flips.
+            let odd = ((point.x.floor() + point.z.floor()) as i64).rem_euclid(2) == 1;
+            Some(if odd != flipped { (0.0, 255.0) } else { (255.0, 0.0) })
+        });
+        assert!(checked > 100, "only {checked} floor pixels");
+    }
+}
+
+// ------------------------------------------------------------------ bumps
+
+/// One object of every shape, each on its own line, lit by a light.
+const SHAPES: [&str; 6] = [
+    "sp 0,0,0 2",
+    "pl 0,-1,0 0,1,0",
+    "cy 0,0,0 0.3,1,0 1.6 1.8",
+    "co 0,1,0 0,-1,0.2 1 2",
+    "tr -1.5,-1,0 1.5,-1,0.3 0,1.3,-0.2",
+    "sq 0,0,0 0.2,0.3,1 2",
+];
+
+fn lit_scene(shape: &str, bump: Option<&str>) -> String {
+    let bump = bump.map(|name| format!(" {name}")).unwrap_or_default();
+    format!(
+        "R 48 36\nC 0.5,1.5,4 -0.1,-0.35,-1 60 1 0 2\nA 0.1 255,255,255\nL 3,4,5 0.9 255,255,255\n\
+         M flat 200,180,160 0\nB flat_bump flat.png 3\nB noise_bump noise.png 3\n\
+         {shape} 200,180,160 flat{bump}\n"
+    )
+}
+
+#[test]
+fn a_flat_bump_map_changes_nothing_on_any_shape() {
+    for shape in SHAPES {
+        let plain = render_text(&lit_scene(shape, None));
+        let bumped = render_text(&lit_scene(shape, Some("flat_bump")));
+        assert!(plain.pixels == bumped.pixels, "`{shape}`: a flat bump image changed the picture");
+    }
+}
+
+#[test]
+fn a_noisy_bump_map_changes_the_shading_of_every_shape() {
+    for shape in SHAPES {
+        let plain = render_text(&lit_scene(shape, None));
+        let bumped = render_text(&lit_scene(shape, Some("noise_bump")));
+        let changed = plain
+            .pixels
+            .iter()
+            .zip(&bumped.pixels)
+            .filter(|(a, b)| (**a - **b).abs().max_element() > 1.0 / 255.0)
+            .count();
+        assert!(changed > 20, "`{shape}`: a noisy bump image changed only {changed} pixels");
+    }
+}
+
+// ----------------------------------------------------------------- errors
+
+fn error_kinds(text: &str) -> Vec<DiagnosticKind> {
+    match load(text) {
+        Ok(_) => panic!("scene should not load:\n{text}"),
+        Err(error) => error.errors().map(|d| d.kind).collect(),
+    }
+}
+
+const MINIMAL: &str = "C 0,0,3 0,0,-1 60\nA 1 255,255,255\nM flat 255,255,255 0\n";
+
+#[test]
+fn a_missing_image_is_an_asset_error_on_its_line() {
+    let text = format!("{MINIMAL}TF lost nowhere.png\nsp 0,0,0 2 255,255,255 flat lost\n");
+    let error = load(&text).err().expect("missing image must fail");
+    let asset = error
+        .errors()
+        .find(|d| d.kind == DiagnosticKind::Asset)
+        .expect("an Asset error");
+    assert_eq!(asset.span.map(|s| s.line), Some(4), "{error}");
+}
+
+#[test]
+fn an_undecodable_image_is_an_asset_error() {
+    let text = format!("{MINIMAL}B broken garbage.png\nsp 0,0,0 2 255,255,255 flat broken\n");
+    assert!(error_kinds(&text).contains(&DiagnosticKind::Asset));
+}
+
+#[test]
+fn a_texture_in_the_material_slot_is_an_error_saying_what_it_is() {
+    let text = format!("{MINIMAL}TC cubes 255,0,0 0,0,255 1\nsp 0,0,0 2 255,255,255 cubes\n");
+    let error = load(&text).err().expect("texture in material slot must fail");
+    let wrong = error
+        .errors()
+        .find(|d| d.kind == DiagnosticKind::WrongNameKind)
+        .expect("a WrongNameKind error");
+    assert!(wrong.message.contains("texture"), "message: {}", wrong.message);
+}
+
+#[test]
+fn two_color_textures_on_one_object_are_an_error() {
+    let text = format!(
+        "{MINIMAL}TC cubes 255,0,0 0,0,255 1\nTUC cells 0,0,0 255,255,255 4\n\
+         sp 0,0,0 2 255,255,255 flat cubes cells\n"
+    );
+    assert!(error_kinds(&text).contains(&DiagnosticKind::DuplicateTexture));
+}
+
+#[test]
+fn a_color_texture_and_a_bump_map_in_either_order_are_fine() {
+    for order in ["cubes bump", "bump cubes"] {
+        let text = format!("{MINIMAL}TC cubes 255,0,0 0,0,255 1\nB bump noise.png\nsp 0,0,0 2 255,255,255 flat {order}\n");
+        let scene = load(&text).unwrap_or_else(|e| panic!("`{order}` should load: {e}"));
+        assert!(scene.objects[0].texture.is_some() && scene.objects[0].bump.is_some());
+    }
+}
