@@ -46,7 +46,8 @@ mod tests {
         assert!(solid_is_odd(Vec3::new(1.5, 0.5, 0.5), up, 1.0));
         assert!(solid_is_odd(Vec3::new(-0.5, 0.5, 0.5), up, 1.0));
         assert!(!solid_is_odd(Vec3::new(-0.5, -0.5, 0.5), up, 1.0));
-        assert!(solid_is_odd(Vec3::new(2.5, 4.5, 6.5), up, 2.0)); // cells 1 + 2 + 3
+        assert!(solid_is_odd(Vec3::new(2.5, 4.5, 4.5), up, 2.0)); // cells 1 + 2 + 2
+        assert!(!solid_is_odd(Vec3::new(2.5, 4.5, 6.5), up, 2.0)); // cells 1 + 2 + 3
     }
 
     #[test]
