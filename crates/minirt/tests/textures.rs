@@ -7,10 +7,14 @@
 //! one sample per pixel, so a pixel's linear value is exactly the base color
 //! of the surface point its center sees.
 
-use glam::DVec3;
-use minirt::diagnostic::DiagnosticKind;
+use glam::{DVec3, Vec3};
+use minirt::diagnostic::{DiagnosticKind, Span};
+use minirt::geometry::{self, Hit, Ray};
+use minirt::render::texturing::Texturing;
 use minirt::render::{render, Film, NoProgress, PreparedScene, RenderSettings};
-use minirt::scene::{AssetLoader, LoadOptions, LoadedAsset};
+use minirt::scene::{
+    self as model, AssetLoader, BumpId, Image, ImageId, LoadOptions, LoadedAsset, Rgb, TextureId, TextureKind,
+};
 use minirt::Scene;
 use std::f64::consts::PI;
 
@@ -127,26 +131,138 @@ const WIDTH: u32 = 64;
 const HEIGHT: u32 = 48;
 const FOV: f64 = 50.0;
 
-fn header(eye: &str, direction: &str) -> String {
-    format!("R {WIDTH} {HEIGHT}\nC {eye} {direction} {FOV} 1 0 2\nA 1 255,255,255\nM flat 255,255,255 0\n")
+/// How a test case's base colors are produced.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Pipeline {
+    /// Scene text → parse → resolve → prepare → render (the whole program).
+    Rendered,
+    /// A hand-built scene, `geometry::Shape::surface` and `Texturing::color`
+    /// only (no parser, no renderer).
+    SurfaceOnly,
 }
 
-/// Checks every `step`-th pixel of `film`: `expected` gives, for a camera ray
-/// direction, the expected (red, green) in 0..=255 units or `None` to skip.
-fn assert_red_green(film: &Film, direction: DVec3, expected: impl Fn(DVec3) -> Option<(f64, f64)>) -> usize {
+/// One mapping case: a camera, one textured object as scene text and as the
+/// resolved model it stands for.
+struct Case {
+    eye: DVec3,
+    direction: DVec3,
+    texture_line: &'static str,
+    object_line: &'static str,
+    shape: model::Shape,
+    texture: TextureKind,
+}
+
+fn v3(value: DVec3) -> String {
+    format!("{},{},{}", value.x, value.y, value.z)
+}
+
+/// The base color seen through each pixel center (row-major), `None` where
+/// nothing is hit (surface-only pipeline) — the rendered pipeline gives the
+/// pixel itself, which is the base color under a white ambient light of ratio 1.
+fn base_colors(case: &Case, pipeline: Pipeline) -> Vec<Option<Vec3>> {
+    match pipeline {
+        Pipeline::Rendered => {
+            let text = format!(
+                "R {WIDTH} {HEIGHT}\nC {} {} {FOV} 1 0 2\nA 1 255,255,255\nM flat 255,255,255 0\n{}\n{} 255,255,255 flat {}\n",
+                v3(case.eye),
+                v3(case.direction),
+                case.texture_line,
+                case.object_line,
+                case.texture_line.split_whitespace().nth(1).unwrap_or_default()
+            );
+            render_text(&text).pixels.into_iter().map(Some).collect()
+        }
+        Pipeline::SurfaceOnly => {
+            let scene = hand_scene(case.texture);
+            let texturing = Texturing::new(&scene);
+            let shape = geometry::Shape::from_scene(&case.shape);
+            let mut colors = Vec::new();
+            for y in 0..HEIGHT {
+                for x in 0..WIDTH {
+                    let ray = Ray {
+                        origin: case.eye.as_vec3(),
+                        direction: camera_ray(case.direction, FOV, WIDTH, HEIGHT, x, y).as_vec3(),
+                    };
+                    colors.push(shape.intersect(&ray, 0.0, f32::INFINITY).map(|(t, part, extra)| {
+                        let hit = Hit {
+                            t,
+                            shape: 0,
+                            part,
+                            extra,
+                        };
+                        texturing.color(TextureId(0), &shape.surface(&ray, &hit))
+                    }));
+                }
+            }
+            colors
+        }
+    }
+}
+
+/// A resolved scene with one texture and the coordinate image as image 0.
+fn hand_scene(texture: TextureKind) -> Scene {
+    let mut texels = Vec::new();
+    for y in 0..256 {
+        for x in 0..256 {
+            texels.push([x as f32 / 255.0, y as f32 / 255.0, 0.0]);
+        }
+    }
+    Scene {
+        name: "hand".into(),
+        cameras: vec![model::Camera {
+            position: DVec3::ZERO,
+            direction: DVec3::NEG_Z,
+            fov_degrees: FOV,
+            samples: Some(1),
+            bounces: Some(0),
+            threads: Some(1),
+            span: Span::default(),
+        }],
+        active_camera: 0,
+        ambient: model::Ambient {
+            ratio: 1.0,
+            color: Rgb::WHITE,
+        },
+        lights: vec![],
+        resolution: None,
+        objects: vec![],
+        materials: vec![],
+        textures: vec![model::Texture {
+            name: "texture".into(),
+            kind: texture,
+        }],
+        bumps: vec![],
+        images: vec![Image {
+            source: "coords".into(),
+            width: 256,
+            height: 256,
+            texels,
+        }],
+        warnings: vec![],
+    }
+}
+
+/// Checks every 3rd pixel: `expected` gives, for a camera ray direction, the
+/// expected (red, green) in 0..=255 units, or `None` to skip the pixel.
+/// Returns how many pixels were checked.
+fn assert_red_green(case: &Case, pipeline: Pipeline, expected: impl Fn(DVec3) -> Option<(f64, f64)>) -> usize {
+    let colors = base_colors(case, pipeline);
     let mut checked = 0;
     for y in (0..HEIGHT).step_by(3) {
         for x in (0..WIDTH).step_by(3) {
-            let ray = camera_ray(direction, FOV, WIDTH, HEIGHT, x, y);
+            let ray = camera_ray(case.direction, FOV, WIDTH, HEIGHT, x, y);
             let Some((red, green)) = expected(ray) else {
                 continue;
             };
-            let pixel = film.pixels[(y * WIDTH + x) as usize] * 255.0;
+            let Some(color) = colors[(y * WIDTH + x) as usize] else {
+                panic!("{pipeline:?}: pixel ({x}, {y}) should see the object");
+            };
+            let color = color * 255.0;
             assert!(
-                (pixel.x as f64 - red).abs() <= 1.5 && (pixel.y as f64 - green).abs() <= 1.5,
-                "pixel ({x}, {y}): rendered r,g = {:.2},{:.2}, expected {red:.2},{green:.2}",
-                pixel.x,
-                pixel.y
+                (color.x as f64 - red).abs() <= 1.5 && (color.y as f64 - green).abs() <= 1.5,
+                "{pipeline:?}: pixel ({x}, {y}): r,g = {:.2},{:.2}, expected {red:.2},{green:.2}",
+                color.x,
+                color.y
             );
             checked += 1;
         }
@@ -158,77 +274,124 @@ fn fraction(value: f64) -> f64 {
     value - value.floor()
 }
 
+/// Away from the wrap seam of a wrapped texture coordinate, where bilinear
+/// filtering blends the last and first texels.
+fn off_seam(value: f64) -> bool {
+    (2.0 / 256.0..=1.0 - 2.0 / 256.0).contains(&value)
+}
+
+/// The unit sphere's outward normal where `ray` from `eye` first meets it.
+fn unit_sphere_normal(eye: DVec3, ray: DVec3) -> Option<DVec3> {
+    let b = eye.dot(ray);
+    let discriminant = b * b - (eye.length_squared() - 1.0);
+    (discriminant > 0.0).then(|| (eye + ray * (-b - discriminant.sqrt())).normalize())
+}
+
+fn sphere_uv(normal: DVec3) -> (f64, f64) {
+    let u = 0.5 - normal.z.atan2(normal.x) / (2.0 * PI);
+    let v = normal.y.clamp(-1.0, 1.0).acos() / PI;
+    (u, v)
+}
+
+const COORDS: TextureKind = TextureKind::Image {
+    image: ImageId(0),
+    scale: 10.0,
+};
+
 // ---------------------------------------------------------- exact mapping
 
-#[test]
-fn image_on_a_sphere_follows_the_equirectangular_formula() {
+fn sphere_case() -> Case {
     let eye = DVec3::new(0.3, 0.8, 3.0);
-    let direction = (DVec3::new(0.0, 0.0, 0.0) - eye).normalize();
-    let text = header("0.3,0.8,3", &format!("{},{},{}", direction.x, direction.y, direction.z))
-        + "TF coords coords.png\nsp 0,0,0 2 255,255,255 flat coords\n";
-    let film = render_text(&text);
-    let checked = assert_red_green(&film, direction, |ray| {
-        // |eye + t ray| = 1
-        let b = eye.dot(ray);
-        let c = eye.length_squared() - 1.0;
-        let discriminant = b * b - c;
-        if discriminant <= 0.0 {
-            return None;
-        }
-        let t = -b - discriminant.sqrt();
-        let normal = (eye + ray * t).normalize();
-        if normal.dot(-ray) < 0.2 {
-            return None; // near the outline
-        }
-        let u = 0.5 - normal.z.atan2(normal.x) / (2.0 * PI);
-        let v = normal.y.clamp(-1.0, 1.0).acos() / PI;
-        if !(2.0 / 256.0..=1.0 - 2.0 / 256.0).contains(&u) {
-            return None; // the seam, where bilinear wraps
-        }
-        Some(coordinate_texel(u, v))
+    Case {
+        eye,
+        direction: (-eye).normalize(),
+        texture_line: "TF coords coords.png",
+        object_line: "sp 0,0,0 2",
+        shape: model::Shape::Sphere {
+            center: DVec3::ZERO,
+            radius: 1.0,
+        },
+        texture: COORDS,
+    }
+}
+
+fn check_sphere_mapping(pipeline: Pipeline) {
+    let case = sphere_case();
+    let checked = assert_red_green(&case, pipeline, |ray| {
+        let normal = unit_sphere_normal(case.eye, ray)?;
+        let (u, v) = sphere_uv(normal);
+        (normal.dot(-ray) > 0.2 && off_seam(u)).then(|| coordinate_texel(u, v))
     });
     assert!(checked > 30, "only {checked} pixels on the sphere");
 }
 
 #[test]
-fn image_on_a_triangle_follows_barycentric_weights() {
-    let eye = DVec3::new(0.0, 0.0, 3.0);
+fn image_on_a_sphere_follows_the_equirectangular_formula() {
+    check_sphere_mapping(Pipeline::SurfaceOnly);
+}
+
+#[test]
+fn rendered_image_on_a_sphere_follows_the_equirectangular_formula() {
+    check_sphere_mapping(Pipeline::Rendered);
+}
+
+fn check_triangle_mapping(pipeline: Pipeline) {
     let [a, b, c] = [
         DVec3::new(-1.2, -1.0, 0.0),
         DVec3::new(1.3, -0.9, 0.2),
         DVec3::new(0.1, 1.1, -0.3),
     ];
-    let text = header("0,0,3", "0,0,-1")
-        + "TF coords coords.png\ntr -1.2,-1,0 1.3,-0.9,0.2 0.1,1.1,-0.3 255,255,255 flat coords\n";
-    let film = render_text(&text);
-    let checked = assert_red_green(&film, DVec3::NEG_Z, |ray| {
+    let case = Case {
+        eye: DVec3::new(0.0, 0.0, 3.0),
+        direction: DVec3::NEG_Z,
+        texture_line: "TF coords coords.png",
+        object_line: "tr -1.2,-1,0 1.3,-0.9,0.2 0.1,1.1,-0.3",
+        shape: model::Shape::Triangle { vertices: [a, b, c] },
+        texture: COORDS,
+    };
+    let checked = assert_red_green(&case, pipeline, |ray| {
         let normal = (b - a).cross(c - a);
-        let t = (a - eye).dot(normal) / ray.dot(normal);
-        let point = eye + ray * t;
-        // Barycentric weights of b and c by areas.
-        let area = normal.length();
-        let weight_b = (point - a).cross(c - a).dot(normal) / (area * area);
-        let weight_c = (b - a).cross(point - a).dot(normal) / (area * area);
+        let point = case.eye + ray * ((a - case.eye).dot(normal) / ray.dot(normal));
+        // Barycentric weights of b and c, by signed areas.
+        let area_squared = normal.length_squared();
+        let weight_b = (point - a).cross(c - a).dot(normal) / area_squared;
+        let weight_c = (b - a).cross(point - a).dot(normal) / area_squared;
         let inside = 0.02;
-        if weight_b < inside || weight_c < inside || weight_b + weight_c > 1.0 - inside {
-            return None;
-        }
-        Some(coordinate_texel(weight_b, weight_c))
+        (weight_b > inside && weight_c > inside && weight_b + weight_c < 1.0 - inside)
+            .then(|| coordinate_texel(weight_b, weight_c))
     });
     assert!(checked > 30, "only {checked} pixels on the triangle");
 }
 
 #[test]
-fn image_on_a_cylinder_wraps_once_around_with_v_along_the_axis() {
+fn image_on_a_triangle_follows_barycentric_weights() {
+    check_triangle_mapping(Pipeline::SurfaceOnly);
+}
+
+#[test]
+fn rendered_image_on_a_triangle_follows_barycentric_weights() {
+    check_triangle_mapping(Pipeline::Rendered);
+}
+
+fn check_cylinder_mapping(pipeline: Pipeline) {
     // Vertical cylinder, radius 1, axis +Y from y = −1 (v = 0) to y = 1 (v = 1).
     // Angle 0 is the tangent of the plane frame of the axis (+X for +Y), a
     // quarter turn its bitangent (−Z): u = atan2(−z, x) / 2π in [0, 1).
     let eye = DVec3::new(0.0, 0.4, 4.0);
-    let direction = DVec3::new(0.0, -0.1, -1.0).normalize();
-    let text = header("0,0.4,4", &format!("{},{},{}", direction.x, direction.y, direction.z))
-        + "TF coords coords.png\ncy 0,0,0 0,1,0 2 2 255,255,255 flat coords\n";
-    let film = render_text(&text);
-    let checked = assert_red_green(&film, direction, |ray| {
+    let case = Case {
+        eye,
+        direction: DVec3::new(0.0, -0.1, -1.0).normalize(),
+        texture_line: "TF coords coords.png",
+        object_line: "cy 0,0,0 0,1,0 2 2",
+        shape: model::Shape::Cylinder {
+            center: DVec3::ZERO,
+            axis: DVec3::Y,
+            radius: 1.0,
+            height: 2.0,
+        },
+        texture: COORDS,
+    };
+    let checked = assert_red_green(&case, pipeline, |ray| {
         let a = ray.x * ray.x + ray.z * ray.z;
         let b = eye.x * ray.x + eye.z * ray.z;
         let c = eye.x * eye.x + eye.z * eye.z - 1.0;
@@ -241,57 +404,86 @@ fn image_on_a_cylinder_wraps_once_around_with_v_along_the_axis() {
             return None; // caps, outline
         }
         let u = fraction((-point.z).atan2(point.x) / (2.0 * PI));
-        if !(2.0 / 256.0..=1.0 - 2.0 / 256.0).contains(&u) {
-            return None;
-        }
-        Some(coordinate_texel(u, (point.y + 1.0) / 2.0))
+        off_seam(u).then(|| coordinate_texel(u, (point.y + 1.0) / 2.0))
     });
     assert!(checked > 30, "only {checked} pixels on the cylinder side");
 }
 
 #[test]
-fn image_on_a_plane_tiles_every_scale_units() {
+fn image_on_a_cylinder_wraps_once_around_with_v_along_the_axis() {
+    check_cylinder_mapping(Pipeline::SurfaceOnly);
+}
+
+#[test]
+fn rendered_image_on_a_cylinder_wraps_once_around_with_v_along_the_axis() {
+    check_cylinder_mapping(Pipeline::Rendered);
+}
+
+fn check_plane_mapping(pipeline: Pipeline) {
     // Floor through (0,−1,0) with normal +Y: u along +X, v along −Z (the plane
     // tangent frame); one copy of the image every 4 units, wrapping both ways.
     let eye = DVec3::new(0.7, 2.0, 3.0);
-    let direction = DVec3::new(0.1, -0.8, -1.0).normalize();
-    let text = header("0.7,2,3", &format!("{},{},{}", direction.x, direction.y, direction.z))
-        + "TF coords coords.png 4\npl 0,-1,0 0,1,0 255,255,255 flat coords\n";
-    let film = render_text(&text);
-    let checked = assert_red_green(&film, direction, |ray| {
+    let case = Case {
+        eye,
+        direction: DVec3::new(0.1, -0.8, -1.0).normalize(),
+        texture_line: "TF coords coords.png 4",
+        object_line: "pl 0,-1,0 0,1,0",
+        shape: model::Shape::Plane {
+            point: DVec3::new(0.0, -1.0, 0.0),
+            normal: DVec3::Y,
+        },
+        texture: TextureKind::Image {
+            image: ImageId(0),
+            scale: 4.0,
+        },
+    };
+    let checked = assert_red_green(&case, pipeline, |ray| {
         if ray.y >= -0.05 {
             return None;
         }
         let point = eye + ray * ((-1.0 - eye.y) / ray.y);
         let (u, v) = (fraction(point.x / 4.0), fraction(-point.z / 4.0));
-        let inside = |value: f64| (2.0 / 256.0..=1.0 - 2.0 / 256.0).contains(&value);
-        if !inside(u) || !inside(v) {
-            return None; // tile edges, where bilinear wraps
-        }
-        Some(coordinate_texel(u, v))
+        (off_seam(u) && off_seam(v)).then(|| coordinate_texel(u, v))
     });
     assert!(checked > 100, "only {checked} floor pixels");
 }
 
-// --------------------------------------------------------------- checkers
+#[test]
+fn image_on_a_plane_tiles_every_scale_units() {
+    check_plane_mapping(Pipeline::SurfaceOnly);
+}
 
 #[test]
-fn uv_checker_on_a_sphere_is_clean() {
+fn rendered_image_on_a_plane_tiles_every_scale_units() {
+    check_plane_mapping(Pipeline::Rendered);
+}
+
+// --------------------------------------------------------------- checkers
+
+const RED: Rgb = Rgb([255, 0, 0]);
+const GREEN: Rgb = Rgb([0, 255, 0]);
+
+fn check_uv_checker_on_sphere(pipeline: Pipeline) {
     let eye = DVec3::new(0.0, 1.2, 3.0);
-    let direction = (-eye).normalize();
     let cells = 6.0;
-    let text = header("0,1.2,3", &format!("{},{},{}", direction.x, direction.y, direction.z))
-        + "TUC cells 255,0,0 0,255,0 6\nsp 0,0,0 2 255,255,255 flat cells\n";
-    let film = render_text(&text);
-    let checked = assert_red_green(&film, direction, |ray| {
-        let b = eye.dot(ray);
-        let discriminant = b * b - (eye.length_squared() - 1.0);
-        if discriminant <= 0.0 {
-            return None;
-        }
-        let normal = (eye + ray * (-b - discriminant.sqrt())).normalize();
-        let u = 0.5 - normal.z.atan2(normal.x) / (2.0 * PI);
-        let v = normal.y.clamp(-1.0, 1.0).acos() / PI;
+    let case = Case {
+        eye,
+        direction: (-eye).normalize(),
+        texture_line: "TUC cells 255,0,0 0,255,0 6",
+        object_line: "sp 0,0,0 2",
+        shape: model::Shape::Sphere {
+            center: DVec3::ZERO,
+            radius: 1.0,
+        },
+        texture: TextureKind::UvChecker {
+            even: RED,
+            odd: GREEN,
+            scale: cells,
+        },
+    };
+    let checked = assert_red_green(&case, pipeline, |ray| {
+        let normal = unit_sphere_normal(eye, ray)?;
+        let (u, v) = sphere_uv(normal);
         let near_edge = |value: f64| (fraction(value * cells) - 0.5).abs() > 0.45;
         if near_edge(u) || near_edge(v) || normal.dot(-ray) < 0.15 {
             return None;
@@ -303,16 +495,40 @@ fn uv_checker_on_a_sphere_is_clean() {
 }
 
 #[test]
-fn solid_checker_on_a_plane_lying_on_cell_boundaries_is_clean() {
+fn uv_checker_on_a_sphere_is_clean() {
+    check_uv_checker_on_sphere(Pipeline::SurfaceOnly);
+}
+
+#[test]
+fn rendered_uv_checker_on_a_sphere_is_clean() {
+    check_uv_checker_on_sphere(Pipeline::Rendered);
+}
+
+fn check_solid_checker_on_boundary_plane(pipeline: Pipeline) {
     // pl 0,0,0 0,1,0 with cube edge 1: every point is on a boundary in y; the
-    // nudge along +Y puts them all in layer y = 0, so the cell is ⌊x⌋ + ⌊z⌋.
+    // nudge along the normal puts them all in layer y = 0 (normal +Y) or
+    // y = −1 (normal −Y, parity flipped), so the cell is ⌊x⌋ + ⌊z⌋ (+1).
     let eye = DVec3::new(0.3, 3.0, 4.0);
-    let direction = DVec3::new(0.0, -0.7, -1.0).normalize();
-    for (normal, flipped) in [("0,1,0", false), ("0,-1,0", true)] {
-        let text = header("0.3,3,4", &format!("{},{},{}", direction.x, direction.y, direction.z))
-            + &format!("TC cubes 255,0,0 0,255,0 1\npl 0,0,0 {normal} 255,255,255 flat cubes\n");
-        let film = render_text(&text);
-        let checked = assert_red_green(&film, direction, |ray| {
+    for (object_line, normal, flipped) in [
+        ("pl 0,0,0 0,1,0", DVec3::Y, false),
+        ("pl 0,0,0 0,-1,0", DVec3::NEG_Y, true),
+    ] {
+        let case = Case {
+            eye,
+            direction: DVec3::new(0.0, -0.7, -1.0).normalize(),
+            texture_line: "TC cubes 255,0,0 0,255,0 1",
+            object_line,
+            shape: model::Shape::Plane {
+                point: DVec3::ZERO,
+                normal,
+            },
+            texture: TextureKind::Checker {
+                even: RED,
+                odd: GREEN,
+                scale: 1.0,
+            },
+        };
+        let checked = assert_red_green(&case, pipeline, |ray| {
             if ray.y >= -0.05 {
                 return None;
             }
@@ -321,12 +537,21 @@ fn solid_checker_on_a_plane_lying_on_cell_boundaries_is_clean() {
             if near_edge(point.x) || near_edge(point.z) {
                 return None;
             }
-            // Nudged below the plane (normal −Y), the layer is y = −1: parity flips.
             let odd = ((point.x.floor() + point.z.floor()) as i64).rem_euclid(2) == 1;
             Some(if odd != flipped { (0.0, 255.0) } else { (255.0, 0.0) })
         });
         assert!(checked > 100, "only {checked} floor pixels");
     }
+}
+
+#[test]
+fn solid_checker_on_a_plane_lying_on_cell_boundaries_is_clean() {
+    check_solid_checker_on_boundary_plane(Pipeline::SurfaceOnly);
+}
+
+#[test]
+fn rendered_solid_checker_on_a_plane_lying_on_cell_boundaries_is_clean() {
+    check_solid_checker_on_boundary_plane(Pipeline::Rendered);
 }
 
 // ------------------------------------------------------------------ bumps
@@ -350,17 +575,154 @@ fn lit_scene(shape: &str, bump: Option<&str>) -> String {
     )
 }
 
-#[test]
-fn a_flat_bump_map_changes_nothing_on_any_shape() {
-    for shape in SHAPES {
-        let plain = render_text(&lit_scene(shape, None));
-        let bumped = render_text(&lit_scene(shape, Some("flat_bump")));
-        assert!(plain.pixels == bumped.pixels, "`{shape}`: a flat bump image changed the picture");
+/// The same shapes as resolved model values.
+fn model_shapes() -> Vec<model::Shape> {
+    let d = DVec3::new;
+    vec![
+        model::Shape::Sphere {
+            center: DVec3::ZERO,
+            radius: 1.0,
+        },
+        model::Shape::Plane {
+            point: d(0.0, -1.0, 0.0),
+            normal: DVec3::Y,
+        },
+        model::Shape::Cylinder {
+            center: DVec3::ZERO,
+            axis: d(0.3, 1.0, 0.0).normalize(),
+            radius: 0.8,
+            height: 1.8,
+        },
+        model::Shape::Cone {
+            apex: d(0.0, 1.0, 0.0),
+            axis: d(0.0, -1.0, 0.2).normalize(),
+            radius: 1.0,
+            height: 2.0,
+        },
+        model::Shape::Triangle {
+            vertices: [d(-1.5, -1.0, 0.0), d(1.5, -1.0, 0.3), d(0.0, 1.3, -0.2)],
+        },
+        model::Shape::Square {
+            center: DVec3::ZERO,
+            normal: d(0.2, 0.3, 1.0).normalize(),
+            side: 2.0,
+        },
+    ]
+}
+
+/// For every pixel of a 48×36 view that hits `shape`: the normal facing the
+/// viewer and the bumped one.
+fn bumped_normals(shape: &model::Shape, bump_image: Image) -> Vec<(Vec3, Vec3)> {
+    let mut scene = hand_scene(COORDS);
+    scene.images.push(bump_image);
+    scene.bumps.push(model::BumpMap {
+        name: "bump".into(),
+        image: ImageId(1),
+        strength: 3.0,
+    });
+    let texturing = Texturing::new(&scene);
+    let shape = geometry::Shape::from_scene(shape);
+    let eye = DVec3::new(0.5, 1.5, 4.0);
+    let direction = DVec3::new(-0.1, -0.35, -1.0).normalize();
+    let mut normals = Vec::new();
+    for y in 0..36 {
+        for x in 0..48 {
+            let ray = Ray {
+                origin: eye.as_vec3(),
+                direction: camera_ray(direction, 60.0, 48, 36, x, y).as_vec3(),
+            };
+            let Some((t, part, extra)) = shape.intersect(&ray, 0.0, f32::INFINITY) else {
+                continue;
+            };
+            let hit = Hit {
+                t,
+                shape: 0,
+                part,
+                extra,
+            };
+            let surface = shape.surface(&ray, &hit);
+            let facing = if surface.normal.dot(ray.direction) > 0.0 {
+                -surface.normal
+            } else {
+                surface.normal
+            };
+            normals.push((facing, texturing.bump(BumpId(0), &surface, facing)));
+        }
+    }
+    normals
+}
+
+fn gray_image(width: u32, height: u32, level: impl Fn(u32, u32) -> f32) -> Image {
+    let mut texels = Vec::new();
+    for y in 0..height {
+        for x in 0..width {
+            texels.push([level(x, y); 3]);
+        }
+    }
+    Image {
+        source: "gray".into(),
+        width,
+        height,
+        texels,
     }
 }
 
 #[test]
-fn a_noisy_bump_map_changes_the_shading_of_every_shape() {
+fn a_flat_bump_image_leaves_every_shape_normal_exactly() {
+    for shape in model_shapes() {
+        let normals = bumped_normals(&shape, gray_image(16, 16, |_, _| 0.55));
+        assert!(normals.len() > 50, "{shape:?} is hardly visible");
+        for (facing, bumped) in normals {
+            assert_eq!(facing, bumped, "{shape:?}");
+        }
+    }
+}
+
+#[test]
+fn a_noisy_bump_image_tilts_every_shape_normal_and_keeps_it_unit() {
+    let mut state: u32 = 0x9e37_79b9;
+    let mut levels = Vec::new();
+    for _ in 0..64 * 64 {
+        state ^= state << 13;
+        state ^= state >> 17;
+        state ^= state << 5;
+        levels.push((state >> 24) as f32 / 255.0);
+    }
+    for shape in model_shapes() {
+        let normals = bumped_normals(&shape, gray_image(64, 64, |x, y| levels[(y * 64 + x) as usize]));
+        let tilted = normals
+            .iter()
+            .filter(|(facing, bumped)| facing.dot(*bumped) < 0.9999)
+            .count();
+        assert!(
+            tilted * 2 > normals.len(),
+            "{shape:?}: only {tilted} of {} normals tilted",
+            normals.len()
+        );
+        for (facing, bumped) in normals {
+            assert!((bumped.length() - 1.0).abs() < 1e-5, "{shape:?}: {bumped} not unit");
+            assert!(
+                facing.dot(bumped) > 0.0,
+                "{shape:?}: {bumped} turned away from {facing}"
+            );
+        }
+    }
+}
+
+#[test]
+fn rendered_flat_bump_map_changes_nothing_on_any_shape() {
+    for shape in SHAPES {
+        let plain = render_text(&lit_scene(shape, None));
+        let bumped = render_text(&lit_scene(shape, Some("flat_bump")));
+        assert!(
+            plain.pixels == bumped.pixels,
+            "`{shape}`: a flat bump image changed the picture"
+        );
+    }
+}
+
+#[test]
+fn rendered_noisy_bump_map_changes_the_shading_of_every_shape() {
     for shape in SHAPES {
         let plain = render_text(&lit_scene(shape, None));
         let bumped = render_text(&lit_scene(shape, Some("noise_bump")));
@@ -370,7 +732,10 @@ fn a_noisy_bump_map_changes_the_shading_of_every_shape() {
             .zip(&bumped.pixels)
             .filter(|(a, b)| (**a - **b).abs().max_element() > 1.0 / 255.0)
             .count();
-        assert!(changed > 20, "`{shape}`: a noisy bump image changed only {changed} pixels");
+        assert!(
+            changed > 20,
+            "`{shape}`: a noisy bump image changed only {changed} pixels"
+        );
     }
 }
 
@@ -425,7 +790,8 @@ fn two_color_textures_on_one_object_are_an_error() {
 #[test]
 fn a_color_texture_and_a_bump_map_in_either_order_are_fine() {
     for order in ["cubes bump", "bump cubes"] {
-        let text = format!("{MINIMAL}TC cubes 255,0,0 0,0,255 1\nB bump noise.png\nsp 0,0,0 2 255,255,255 flat {order}\n");
+        let text =
+            format!("{MINIMAL}TC cubes 255,0,0 0,0,255 1\nB bump noise.png\nsp 0,0,0 2 255,255,255 flat {order}\n");
         let scene = load(&text).unwrap_or_else(|e| panic!("`{order}` should load: {e}"));
         assert!(scene.objects[0].texture.is_some() && scene.objects[0].bump.is_some());
     }
