@@ -753,7 +753,7 @@ const MINIMAL: &str = "C 0,0,3 0,0,-1 60\nA 1 255,255,255\nM flat 255,255,255 0\
 #[test]
 fn a_missing_image_is_an_asset_error_on_its_line() {
     let text = format!("{MINIMAL}TF lost nowhere.png\nsp 0,0,0 2 255,255,255 flat lost\n");
-    let error = load(&text).err().expect("missing image must fail");
+    let error = load(&text).expect_err("missing image must fail");
     let asset = error
         .errors()
         .find(|d| d.kind == DiagnosticKind::Asset)
@@ -770,7 +770,7 @@ fn an_undecodable_image_is_an_asset_error() {
 #[test]
 fn a_texture_in_the_material_slot_is_an_error_saying_what_it_is() {
     let text = format!("{MINIMAL}TC cubes 255,0,0 0,0,255 1\nsp 0,0,0 2 255,255,255 cubes\n");
-    let error = load(&text).err().expect("texture in material slot must fail");
+    let error = load(&text).expect_err("texture in material slot must fail");
     let wrong = error
         .errors()
         .find(|d| d.kind == DiagnosticKind::WrongNameKind)
