@@ -93,8 +93,12 @@ fn render_text(text: &str) -> Film {
         Ok(scene) => scene,
         Err(error) => panic!("test scene does not load:\n{error}\n{text}"),
     };
-    let prepared = PreparedScene::new(&scene);
-    let settings = RenderSettings::from_scene(&scene);
+    render_scene(&scene)
+}
+
+fn render_scene(scene: &Scene) -> Film {
+    let prepared = PreparedScene::new(scene);
+    let settings = RenderSettings::from_scene(scene);
     match render(&prepared, &settings, &NoProgress) {
         Ok((film, _)) => film,
         Err(_) => panic!("render cancelled"),
@@ -134,11 +138,13 @@ const FOV: f64 = 50.0;
 /// How a test case's base colors are produced.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Pipeline {
-    /// Scene text → parse → resolve → prepare → render (the whole program).
-    Rendered,
     /// A hand-built scene, `geometry::Shape::surface` and `Texturing::color`
     /// only (no parser, no renderer).
     SurfaceOnly,
+    /// The hand-built scene prepared and rendered (no parser).
+    Rendered,
+    /// Scene text → parse → resolve → prepare → render (the whole program).
+    Parsed,
 }
 
 /// One mapping case: a camera, one textured object as scene text and as the
@@ -161,7 +167,7 @@ fn v3(value: DVec3) -> String {
 /// pixel itself, which is the base color under a white ambient light of ratio 1.
 fn base_colors(case: &Case, pipeline: Pipeline) -> Vec<Option<Vec3>> {
     match pipeline {
-        Pipeline::Rendered => {
+        Pipeline::Parsed => {
             let text = format!(
                 "R {WIDTH} {HEIGHT}\nC {} {} {FOV} 1 0 2\nA 1 255,255,255\nM flat 255,255,255 0\n{}\n{} 255,255,255 flat {}\n",
                 v3(case.eye),
@@ -195,6 +201,32 @@ fn base_colors(case: &Case, pipeline: Pipeline) -> Vec<Option<Vec3>> {
                 }
             }
             colors
+        }
+        Pipeline::Rendered => {
+            let mut scene = hand_scene(case.texture);
+            scene.cameras[0].position = case.eye;
+            scene.cameras[0].direction = case.direction.normalize();
+            scene.resolution = Some(model::Resolution {
+                width: WIDTH,
+                height: HEIGHT,
+            });
+            scene.materials.push(model::Material {
+                name: "flat".into(),
+                color: Rgb::WHITE,
+                reflection: 0.0,
+                diffuse: model::Material::DEFAULT_DIFFUSE,
+                specular: model::Material::DEFAULT_SPECULAR,
+                shininess: model::Material::DEFAULT_SHININESS,
+            });
+            scene.objects.push(model::Object {
+                shape: case.shape,
+                color: Rgb::WHITE,
+                material: Some(model::MaterialId(0)),
+                texture: Some(TextureId(0)),
+                bump: None,
+                span: Span::default(),
+            });
+            render_scene(&scene).pixels.into_iter().map(Some).collect()
         }
     }
 }
@@ -268,6 +300,17 @@ fn assert_red_green(case: &Case, pipeline: Pipeline, expected: impl Fn(DVec3) ->
         }
     }
     checked
+}
+
+/// The whole program, from scene text, on every mapping case.
+#[test]
+fn parsed_scenes_map_textures_as_the_formulas_say() {
+    check_sphere_mapping(Pipeline::Parsed);
+    check_triangle_mapping(Pipeline::Parsed);
+    check_cylinder_mapping(Pipeline::Parsed);
+    check_plane_mapping(Pipeline::Parsed);
+    check_uv_checker_on_sphere(Pipeline::Parsed);
+    check_solid_checker_on_boundary_plane(Pipeline::Parsed);
 }
 
 fn fraction(value: f64) -> f64 {
@@ -556,25 +599,6 @@ fn rendered_solid_checker_on_a_plane_lying_on_cell_boundaries_is_clean() {
 
 // ------------------------------------------------------------------ bumps
 
-/// One object of every shape, each on its own line, lit by a light.
-const SHAPES: [&str; 6] = [
-    "sp 0,0,0 2",
-    "pl 0,-1,0 0,1,0",
-    "cy 0,0,0 0.3,1,0 1.6 1.8",
-    "co 0,1,0 0,-1,0.2 1 2",
-    "tr -1.5,-1,0 1.5,-1,0.3 0,1.3,-0.2",
-    "sq 0,0,0 0.2,0.3,1 2",
-];
-
-fn lit_scene(shape: &str, bump: Option<&str>) -> String {
-    let bump = bump.map(|name| format!(" {name}")).unwrap_or_default();
-    format!(
-        "R 48 36\nC 0.5,1.5,4 -0.1,-0.35,-1 60 1 0 2\nA 0.1 255,255,255\nL 3,4,5 0.9 255,255,255\n\
-         M flat 200,180,160 0\nB flat_bump flat.png 3\nB noise_bump noise.png 3\n\
-         {shape} 200,180,160 flat{bump}\n"
-    )
-}
-
 /// The same shapes as resolved model values.
 fn model_shapes() -> Vec<model::Shape> {
     let d = DVec3::new;
@@ -678,8 +702,8 @@ fn a_flat_bump_image_leaves_every_shape_normal_exactly() {
     }
 }
 
-#[test]
-fn a_noisy_bump_image_tilts_every_shape_normal_and_keeps_it_unit() {
+/// 64×64 of fixed pseudo-random gray levels.
+fn noise_image() -> Image {
     let mut state: u32 = 0x9e37_79b9;
     let mut levels = Vec::new();
     for _ in 0..64 * 64 {
@@ -688,8 +712,13 @@ fn a_noisy_bump_image_tilts_every_shape_normal_and_keeps_it_unit() {
         state ^= state << 5;
         levels.push((state >> 24) as f32 / 255.0);
     }
+    gray_image(64, 64, |x, y| levels[(y * 64 + x) as usize])
+}
+
+#[test]
+fn a_noisy_bump_image_tilts_every_shape_normal_and_keeps_it_unit() {
     for shape in model_shapes() {
-        let normals = bumped_normals(&shape, gray_image(64, 64, |x, y| levels[(y * 64 + x) as usize]));
+        let normals = bumped_normals(&shape, noise_image());
         let tilted = normals
             .iter()
             .filter(|(facing, bumped)| facing.dot(*bumped) < 0.9999)
@@ -709,32 +738,67 @@ fn a_noisy_bump_image_tilts_every_shape_normal_and_keeps_it_unit() {
     }
 }
 
+/// `shape` lit by one light, rendered at 48×36, with the bump image or none.
+fn render_lit(shape: &model::Shape, bump_image: Option<Image>) -> Film {
+    let mut scene = hand_scene(COORDS);
+    scene.cameras[0].position = DVec3::new(0.5, 1.5, 4.0);
+    scene.cameras[0].direction = DVec3::new(-0.1, -0.35, -1.0).normalize();
+    scene.cameras[0].fov_degrees = 60.0;
+    scene.resolution = Some(model::Resolution { width: 48, height: 36 });
+    scene.ambient.ratio = 0.1;
+    scene.lights.push(model::Light {
+        position: DVec3::new(3.0, 4.0, 5.0),
+        intensity: 0.9,
+        color: Rgb::WHITE,
+    });
+    let bump = bump_image.map(|image| {
+        scene.images.push(image);
+        scene.bumps.push(model::BumpMap {
+            name: "bump".into(),
+            image: ImageId(1),
+            strength: 3.0,
+        });
+        BumpId(0)
+    });
+    scene.objects.push(model::Object {
+        shape: *shape,
+        color: Rgb([200, 180, 160]),
+        material: None,
+        texture: None,
+        bump,
+        span: Span::default(),
+    });
+    render_scene(&scene)
+}
+
 #[test]
 fn rendered_flat_bump_map_changes_nothing_on_any_shape() {
-    for shape in SHAPES {
-        let plain = render_text(&lit_scene(shape, None));
-        let bumped = render_text(&lit_scene(shape, Some("flat_bump")));
+    for shape in model_shapes() {
+        let plain = render_lit(&shape, None);
+        let bumped = render_lit(&shape, Some(gray_image(16, 16, |_, _| 0.55)));
+        let lit = plain.pixels.iter().filter(|p| p.max_element() > 0.2).count();
+        assert!(lit > 50, "{shape:?}: only {lit} lit pixels");
         assert!(
             plain.pixels == bumped.pixels,
-            "`{shape}`: a flat bump image changed the picture"
+            "{shape:?}: a flat bump image changed the picture"
         );
     }
 }
 
 #[test]
 fn rendered_noisy_bump_map_changes_the_shading_of_every_shape() {
-    for shape in SHAPES {
-        let plain = render_text(&lit_scene(shape, None));
-        let bumped = render_text(&lit_scene(shape, Some("noise_bump")));
+    for shape in model_shapes() {
+        let plain = render_lit(&shape, None);
+        let bumped = render_lit(&shape, Some(noise_image()));
         let changed = plain
             .pixels
             .iter()
             .zip(&bumped.pixels)
-            .filter(|(a, b)| (**a - **b).abs().max_element() > 1.0 / 255.0)
+            .filter(|(a, b)| (**a - **b).abs().max_element() > 2.0 / 255.0)
             .count();
         assert!(
             changed > 20,
-            "`{shape}`: a noisy bump image changed only {changed} pixels"
+            "{shape:?}: a noisy bump image changed only {changed} pixels"
         );
     }
 }
