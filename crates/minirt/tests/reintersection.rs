@@ -132,6 +132,12 @@ fn rays_leaving_a_surface_do_not_hit_it_again() {
                 extra,
             },
         );
+        if shape.bounds().is_some_and(|bounds| !bounds.contains(surface.point)) {
+            failures.push(format!("hit point {:?} outside the bounds of {shape:?}", surface.point));
+        }
+        if (surface.normal.length() - 1.0).abs() > 1e-4 {
+            failures.push(format!("normal {:?} of {shape:?} is not unit length", surface.normal));
+        }
         // The side the ray came from.
         let normal = if surface.normal.dot(ray.direction) > 0.0 {
             -surface.normal
