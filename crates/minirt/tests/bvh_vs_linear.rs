@@ -175,3 +175,20 @@ fn triangle_soup() {
         .collect();
     compare(shapes, &mut rng, 5000, 30.0, Vec3::ZERO);
 }
+
+#[test]
+fn large_soup_built_in_parallel() {
+    // Above the BVH's parallel-build threshold, so the merged subtrees are checked too.
+    let mut rng = Rng(5);
+    let shapes: Vec<Shape> = (0..70_000)
+        .map(|_| {
+            let center = rng.point(100.0);
+            Shape::Triangle(Triangle::new(
+                center + rng.point(1.5),
+                center + rng.point(1.5),
+                center + rng.point(1.5),
+            ))
+        })
+        .collect();
+    compare(shapes, &mut rng, 300, 100.0, Vec3::ZERO);
+}

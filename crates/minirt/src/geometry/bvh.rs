@@ -34,6 +34,18 @@ impl Child {
     fn is_leaf(self) -> bool {
         self.count > 0
     }
+
+    /// The same reference with an interior node index moved by `shift`.
+    fn shifted(self, shift: u32) -> Child {
+        if self.is_leaf() {
+            self
+        } else {
+            Child {
+                index: self.index + shift,
+                count: 0,
+            }
+        }
+    }
 }
 
 /// An interior node: the boxes of its two children side by side, so one
@@ -47,6 +59,14 @@ struct Node {
 }
 
 impl Node {
+    /// The same node with its interior children's indices moved by `shift`.
+    fn shifted(self, shift: u32) -> Node {
+        Node {
+            children: self.children.map(|child| child.shifted(shift)),
+            ..self
+        }
+    }
+
     #[inline]
     fn bounds(&self, side: usize) -> Aabb {
         Aabb {
@@ -77,25 +97,20 @@ impl Bvh {
     /// primitive order: leaf ranges index into that order, whose entries are
     /// indices into `boxes`.
     pub fn build(boxes: &[Aabb]) -> (Bvh, Vec<u32>) {
-        let mut builder = Builder {
-            primitives: boxes
-                .iter()
-                .enumerate()
-                .map(|(index, &bounds)| Primitive {
-                    bounds,
-                    index: index as u32,
-                })
-                .collect(),
-            nodes: Vec::with_capacity(boxes.len() / 2 + 1),
-        };
-        let (root, root_bounds) = if boxes.is_empty() {
-            (Child { index: 0, count: 0 }, Aabb::EMPTY)
+        let mut primitives: Vec<Primitive> = boxes
+            .iter()
+            .enumerate()
+            .map(|(index, &bounds)| Primitive {
+                bounds,
+                index: index as u32,
+            })
+            .collect();
+        let (nodes, root, root_bounds) = if primitives.is_empty() {
+            (Vec::new(), Child { index: 0, count: 0 }, Aabb::EMPTY)
         } else {
-            let range = RangeBounds::of(&builder.primitives);
-            builder.build_subtree(0, boxes.len(), 0, range)
+            let range = RangeBounds::of(&primitives);
+            build_parallel(&mut primitives, 0, 0, range)
         };
-        let Builder { primitives, mut nodes } = builder;
-        nodes.shrink_to_fit();
         let bvh = Bvh {
             nodes,
             root,
@@ -182,12 +197,6 @@ impl Primitive {
     }
 }
 
-/// Build state: the primitive records being sorted into leaves and the nodes so far.
-struct Builder {
-    primitives: Vec<Primitive>,
-    nodes: Vec<Node>,
-}
-
 /// One SAH bin: the box of the primitives whose centroid falls in it, the
 /// box of those (doubled) centroids, and their number.
 #[derive(Clone, Copy)]
@@ -236,85 +245,123 @@ impl RangeBounds {
     }
 }
 
-impl Builder {
-    /// Builds the subtree over `primitives[start..end]` (whose boxes are
-    /// `range`), returning it and its box.
-    fn build_subtree(&mut self, start: usize, end: usize, depth: usize, range: RangeBounds) -> (Child, Aabb) {
-        if end - start <= MAX_LEAF_SIZE {
-            let leaf = Child {
-                index: start as u32,
-                count: (end - start) as u32,
-            };
-            return (leaf, range.bounds);
-        }
-        let (middle, left_range, right_range) = self.split(start, end, depth, &range.centroid_bounds);
-        let node_index = self.nodes.len();
-        self.nodes.push(Node {
-            min: [Vec3::ZERO; 2],
-            max: [Vec3::ZERO; 2],
-            children: [Child { index: 0, count: 0 }; 2],
-        });
-        let (left, left_bounds) = self.build_subtree(start, middle, depth + 1, left_range);
-        let (right, right_bounds) = self.build_subtree(middle, end, depth + 1, right_range);
-        self.nodes[node_index] = Node {
-            min: [left_bounds.min, right_bounds.min],
-            max: [left_bounds.max, right_bounds.max],
-            children: [left, right],
-        };
-        let node = Child {
-            index: node_index as u32,
-            count: 0,
-        };
-        (node, range.bounds)
-    }
+/// Ranges with at least this many primitives build their two halves in
+/// parallel (the split itself stays sequential, so the tree is the same for
+/// any number of threads).
+const PARALLEL_THRESHOLD: usize = 32 * 1024;
 
-    /// Reorders `primitives[start..end]` into two non-empty halves and returns
-    /// where the second starts, with both halves' boxes: at the cheapest SAH
-    /// bin boundary, or at the median when binning cannot separate the
-    /// centroids or the tree is deep.
-    fn split(
-        &mut self,
-        start: usize,
-        end: usize,
-        depth: usize,
-        centroid_bounds: &Aabb,
-    ) -> (usize, RangeBounds, RangeBounds) {
-        let axis = centroid_bounds.longest_axis();
-        let low = centroid_bounds.min[axis];
-        let extent = centroid_bounds.max[axis] - low;
-        let range = &mut self.primitives[start..end];
-        if extent > 0.0 && depth < MEDIAN_DEPTH {
-            let scale = BIN_COUNT as f32 / extent;
-            let bin_of = |primitive: &Primitive| {
-                (((primitive.doubled_centroid()[axis] - low) * scale) as usize).min(BIN_COUNT - 1)
-            };
-            let mut bins = [Bin::EMPTY; BIN_COUNT];
-            for primitive in range.iter() {
-                let bin = &mut bins[bin_of(primitive)];
-                bin.bounds = bin.bounds.union(primitive.bounds);
-                bin.centroid_bounds = bin.centroid_bounds.grown(primitive.doubled_centroid());
-                bin.count += 1;
-            }
-            if let Some(boundary) = cheapest_boundary(&bins) {
-                let count = partition(range, |primitive| bin_of(primitive) < boundary);
-                let left = bins[..boundary].iter().fold(Bin::EMPTY, |a, &b| a.merged(b));
-                let right = bins[boundary..].iter().fold(Bin::EMPTY, |a, &b| a.merged(b));
-                if count > 0 && count < range.len() && count == left.count as usize {
-                    let as_range = |bin: Bin| RangeBounds {
-                        bounds: bin.bounds,
-                        centroid_bounds: bin.centroid_bounds,
-                    };
-                    return (start + count, as_range(left), as_range(right));
-                }
+/// Builds the subtree over `primitives` (whose boxes are `range`; leaf
+/// indices are offset by `offset`, the slice's place in the whole order).
+/// Returns its nodes (indices local to the returned `Vec`), the reference to
+/// it and its box.
+fn build_parallel(
+    primitives: &mut [Primitive],
+    offset: usize,
+    depth: usize,
+    range: RangeBounds,
+) -> (Vec<Node>, Child, Aabb) {
+    if primitives.len() < PARALLEL_THRESHOLD {
+        let mut nodes = Vec::with_capacity(primitives.len() / 2 + 1);
+        let (child, bounds) = build_sequential(&mut nodes, primitives, offset, depth, range);
+        return (nodes, child, bounds);
+    }
+    let (middle, left_range, right_range) = split(primitives, depth, &range.centroid_bounds);
+    let (left_primitives, right_primitives) = primitives.split_at_mut(middle);
+    let ((left_nodes, left, left_bounds), (right_nodes, right, right_bounds)) = rayon::join(
+        || build_parallel(left_primitives, offset, depth + 1, left_range),
+        || build_parallel(right_primitives, offset + middle, depth + 1, right_range),
+    );
+    // Parent first, then the left subtree, then the right one (depth-first order).
+    let left_shift = 1;
+    let right_shift = 1 + left_nodes.len() as u32;
+    let mut nodes = Vec::with_capacity(1 + left_nodes.len() + right_nodes.len());
+    nodes.push(Node {
+        min: [left_bounds.min, right_bounds.min],
+        max: [left_bounds.max, right_bounds.max],
+        children: [left.shifted(left_shift), right.shifted(right_shift)],
+    });
+    nodes.extend(left_nodes.into_iter().map(|node| node.shifted(left_shift)));
+    nodes.extend(right_nodes.into_iter().map(|node| node.shifted(right_shift)));
+    (nodes, Child { index: 0, count: 0 }, range.bounds)
+}
+
+/// Builds the subtree over `primitives` (whose boxes are `range`) into
+/// `nodes`, depth first; leaf indices are offset by `offset`. Returns the
+/// reference to the subtree and its box.
+fn build_sequential(
+    nodes: &mut Vec<Node>,
+    primitives: &mut [Primitive],
+    offset: usize,
+    depth: usize,
+    range: RangeBounds,
+) -> (Child, Aabb) {
+    if primitives.len() <= MAX_LEAF_SIZE {
+        let leaf = Child {
+            index: offset as u32,
+            count: primitives.len() as u32,
+        };
+        return (leaf, range.bounds);
+    }
+    let (middle, left_range, right_range) = split(primitives, depth, &range.centroid_bounds);
+    let node_index = nodes.len();
+    nodes.push(Node {
+        min: [Vec3::ZERO; 2],
+        max: [Vec3::ZERO; 2],
+        children: [Child { index: 0, count: 0 }; 2],
+    });
+    let (left_primitives, right_primitives) = primitives.split_at_mut(middle);
+    let (left, left_bounds) = build_sequential(nodes, left_primitives, offset, depth + 1, left_range);
+    let (right, right_bounds) = build_sequential(nodes, right_primitives, offset + middle, depth + 1, right_range);
+    nodes[node_index] = Node {
+        min: [left_bounds.min, right_bounds.min],
+        max: [left_bounds.max, right_bounds.max],
+        children: [left, right],
+    };
+    let node = Child {
+        index: node_index as u32,
+        count: 0,
+    };
+    (node, range.bounds)
+}
+
+/// Reorders `primitives` into two non-empty halves and returns where the
+/// second starts, with both halves' boxes: at the cheapest SAH bin boundary,
+/// or at the median when binning cannot separate the centroids or the tree
+/// is deep.
+fn split(primitives: &mut [Primitive], depth: usize, centroid_bounds: &Aabb) -> (usize, RangeBounds, RangeBounds) {
+    let axis = centroid_bounds.longest_axis();
+    let low = centroid_bounds.min[axis];
+    let extent = centroid_bounds.max[axis] - low;
+    if extent > 0.0 && depth < MEDIAN_DEPTH {
+        let scale = BIN_COUNT as f32 / extent;
+        let bin_of =
+            |primitive: &Primitive| (((primitive.doubled_centroid()[axis] - low) * scale) as usize).min(BIN_COUNT - 1);
+        let mut bins = [Bin::EMPTY; BIN_COUNT];
+        for primitive in primitives.iter() {
+            let bin = &mut bins[bin_of(primitive)];
+            bin.bounds = bin.bounds.union(primitive.bounds);
+            bin.centroid_bounds = bin.centroid_bounds.grown(primitive.doubled_centroid());
+            bin.count += 1;
+        }
+        if let Some(boundary) = cheapest_boundary(&bins) {
+            let count = partition(primitives, |primitive| bin_of(primitive) < boundary);
+            let left = bins[..boundary].iter().fold(Bin::EMPTY, |a, &b| a.merged(b));
+            let right = bins[boundary..].iter().fold(Bin::EMPTY, |a, &b| a.merged(b));
+            if count > 0 && count < primitives.len() && count == left.count as usize {
+                let as_range = |bin: Bin| RangeBounds {
+                    bounds: bin.bounds,
+                    centroid_bounds: bin.centroid_bounds,
+                };
+                return (count, as_range(left), as_range(right));
             }
         }
-        let half = range.len() / 2;
-        range.select_nth_unstable_by(half, |a, b| {
-            a.doubled_centroid()[axis].total_cmp(&b.doubled_centroid()[axis])
-        });
-        let (left, right) = range.split_at(half);
-        (start + half, RangeBounds::of(left), RangeBounds::of(right))
     }
+    let half = primitives.len() / 2;
+    primitives.select_nth_unstable_by(half, |a, b| {
+        a.doubled_centroid()[axis].total_cmp(&b.doubled_centroid()[axis])
+    });
+    let (left, right) = primitives.split_at(half);
+    (half, RangeBounds::of(left), RangeBounds::of(right))
 }
 
 /// The bin boundary (1..BIN_COUNT) minimizing `area_left·count_left +
@@ -414,6 +461,23 @@ mod tests {
             let (bvh, order) = Bvh::build(&boxes);
             check(&bvh, &order, &boxes);
         }
+    }
+
+    #[test]
+    fn parallel_build_of_a_large_scene_is_complete_and_deterministic() {
+        let count = 3 * PARALLEL_THRESHOLD + 17;
+        let boxes: Vec<Aabb> = (0..count)
+            .map(|i| {
+                let x = ((i * 7919) % count) as f32;
+                let y = ((i * 104_729) % 1000) as f32;
+                Aabb::from_corners(Vec3::new(x, y, 0.0), Vec3::new(x + 1.5, y + 0.5, 1.0))
+            })
+            .collect();
+        let (bvh, order) = Bvh::build(&boxes);
+        check(&bvh, &order, &boxes);
+        let (again, order_again) = Bvh::build(&boxes);
+        assert_eq!(order, order_again);
+        assert_eq!(bvh.node_count(), again.node_count());
     }
 
     #[test]
