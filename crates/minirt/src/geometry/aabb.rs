@@ -2,7 +2,7 @@
 //! culled against.
 
 use super::Ray;
-use glam::Vec3;
+use glam::{Vec3, Vec3A};
 
 /// An axis-aligned box from `min` to `max` (inclusive). The empty box has
 /// `min = +∞` and `max = −∞`, so that growing it by anything gives that thing.
@@ -106,18 +106,19 @@ impl Aabb {
     /// Slab test: does `ray` cross the box somewhere in `[t_min, t_max]`?
     /// Convenience form of [`Aabb::hit_distance`] that computes the inverse direction.
     pub fn hit_by(&self, ray: &Ray, t_min: f32, t_max: f32) -> bool {
-        self.hit_distance(ray.origin, safe_inverse(ray.direction), t_min, t_max)
+        self.hit_distance(ray.origin.into(), safe_inverse(ray.direction).into(), t_min, t_max)
             .is_some()
     }
 
-    /// Branch-free slab test with a precomputed [`safe_inverse`] direction:
-    /// the entry distance when the ray crosses the box within `[t_min, t_max]`.
-    /// The exit distance is enlarged by a few rounding steps so that flat boxes
-    /// (axis-aligned triangles) and grazing rays are never culled wrongly.
+    /// Branch-free slab test with a precomputed [`safe_inverse`] direction
+    /// (both as SIMD vectors): the entry distance when the ray crosses the box
+    /// within `[t_min, t_max]`. The exit distance is enlarged by a few
+    /// rounding steps so that flat boxes (axis-aligned triangles) and grazing
+    /// rays are never culled wrongly.
     #[inline]
-    pub fn hit_distance(&self, origin: Vec3, inverse_direction: Vec3, t_min: f32, t_max: f32) -> Option<f32> {
-        let t0 = (self.min - origin) * inverse_direction;
-        let t1 = (self.max - origin) * inverse_direction;
+    pub fn hit_distance(&self, origin: Vec3A, inverse_direction: Vec3A, t_min: f32, t_max: f32) -> Option<f32> {
+        let t0 = (Vec3A::from(self.min) - origin) * inverse_direction;
+        let t1 = (Vec3A::from(self.max) - origin) * inverse_direction;
         let near = t0.min(t1).max_element().max(t_min);
         let far = (t0.max(t1).min_element() * ROUNDING_GUARD).min(t_max);
         if near <= far {
@@ -157,7 +158,7 @@ mod tests {
         };
         assert!(unit_box().hit_by(&ray, 0.0, f32::INFINITY));
         assert_eq!(
-            unit_box().hit_distance(ray.origin, safe_inverse(ray.direction), 0.0, 10.0),
+            unit_box().hit_distance(ray.origin.into(), safe_inverse(ray.direction).into(), 0.0, 10.0),
             Some(2.0)
         );
     }

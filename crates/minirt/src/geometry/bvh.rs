@@ -8,7 +8,7 @@
 
 use super::aabb::{safe_inverse, Aabb};
 use super::Ray;
-use glam::Vec3;
+use glam::{Vec3, Vec3A};
 
 /// Largest number of primitives in a leaf.
 pub const MAX_LEAF_SIZE: usize = 4;
@@ -132,8 +132,8 @@ impl Bvh {
         if self.root_bounds.is_empty() {
             return;
         }
-        let inverse = safe_inverse(ray.direction);
-        let origin = ray.origin;
+        let inverse = Vec3A::from(safe_inverse(ray.direction));
+        let origin = Vec3A::from(ray.origin);
         let mut limit = t_max;
         if self.root_bounds.hit_distance(origin, inverse, 0.0, limit).is_none() {
             return;
@@ -218,6 +218,40 @@ impl Bin {
             bounds: self.bounds.union(other.bounds),
             centroid_bounds: self.centroid_bounds.union(other.centroid_bounds),
             count: self.count + other.count,
+        }
+    }
+}
+
+/// A [`Bin`] while it is being filled, in SIMD vectors.
+#[derive(Clone, Copy)]
+struct WideBin {
+    min: Vec3A,
+    max: Vec3A,
+    centroid_min: Vec3A,
+    centroid_max: Vec3A,
+    count: u32,
+}
+
+impl WideBin {
+    const EMPTY: WideBin = WideBin {
+        min: Vec3A::splat(f32::INFINITY),
+        max: Vec3A::splat(f32::NEG_INFINITY),
+        centroid_min: Vec3A::splat(f32::INFINITY),
+        centroid_max: Vec3A::splat(f32::NEG_INFINITY),
+        count: 0,
+    };
+
+    fn narrow(self) -> Bin {
+        Bin {
+            bounds: Aabb {
+                min: self.min.into(),
+                max: self.max.into(),
+            },
+            centroid_bounds: Aabb {
+                min: self.centroid_min.into(),
+                max: self.centroid_max.into(),
+            },
+            count: self.count,
         }
     }
 }
@@ -336,13 +370,19 @@ fn split(primitives: &mut [Primitive], depth: usize, centroid_bounds: &Aabb) -> 
         let scale = BIN_COUNT as f32 / extent;
         let bin_of =
             |primitive: &Primitive| (((primitive.doubled_centroid()[axis] - low) * scale) as usize).min(BIN_COUNT - 1);
-        let mut bins = [Bin::EMPTY; BIN_COUNT];
+        // Accumulate in SIMD registers (one min/max instruction per box), then convert.
+        let mut wide = [WideBin::EMPTY; BIN_COUNT];
         for primitive in primitives.iter() {
-            let bin = &mut bins[bin_of(primitive)];
-            bin.bounds = bin.bounds.union(primitive.bounds);
-            bin.centroid_bounds = bin.centroid_bounds.grown(primitive.doubled_centroid());
+            let (min, max) = (Vec3A::from(primitive.bounds.min), Vec3A::from(primitive.bounds.max));
+            let centroid = min + max;
+            let bin = &mut wide[bin_of(primitive)];
+            bin.min = bin.min.min(min);
+            bin.max = bin.max.max(max);
+            bin.centroid_min = bin.centroid_min.min(centroid);
+            bin.centroid_max = bin.centroid_max.max(centroid);
             bin.count += 1;
         }
+        let bins = wide.map(WideBin::narrow);
         if let Some(boundary) = cheapest_boundary(&bins) {
             let count = partition(primitives, |primitive| bin_of(primitive) < boundary);
             let left = bins[..boundary].iter().fold(Bin::EMPTY, |a, &b| a.merged(b));
