@@ -112,7 +112,7 @@ pub enum Shape {
 
 impl Shape {
     /// The f32 shape, with its constants precomputed (in f64 where that is
-    /// more accurate, e.g. triangle edges), from the resolved scene shape.
+    /// more accurate, e.g. the cone's slope), from the resolved scene shape.
     pub fn from_scene(shape: &scene::Shape) -> Shape {
         let single = |v: DVec3| v.as_vec3();
         match *shape {
@@ -141,10 +141,8 @@ impl Shape {
                 height: height as f32,
                 slope: (radius / height) as f32,
             }),
-            scene::Shape::Triangle { vertices: [a, b, c] } => Shape::Triangle(Triangle {
-                origin: single(a),
-                edge_b: single(b - a),
-                edge_c: single(c - a),
+            scene::Shape::Triangle { vertices } => Shape::Triangle(Triangle {
+                vertices: vertices.map(single),
             }),
             scene::Shape::Square { center, normal, side } => {
                 Shape::Square(Square::new(single(center), single(normal), side as f32))

@@ -1,4 +1,8 @@
-//! Triangle (`tr a b c`), two-sided, intersected with Möller–Trumbore.
+//! Triangle (`tr a b c`), two-sided, intersected with the watertight test
+//! of Woop, Benthin and Wald (JCGT 2013): the vertices are moved into a
+//! ray-aligned frame and the hit decided by the signs of three edge
+//! functions, so a ray through a shared edge or vertex of a mesh hits at
+//! least one of the triangles (no cracks).
 //!
 //! Mapping ([`UvMapping::Unit`]): `u` is the barycentric weight of vertex 2
 //! (`b`), `v` that of vertex 3 (`c`), so `P = a + u·(b − a) + v·(c − a)`.
@@ -9,73 +13,97 @@
 use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping};
 use glam::{Vec2, Vec3};
 
-/// A triangle in f32: a vertex and the two edges leaving it.
+/// A triangle in f32.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Triangle {
-    /// Vertex `a`.
-    pub origin: Vec3,
-    /// `b − a`.
-    pub edge_b: Vec3,
-    /// `c − a`.
-    pub edge_c: Vec3,
+    /// The vertices `a`, `b`, `c` in file order.
+    pub vertices: [Vec3; 3],
 }
 
 impl Triangle {
-    /// The triangle `a b c` (edges computed in f32; [`super::Shape::from_scene`]
-    /// computes them in f64 instead).
+    /// The triangle `a b c`.
     pub fn new(a: Vec3, b: Vec3, c: Vec3) -> Triangle {
-        Triangle {
-            origin: a,
-            edge_b: b - a,
-            edge_c: c - a,
-        }
+        Triangle { vertices: [a, b, c] }
     }
 
     /// Hit distance in `(t_min, t_max)` and the barycentric weights of `b`
     /// and `c` at the hit.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<(f32, Vec2)> {
-        let p = ray.direction.cross(self.edge_c);
-        let determinant = self.edge_b.dot(p);
+        let direction = ray.direction;
+        // The ray-aligned frame: z along the largest direction component,
+        // x and y swapped when it is negative to keep the winding.
+        let magnitude = direction.abs();
+        let z = if magnitude.x >= magnitude.y && magnitude.x >= magnitude.z {
+            0
+        } else if magnitude.y >= magnitude.z {
+            1
+        } else {
+            2
+        };
+        let (mut x, mut y) = ((z + 1) % 3, (z + 2) % 3);
+        if direction[z] < 0.0 {
+            std::mem::swap(&mut x, &mut y);
+        }
+        let shear_z = 1.0 / direction[z];
+        let shear_x = direction[x] * shear_z;
+        let shear_y = direction[y] * shear_z;
+
+        let [a, b, c] = self.vertices.map(|vertex| vertex - ray.origin);
+        let sheared = |p: Vec3| (p[x] - shear_x * p[z], p[y] - shear_y * p[z]);
+        let (ax, ay) = sheared(a);
+        let (bx, by) = sheared(b);
+        let (cx, cy) = sheared(c);
+        let mut weight_a = cx * by - cy * bx;
+        let mut weight_b = ax * cy - ay * cx;
+        let mut weight_c = bx * ay - by * ax;
+        if weight_a == 0.0 || weight_b == 0.0 || weight_c == 0.0 {
+            // Exactly on an edge in f32: decide in f64, where the products are exact.
+            let edge = |px: f32, py: f32, qx: f32, qy: f32| (px as f64 * qy as f64 - py as f64 * qx as f64) as f32;
+            weight_a = edge(cx, cy, bx, by);
+            weight_b = edge(ax, ay, cx, cy);
+            weight_c = edge(bx, by, ax, ay);
+        }
+        let any_negative = weight_a < 0.0 || weight_b < 0.0 || weight_c < 0.0;
+        let any_positive = weight_a > 0.0 || weight_b > 0.0 || weight_c > 0.0;
+        if any_negative && any_positive {
+            return None;
+        }
+        let determinant = weight_a + weight_b + weight_c;
         if determinant == 0.0 {
             return None;
         }
-        let inverse = 1.0 / determinant;
-        let to_origin = ray.origin - self.origin;
-        let u = to_origin.dot(p) * inverse;
-        if !(0.0..=1.0).contains(&u) {
+        let scaled_t = (weight_a * a[z] + weight_b * b[z] + weight_c * c[z]) * shear_z;
+        let t = scaled_t / determinant;
+        if !(t > t_min && t < t_max) {
             return None;
         }
-        let q = to_origin.cross(self.edge_b);
-        let v = ray.direction.dot(q) * inverse;
-        if v < 0.0 || u + v > 1.0 {
-            return None;
-        }
-        let t = self.edge_c.dot(q) * inverse;
-        (t > t_min && t < t_max).then_some((t, Vec2::new(u, v)))
+        Some((t, Vec2::new(weight_b / determinant, weight_c / determinant)))
     }
 
     /// Surface information at `hit` (whose `extra` holds the barycentrics).
     pub fn surface(&self, hit: &Hit) -> SurfacePoint {
+        let [a, b, c] = self.vertices;
         let (u, v) = (hit.extra.x, hit.extra.y);
         SurfacePoint {
-            point: self.origin + self.edge_b * u + self.edge_c * v,
+            point: a * (1.0 - u - v) + b * u + c * v,
             normal: self.normal(),
             uv: hit.extra,
-            tangent: self.edge_b.normalize(),
-            bitangent: self.edge_c.normalize(),
+            tangent: (b - a).normalize(),
+            bitangent: (c - a).normalize(),
             mapping: UvMapping::Unit,
         }
     }
 
     /// Unit normal `(b − a) × (c − a)`.
     pub fn normal(&self) -> Vec3 {
-        self.edge_b.cross(self.edge_c).normalize()
+        let [a, b, c] = self.vertices;
+        (b - a).cross(c - a).normalize()
     }
 
     /// Bounding box.
     pub fn bounds(&self) -> Aabb {
-        Aabb::from_points(&[self.origin, self.origin + self.edge_b, self.origin + self.edge_c]).padded()
+        Aabb::from_points(&self.vertices).padded()
     }
 }
 
@@ -164,6 +192,31 @@ mod tests {
     fn normal_follows_vertex_order() {
         let reversed = Triangle::new(Vec3::ZERO, Vec3::new(0.0, 2.0, 0.0), Vec3::new(2.0, 0.0, 0.0));
         assert_near(reversed.normal(), Vec3::NEG_Z, 1e-6);
+    }
+
+    #[test]
+    fn rays_through_a_shared_edge_hit_one_of_the_two_triangles() {
+        // Two triangles sharing the diagonal of a square; rays exactly through the diagonal.
+        let (p, q, r, s) = (
+            Vec3::new(0.1, 0.3, 0.0),
+            Vec3::new(1.7, 0.2, 0.0),
+            Vec3::new(1.9, 1.3, 0.0),
+            Vec3::new(0.2, 1.1, 0.0),
+        );
+        let first = Triangle::new(p, q, r);
+        let second = Triangle::new(p, r, s);
+        for step in 1..200 {
+            let f = step as f32 / 200.0;
+            let on_edge = p + (r - p) * f;
+            let origin = on_edge + Vec3::new(0.01 * f, -0.02, 3.0);
+            let through_edge = Ray {
+                origin,
+                direction: (on_edge - origin).normalize(),
+            };
+            let hit_first = first.intersect(&through_edge, 0.0, f32::INFINITY).is_some();
+            let hit_second = second.intersect(&through_edge, 0.0, f32::INFINITY).is_some();
+            assert!(hit_first || hit_second, "ray {step} slipped through the shared edge");
+        }
     }
 
     #[test]
