@@ -29,6 +29,28 @@ pub fn offset_distance(point: Vec3) -> f32 {
 /// of `normal`: the unit geometric normal, already flipped to the side the new
 /// ray goes to. The ray then neither re-hits its own surface at t ≈ 0 ("acne")
 /// nor starts behind a nearby surface (light leaking).
+///
+/// ```
+/// use glam::Vec3;
+/// use minirt::geometry::{offset_origin, Accelerator, Ray, Shape, Sphere};
+///
+/// let scene = Accelerator::new(vec![Shape::Sphere(Sphere::new(Vec3::ZERO, 1.0))]);
+/// let ray = Ray { origin: Vec3::new(0.0, 0.0, 5.0), direction: Vec3::NEG_Z };
+/// let hit = scene.nearest(&ray, f32::INFINITY).unwrap();
+/// let surface = scene.shapes()[hit.shape as usize].surface(&ray, &hit);
+/// // The geometric normal flipped to the side the ray came from (the side mirror and shadow rays leave on).
+/// let facing = if surface.normal.dot(ray.direction) < 0.0 { surface.normal } else { -surface.normal };
+/// let mirror = Ray {
+///     origin: offset_origin(surface.point, facing),
+///     direction: ray.direction - facing * (2.0 * ray.direction.dot(facing)),
+/// };
+/// assert!(scene.nearest(&mirror, f32::INFINITY).is_none());
+/// let light = Vec3::new(0.0, 3.0, 3.0);
+/// let shadow_origin = offset_origin(surface.point, facing);
+/// let to_light = light - shadow_origin;
+/// let shadow = Ray { origin: shadow_origin, direction: to_light.normalize() };
+/// assert!(!scene.occluded(&shadow, to_light.length()));
+/// ```
 pub fn offset_origin(point: Vec3, normal: Vec3) -> Vec3 {
     point + normal * offset_distance(point)
 }
