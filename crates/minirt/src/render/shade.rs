@@ -201,4 +201,149 @@ mod tests {
         assert_eq!(face_towards(Vec3::Y, Vec3::NEG_Y), Vec3::NEG_Y);
         assert_eq!(face_towards(Vec3::Y, Vec3::new(0.0, 0.1, 5.0)), Vec3::Y);
     }
+
+    mod whole_scene {
+        use super::super::*;
+        use crate::diagnostic::Span;
+        use crate::render::camera::CameraBasis;
+        use crate::scene::{Ambient, Camera, Light, Material, MaterialId, Object, Rgb, Scene, Shape};
+        use glam::DVec3;
+
+        fn sphere(center: DVec3, radius: f64, color: [u8; 3], material: Option<MaterialId>) -> Object {
+            Object {
+                shape: Shape::Sphere { center, radius },
+                color: Rgb(color),
+                material,
+                texture: None,
+                bump: None,
+                span: Span::default(),
+            }
+        }
+
+        fn light(position: DVec3, intensity: f64) -> Light {
+            Light {
+                position,
+                intensity,
+                color: Rgb::WHITE,
+            }
+        }
+
+        /// A unit sphere at the origin seen from +Z; color (255, 127.5, 0)-ish, ambient 0.2 white.
+        fn scene(lights: Vec<Light>, extra: Vec<Object>, reflection: Option<f64>) -> Scene {
+            let materials = reflection
+                .map(|reflection| Material {
+                    name: "mirror".into(),
+                    color: Rgb([255, 0, 0]),
+                    reflection,
+                    diffuse: 0.9,
+                    specular: 0.1,
+                    shininess: 5.0,
+                })
+                .into_iter()
+                .collect::<Vec<_>>();
+            let material = reflection.map(|_| MaterialId(0));
+            let mut objects = vec![sphere(DVec3::ZERO, 1.0, [255, 0, 255], material)];
+            objects.extend(extra);
+            Scene {
+                name: "unit".into(),
+                cameras: vec![Camera {
+                    position: DVec3::new(0.0, 0.0, 5.0),
+                    direction: DVec3::NEG_Z,
+                    fov_degrees: 60.0,
+                    samples: None,
+                    bounces: None,
+                    threads: None,
+                    span: Span::default(),
+                }],
+                active_camera: 0,
+                ambient: Ambient {
+                    ratio: 0.2,
+                    color: Rgb::WHITE,
+                },
+                lights,
+                resolution: None,
+                objects,
+                materials,
+                textures: vec![],
+                bumps: vec![],
+                images: vec![],
+                warnings: vec![],
+            }
+        }
+
+        fn center_color(scene: &Scene, bounces: u32) -> (Vec3, RenderStats) {
+            let prepared = PreparedScene::new(scene);
+            let ray = CameraBasis::new(scene.camera()).ray(0.5, 0.5, 1, 1);
+            let mut stats = RenderStats::default();
+            (trace(&prepared, &ray, bounces, &mut stats), stats)
+        }
+
+        fn assert_close(actual: Vec3, expected: Vec3) {
+            assert!(
+                (actual - expected).abs().max_element() < 1e-5,
+                "{actual:?} != {expected:?}"
+            );
+        }
+
+        #[test]
+        fn head_on_light_gives_ambient_plus_diffuse_plus_full_specular() {
+            // P = (0,0,1), N = V = Ld = +Z: N·Ld = 1, Rl·V = 1. K = (1, 0, 1).
+            // local = K·0.2 + 0.5·(0.9·K + 0.1) → red/blue 0.2 + 0.5 = 0.7, green 0.05.
+            let scene = scene(vec![light(DVec3::new(0.0, 0.0, 10.0), 0.5)], vec![], None);
+            let (color, stats) = center_color(&scene, 0);
+            assert_close(color, Vec3::new(0.7, 0.05, 0.7));
+            assert_eq!(stats.shadow_rays, 1);
+        }
+
+        #[test]
+        fn light_behind_the_surface_adds_nothing_and_casts_no_shadow_ray() {
+            let scene = scene(vec![light(DVec3::new(0.0, 0.0, -10.0), 1.0)], vec![], None);
+            let (color, stats) = center_color(&scene, 0);
+            assert_close(color, Vec3::new(0.2, 0.0, 0.2));
+            assert_eq!(stats.shadow_rays, 0);
+        }
+
+        #[test]
+        fn blocked_light_is_in_shadow_but_blockers_beyond_the_light_are_not() {
+            // Light at (0,5,5); a small sphere halfway between P = (0,0,1) and it blocks it.
+            let blocker = sphere(DVec3::new(0.0, 2.5, 3.0), 0.3, [0, 255, 0], None);
+            let lit = scene(vec![light(DVec3::new(0.0, 5.0, 5.0), 1.0)], vec![], None);
+            let shadowed = scene(vec![light(DVec3::new(0.0, 5.0, 5.0), 1.0)], vec![blocker.clone()], None);
+            let (lit_color, _) = center_color(&lit, 0);
+            let (shadowed_color, stats) = center_color(&shadowed, 0);
+            assert!(lit_color.x > 0.5);
+            assert_close(shadowed_color, Vec3::new(0.2, 0.0, 0.2));
+            assert_eq!(stats.shadow_rays, 1);
+            // The same blocker beyond the light (light moved to a quarter of the way) does not shadow.
+            let beyond = scene(vec![light(DVec3::new(0.0, 1.25, 2.0), 1.0)], vec![blocker], None);
+            let (beyond_color, _) = center_color(&beyond, 0);
+            assert!(beyond_color.x > 0.5, "{beyond_color:?}");
+        }
+
+        #[test]
+        fn mirror_mixes_local_and_reflected_colors() {
+            // Material red (1,0,0), r = 0.5, no lights: local = 0.2·K = (0.2, 0, 0).
+            // The mirror ray at the sphere's front goes back to +Z and misses: black.
+            let mirror = scene(vec![], vec![], Some(0.5));
+            let (no_bounce, stats) = center_color(&mirror, 0);
+            assert_close(no_bounce, Vec3::new(0.1, 0.0, 0.0));
+            assert_eq!(stats.reflection_rays, 0);
+            let (one_bounce, stats) = center_color(&mirror, 1);
+            assert_close(one_bounce, Vec3::new(0.1, 0.0, 0.0));
+            assert_eq!(stats.reflection_rays, 1);
+            // A green sphere behind the camera is seen in the mirror: 0.5·local + 0.5·(0.2·green).
+            let behind = sphere(DVec3::new(0.0, 0.0, 20.0), 3.0, [0, 255, 0], None);
+            let mirror = scene(vec![], vec![behind], Some(0.5));
+            let (reflected, _) = center_color(&mirror, 1);
+            assert_close(reflected, Vec3::new(0.1, 0.1, 0.0));
+        }
+
+        #[test]
+        fn nothing_hit_is_black() {
+            let mut empty = scene(vec![light(DVec3::new(0.0, 0.0, 10.0), 1.0)], vec![], None);
+            empty.objects.clear();
+            let (color, _) = center_color(&empty, 3);
+            assert_eq!(color, Vec3::ZERO);
+        }
+    }
 }
