@@ -78,9 +78,16 @@ fn valid_scene_is_valid_apart_from_its_image() {
 fn one_megabyte_line() {
     let long = format!("A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\nsp {}\n", "9".repeat(1 << 20));
     let errors = read(&long).unwrap_err();
-    assert_eq!(errors.diagnostics.len(), 1);
-    assert!(errors.diagnostics[0].message.len() < 200, "the message quotes the field in full");
-    let fields = format!("A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\nsp 0,0,0 1 1,1,1 {}\n", "ab ".repeat(300_000));
+    // The center is not a vector, and the diameter is missing.
+    assert_eq!(errors.diagnostics.len(), 2);
+    assert!(
+        errors.diagnostics.iter().all(|d| d.message.len() < 200),
+        "a message quotes the field in full"
+    );
+    let fields = format!(
+        "A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\nsp 0,0,0 1 1,1,1 {}\n",
+        "ab ".repeat(300_000)
+    );
     let errors = read(&fields).unwrap_err();
     assert_eq!(errors.diagnostics.len(), 1, "one error for all the extra fields");
     assert_eq!(errors.diagnostics[0].kind, DiagnosticKind::ExtraField);
@@ -93,8 +100,14 @@ fn one_megabyte_line() {
 fn huge_numbers_are_checked_not_trusted() {
     let head = "A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\n";
     assert!(read(&format!("{head}sp 0,0,0 1e308 1,1,1\n")).is_ok());
-    assert_eq!(error_kinds(&format!("{head}sp 0,0,0 1e309 1,1,1\n")), [DiagnosticKind::MalformedNumber]);
-    assert_eq!(error_kinds(&format!("{head}sp 1e400,0,0 1 1,1,1\n")), [DiagnosticKind::MalformedVector]);
+    assert_eq!(
+        error_kinds(&format!("{head}sp 0,0,0 1e309 1,1,1\n")),
+        [DiagnosticKind::MalformedNumber]
+    );
+    assert_eq!(
+        error_kinds(&format!("{head}sp 1e400,0,0 1 1,1,1\n")),
+        [DiagnosticKind::MalformedVector]
+    );
     assert_eq!(
         error_kinds(&format!("{head}R 100000 100000\n")),
         [DiagnosticKind::OutOfRange, DiagnosticKind::OutOfRange]
@@ -107,8 +120,12 @@ fn huge_numbers_are_checked_not_trusted() {
         error_kinds("A 0.2 255,255,255\nC 0,0,-10 0,0,1 70 99999999999999999999999999 1\n"),
         [DiagnosticKind::OutOfRange]
     );
-    assert_eq!(error_kinds(&format!("{head}R 0 -5\n")), [DiagnosticKind::OutOfRange, DiagnosticKind::OutOfRange]);
-    assert_eq!(error_kinds(&format!("{head}cy 0,0,0 1e-320,0,0 1 1 1,1,1\n")), []);
+    assert_eq!(
+        error_kinds(&format!("{head}R 0 -5\n")),
+        [DiagnosticKind::OutOfRange, DiagnosticKind::OutOfRange]
+    );
+    let tiny_axis = read(&format!("{head}cy 0,0,0 1e-320,0,0 1 1 1,1,1\n")).unwrap();
+    assert!(matches!(tiny_axis.objects[0].shape, minirt::scene::Shape::Cylinder { axis, .. } if axis.x == 1.0));
 }
 
 #[test]

@@ -39,11 +39,7 @@ pub fn material<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<
 /// - rgb: RGB
 /// - reflection, diffuse, specular: Number in [0, 1]
 /// - shininess: Number in (0, 10000]
-pub fn advanced_material<'a>(
-    mut r: LineReader<'a, '_>,
-    span: Span,
-    desc: &mut SceneDesc<'a>,
-) -> ElementResult<'a> {
+pub fn advanced_material<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>) -> ElementResult<'a> {
     let name = r.name("name");
     let color = r.color("color");
     let reflection = r.number("reflection");
@@ -122,11 +118,7 @@ pub fn checker_texture<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut Sce
 /// - name: Name, unique among textures and bump maps
 /// - rgb, rgb: even and odd cells
 /// - scale: Number > 0, cells around the sphere and from pole to pole
-pub fn uv_checker_texture<'a>(
-    mut r: LineReader<'a, '_>,
-    span: Span,
-    desc: &mut SceneDesc<'a>,
-) -> ElementResult<'a> {
+pub fn uv_checker_texture<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>) -> ElementResult<'a> {
     let name = r.name("name");
     let even = r.color("first color");
     let odd = r.color("second color");

@@ -127,7 +127,9 @@ impl NameRange {
     /// The names of this range in `desc`.
     pub fn of<'d, 'a>(self, desc: &'d SceneDesc<'a>) -> &'d [Spanned<&'a str>] {
         let start = self.start as usize;
-        desc.object_names.get(start..start + usize::from(self.count)).unwrap_or(&[])
+        desc.object_names
+            .get(start..start + usize::from(self.count))
+            .unwrap_or(&[])
     }
 }
 

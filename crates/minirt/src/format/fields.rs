@@ -68,7 +68,10 @@ fn number_problem(text: &str) -> Problem {
     let detail = if lower.starts_with("nan") || lower.starts_with("inf") {
         format!("must be a finite number, found `{}`", shown(text))
     } else if lower.starts_with("0x") {
-        format!("must be a decimal number (hex is not accepted), found `{}`", shown(text))
+        format!(
+            "must be a decimal number (hex is not accepted), found `{}`",
+            shown(text)
+        )
     } else {
         format!("must be a number, found `{}`", shown(text))
     };
@@ -131,7 +134,11 @@ pub fn vector(text: &str) -> Result<[f64; 3], Problem> {
         *value = number(part).map_err(|problem| {
             Problem::new(
                 DiagnosticKind::MalformedVector,
-                format!("must be three numbers `x,y,z`, but `{}` {}", shown(part), detail_tail(&problem)),
+                format!(
+                    "must be three numbers `x,y,z`, but `{}` {}",
+                    shown(part),
+                    detail_tail(&problem)
+                ),
             )
         })?;
     }
@@ -192,11 +199,7 @@ pub fn color(text: &str) -> Result<Rgb, Problem> {
 pub fn name(text: &str) -> Result<&str, Problem> {
     check_length(text)?;
     if matches!(text.as_bytes().first(), Some(b'0'..=b'9' | b'+' | b'-' | b'.')) {
-        let what = if number(text).is_ok() {
-            "the number"
-        } else {
-            "the text"
-        };
+        let what = if number(text).is_ok() { "the number" } else { "the text" };
         return Err(Problem::new(
             DiagnosticKind::BadName,
             format!("must be a name, found {what} `{}`", shown(text)),
@@ -218,7 +221,10 @@ fn check_length(text: &str) -> Result<(), Problem> {
         let count = text.chars().count();
         return Err(Problem::new(
             DiagnosticKind::BadName,
-            format!("is {count} characters long, more than the {MAX_NAME_CHARS} allowed: `{}`", shown(text)),
+            format!(
+                "is {count} characters long, more than the {MAX_NAME_CHARS} allowed: `{}`",
+                shown(text)
+            ),
         ));
     }
     Ok(())
@@ -235,7 +241,14 @@ mod tests {
 
     #[test]
     fn numbers_in_every_spelling() {
-        for (text, value) in [("12", 12.0), ("-0.5", -0.5), (".5", 0.5), ("20.60", 20.6), ("1e3", 1000.0), ("+2", 2.0)] {
+        for (text, value) in [
+            ("12", 12.0),
+            ("-0.5", -0.5),
+            (".5", 0.5),
+            ("20.60", 20.6),
+            ("1e3", 1000.0),
+            ("+2", 2.0),
+        ] {
             assert_eq!(number(text), Ok(value), "{text}");
         }
         assert_eq!(number("1e308"), Ok(1e308));
@@ -243,7 +256,9 @@ mod tests {
 
     #[test]
     fn non_finite_hex_and_garbage_are_refused() {
-        for text in ["nan", "NaN", "inf", "-inf", "infinity", "1e400", "0x10", "abc", "", "1.2.3", "--1", "1,2"] {
+        for text in [
+            "nan", "NaN", "inf", "-inf", "infinity", "1e400", "0x10", "abc", "", "1.2.3", "--1", "1,2",
+        ] {
             assert_eq!(kind(number(text)), MalformedNumber, "{text}");
         }
         assert!(number("nan").unwrap_err().detail.contains("finite"));

@@ -127,7 +127,11 @@ impl<'a> Fields<'a> {
         let end = self.offset_after(last);
         Field {
             text: &self.text[start..end],
-            span: Span::new(self.line, first.span.column, last.span.column + last.span.len - first.span.column),
+            span: Span::new(
+                self.line,
+                first.span.column,
+                last.span.column + last.span.len - first.span.column,
+            ),
         }
     }
 }
@@ -193,7 +197,9 @@ mod tests {
 
     #[test]
     fn lines_skip_blanks_and_comments_and_strip_cr() {
-        let found: Vec<(u32, &str)> = lines("A 1\r\n\n  \t\n# c\nC 2\r\nL").map(|l| (l.number, l.text)).collect();
+        let found: Vec<(u32, &str)> = lines("A 1\r\n\n  \t\n# c\nC 2\r\nL")
+            .map(|l| (l.number, l.text))
+            .collect();
         assert_eq!(found, [(1, "A 1"), (5, "C 2"), (6, "L")]);
     }
 
