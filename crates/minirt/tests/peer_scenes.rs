@@ -186,6 +186,11 @@ fn cell(error: &SceneError) -> String {
     } else {
         text
     };
+    let text = text.replace(&peer_root().display().to_string(), "peer-scenes");
+    let text = match text.char_indices().nth(160) {
+        Some((cut, _)) => format!("{}…", &text[..cut]),
+        None => text,
+    };
     text.replace('|', "\\|")
 }
 
@@ -243,5 +248,6 @@ fn compatibility_table() {
         };
         std::fs::write(&doc, format!("{head}{BEGIN}{table}{END}{tail}")).unwrap();
     }
-    assert!(accepted > refused, "{accepted} accepted, {refused} refused");
+    // A floor against regressions: most refusals are other projects' private syntax.
+    assert!(accepted >= 80, "only {accepted} scenes accepted ({refused} refused)");
 }

@@ -78,10 +78,11 @@ fn valid_scene_is_valid_apart_from_its_image() {
 fn one_megabyte_line() {
     let long = format!("A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\nsp {}\n", "9".repeat(1 << 20));
     let errors = read(&long).unwrap_err();
-    assert_eq!(errors.diagnostics.len(), 1);
+    // The center is not a vector, and the diameter is missing.
+    assert_eq!(errors.diagnostics.len(), 2);
     assert!(
-        errors.diagnostics[0].message.len() < 200,
-        "the message quotes the field in full"
+        errors.diagnostics.iter().all(|d| d.message.len() < 200),
+        "a message quotes the field in full"
     );
     let fields = format!(
         "A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\nsp 0,0,0 1 1,1,1 {}\n",
@@ -123,7 +124,8 @@ fn huge_numbers_are_checked_not_trusted() {
         error_kinds(&format!("{head}R 0 -5\n")),
         [DiagnosticKind::OutOfRange, DiagnosticKind::OutOfRange]
     );
-    assert_eq!(error_kinds(&format!("{head}cy 0,0,0 1e-320,0,0 1 1 1,1,1\n")), []);
+    let tiny_axis = read(&format!("{head}cy 0,0,0 1e-320,0,0 1 1 1,1,1\n")).unwrap();
+    assert!(matches!(tiny_axis.objects[0].shape, minirt::scene::Shape::Cylinder { axis, .. } if axis.x == 1.0));
 }
 
 #[test]
