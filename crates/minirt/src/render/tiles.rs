@@ -15,6 +15,7 @@ use crate::render::shade::trace;
 use glam::Vec3;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Mutex, PoisonError};
 
 /// Edge length of the square tiles the image is cut into.
 pub const TILE_SIZE: u32 = 32;
@@ -91,32 +92,34 @@ pub fn render(
     let tiles = tiles(settings.width, settings.height);
     let total_pixels = settings.width as u64 * settings.height as u64;
     let done_pixels = AtomicU64::new(0);
-    let render_tile = |rect: &TileRect| -> Option<(Vec<Vec3>, RenderStats)> {
+    // Each finished tile is pasted straight into the film (one short lock per
+    // tile), so memory stays at one film whatever the image size.
+    let film = Mutex::new(Film::new(settings.width, settings.height));
+    let render_tile = |rect: &TileRect| -> Option<RenderStats> {
         if progress.is_cancelled() {
             return None;
         }
-        let result = render_tile_pixels(prepared, settings, *rect, Some(progress))?;
+        let (pixels, stats) = render_tile_pixels(prepared, settings, *rect, Some(progress))?;
+        paste(&mut film.lock().unwrap_or_else(PoisonError::into_inner), rect, &pixels);
         let done = done_pixels.fetch_add(rect.pixel_count(), Ordering::Relaxed) + rect.pixel_count();
         progress.advance(done, total_pixels);
-        Some(result)
+        Some(stats)
     };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(settings.worker_threads())
         .build();
-    let rendered: Vec<Option<(Vec<Vec3>, RenderStats)>> = match pool {
+    let tile_stats: Vec<Option<RenderStats>> = match pool {
         Ok(pool) => pool.install(|| tiles.par_iter().with_max_len(1).map(render_tile).collect()),
         // No threads could be started: render on the calling thread (same pixels).
         Err(_) => tiles.iter().map(render_tile).collect(),
     };
 
-    let mut film = Film::new(settings.width, settings.height);
+    // Summed in tile order (integers, so any order would give the same totals).
     let mut stats = RenderStats::default();
-    for (rect, tile) in tiles.iter().zip(rendered) {
-        let (pixels, tile_stats) = tile.ok_or(Cancelled)?;
-        stats.add(&tile_stats);
-        paste(&mut film, rect, &pixels);
+    for tile in tile_stats {
+        stats.add(&tile.ok_or(Cancelled)?);
     }
-    Ok((film, stats))
+    Ok((film.into_inner().unwrap_or_else(PoisonError::into_inner), stats))
 }
 
 /// Renders only `rect` (clipped to the image) on the calling thread; its
