@@ -20,7 +20,11 @@ fn refused(text: &str) -> Vec<Diagnostic> {
 fn only(line: &str, kind: DiagnosticKind) -> Diagnostic {
     let text = format!("{HEAD}{line}\n");
     let diagnostics = refused(&text);
-    assert_eq!(diagnostics.len(), 1, "expected one diagnostic for `{line}`, got {diagnostics:#?}");
+    assert_eq!(
+        diagnostics.len(),
+        1,
+        "expected one diagnostic for `{line}`, got {diagnostics:#?}"
+    );
     let found = diagnostics.into_iter().next().unwrap();
     assert_eq!(found.kind, kind, "{found:#?}");
     found
@@ -65,7 +69,11 @@ fn missing_object_color() {
 fn extra_field_is_reported_on_it() {
     let d = only("A 0.2 255,255,255 7", DiagnosticKind::ExtraField);
     assert_eq!(d.span, Some(Span::new(4, 19, 1)));
-    assert!(d.message.contains("ambient light") && d.message.contains("`7`"), "{}", d.message);
+    assert!(
+        d.message.contains("ambient light") && d.message.contains("`7`"),
+        "{}",
+        d.message
+    );
     // Line 4 has a second A too, but an unreadable line is not counted as a duplicate.
 }
 
@@ -73,7 +81,10 @@ fn extra_field_is_reported_on_it() {
 fn extra_name_after_two_textures() {
     let text = format!("{HEAD}sp 0,0,0 5 255,0,0 m t b x\nM m 1,2,3 0\nTC t 0,0,0 9,9,9 1\nB b b.png\n");
     let diagnostics = refused(&text);
-    let extra: Vec<&Diagnostic> = diagnostics.iter().filter(|d| d.kind == DiagnosticKind::ExtraField).collect();
+    let extra: Vec<&Diagnostic> = diagnostics
+        .iter()
+        .filter(|d| d.kind == DiagnosticKind::ExtraField)
+        .collect();
     assert_eq!(extra.len(), 1, "{diagnostics:#?}");
     at(extra[0], 26, 1);
 }
@@ -87,7 +98,12 @@ fn malformed_number() {
 
 #[test]
 fn nan_inf_and_hex_are_not_numbers() {
-    for (text, word) in [("nan", "finite"), ("inf", "finite"), ("-infinity", "finite"), ("0x10", "hex")] {
+    for (text, word) in [
+        ("nan", "finite"),
+        ("inf", "finite"),
+        ("-infinity", "finite"),
+        ("0x10", "hex"),
+    ] {
         let d = only(&format!("sp 0,0,0 {text} 255,0,0"), DiagnosticKind::MalformedNumber);
         at(&d, 10, text.len() as u32);
         assert!(d.message.contains(word), "{}", d.message);
@@ -107,21 +123,35 @@ fn fractional_integer() {
 fn malformed_vector() {
     let d = only("sp 0,0 5 255,0,0", DiagnosticKind::MalformedVector);
     at(&d, 4, 3);
-    assert!(d.message.starts_with("sphere center must be three numbers"), "{}", d.message);
+    assert!(
+        d.message.starts_with("sphere center must be three numbers"),
+        "{}",
+        d.message
+    );
 }
 
 #[test]
 fn blanks_after_commas_are_one_error_with_a_fix() {
     let d = only("sp 0, 0, 1 5 255,0,0", DiagnosticKind::MalformedVector);
     at(&d, 4, 7);
-    assert!(d.help.as_deref().unwrap_or("").contains("remove the blanks after the commas"), "{d:#?}");
+    assert!(
+        d.help
+            .as_deref()
+            .unwrap_or("")
+            .contains("remove the blanks after the commas"),
+        "{d:#?}"
+    );
 }
 
 #[test]
 fn malformed_color_fraction_and_range() {
     let d = only("sp 0,0,0 5 255.0,0,0", DiagnosticKind::MalformedColor);
     at(&d, 12, 9);
-    assert!(d.message.contains("fraction") && d.message.contains("255.0"), "{}", d.message);
+    assert!(
+        d.message.contains("fraction") && d.message.contains("255.0"),
+        "{}",
+        d.message
+    );
     let d = only("sp 0,0,0 5 0,256,0", DiagnosticKind::MalformedColor);
     at(&d, 12, 7);
     assert!(d.message.contains("`256` is out of range"), "{}", d.message);
@@ -143,7 +173,11 @@ fn camera_limits_are_checked() {
     let d = &refused(text)[0];
     assert_eq!(d.kind, DiagnosticKind::OutOfRange);
     assert_eq!(d.span, Some(Span::new(2, 20, 10)));
-    assert!(d.message.contains("samples") && d.message.contains("1000000000"), "{}", d.message);
+    assert!(
+        d.message.contains("samples") && d.message.contains("1000000000"),
+        "{}",
+        d.message
+    );
     let text = "A 0.2 255,255,255\nC 0,0,-10 0,0,1 200\n";
     assert_eq!(refused(text)[0].kind, DiagnosticKind::OutOfRange);
 }
@@ -152,7 +186,10 @@ fn camera_limits_are_checked() {
 fn huge_resolution_is_refused() {
     let d = only("R 100000 100", DiagnosticKind::OutOfRange);
     at(&d, 3, 6);
-    assert_eq!(d.message, "resolution width must be an integer in 1..=16384, found 100000");
+    assert_eq!(
+        d.message,
+        "resolution width must be an integer in 1..=16384, found 100000"
+    );
     let both = refused(&format!("{HEAD}R 100000 100000\n"));
     let columns: Vec<Option<Span>> = both.iter().map(|d| d.span).collect();
     assert_eq!(columns, [Some(Span::new(4, 3, 6)), Some(Span::new(4, 10, 6))]);
@@ -162,10 +199,18 @@ fn huge_resolution_is_refused() {
 fn bad_direction() {
     let d = only("pl 0,0,0 0,0,0 255,0,0", DiagnosticKind::BadDirection);
     at(&d, 10, 5);
-    assert!(d.message.contains("plane normal") && d.message.contains("zero"), "{}", d.message);
+    assert!(
+        d.message.contains("plane normal") && d.message.contains("zero"),
+        "{}",
+        d.message
+    );
     let d = only("cy 0,0,0 2,0,0 1 1 255,0,0", DiagnosticKind::BadDirection);
     at(&d, 10, 5);
-    assert!(d.message.contains("cylinder axis") && d.message.contains("2,0,0"), "{}", d.message);
+    assert!(
+        d.message.contains("cylinder axis") && d.message.contains("2,0,0"),
+        "{}",
+        d.message
+    );
 }
 
 #[test]
@@ -217,7 +262,10 @@ fn duplicate_names() {
 
 #[test]
 fn undefined_material_lists_the_defined_ones() {
-    let d = only("sp 0,0,0 1 255,0,0 shiny\nM matte 1,2,3 0\nM glass 1,2,3 1", DiagnosticKind::UndefinedName);
+    let d = only(
+        "sp 0,0,0 1 255,0,0 shiny\nM matte 1,2,3 0\nM glass 1,2,3 1",
+        DiagnosticKind::UndefinedName,
+    );
     at(&d, 20, 5);
     assert_eq!(d.message, "sphere material `shiny` is not defined");
     let help = d.help.unwrap_or_default();
@@ -226,7 +274,10 @@ fn undefined_material_lists_the_defined_ones() {
 
 #[test]
 fn undefined_texture() {
-    let d = only("sp 0,0,0 1 255,0,0 m chek\nM m 1,2,3 0\nTC check 0,0,0 1,1,1 1", DiagnosticKind::UndefinedName);
+    let d = only(
+        "sp 0,0,0 1 255,0,0 m chek\nM m 1,2,3 0\nTC check 0,0,0 1,1,1 1",
+        DiagnosticKind::UndefinedName,
+    );
     at(&d, 22, 4);
     assert!(d.help.unwrap_or_default().contains("did you mean `check`?"));
 }
@@ -241,7 +292,10 @@ fn forward_references_are_fine() {
 
 #[test]
 fn texture_in_the_material_slot() {
-    let d = only("sp 0,0,0 1 255,0,0 Check\nTC Check 0,0,0 1,1,1 1", DiagnosticKind::WrongNameKind);
+    let d = only(
+        "sp 0,0,0 1 255,0,0 Check\nTC Check 0,0,0 1,1,1 1",
+        DiagnosticKind::WrongNameKind,
+    );
     at(&d, 20, 5);
     assert_eq!(d.message, "`Check` is a texture, not a material");
     let d = only("sp 0,0,0 1 255,0,0 m m\nM m 1,2,3 0", DiagnosticKind::WrongNameKind);
@@ -359,7 +413,10 @@ fn threads_above_32_are_clamped_with_a_warning() {
     assert_eq!(found[0].kind, DiagnosticKind::ThreadsClamped);
     assert_eq!(found[0].span, Some(Span::new(2, 26, 2)));
     let scene = Scene::from_str(text, "t.rt").unwrap();
-    assert_eq!((scene.camera().samples, scene.camera().bounces, scene.camera().threads), (Some(200), Some(3), Some(32)));
+    assert_eq!(
+        (scene.camera().samples, scene.camera().bounces, scene.camera().threads),
+        (Some(200), Some(3), Some(32))
+    );
 }
 
 #[test]
@@ -387,10 +444,14 @@ fn flat_bump_map_is_ineffective() {
 
 #[test]
 fn several_errors_are_all_reported_in_order() {
-    let text = "A 2 255,255,255\nC 0,0,-10 0,0,1 70\nsph 1,1,1 1 1,1,1\nsp 0,0,0 -3 255,0,0\ncy 0,0,0 0,1,0 1 255,0,0\n\
+    let text =
+        "A 2 255,255,255\nC 0,0,-10 0,0,1 70\nsph 1,1,1 1 1,1,1\nsp 0,0,0 -3 255,0,0\ncy 0,0,0 0,1,0 1 255,0,0\n\
                 tr 0,0,0 1,1,1 2,2,2 1,1,1\npl 0,0,0 0,1,0 256,0,0\n";
     let diagnostics = refused(text);
-    let found: Vec<(DiagnosticKind, u32)> = diagnostics.iter().map(|d| (d.kind, d.span.map_or(0, |s| s.line))).collect();
+    let found: Vec<(DiagnosticKind, u32)> = diagnostics
+        .iter()
+        .map(|d| (d.kind, d.span.map_or(0, |s| s.line)))
+        .collect();
     assert_eq!(
         found,
         [
@@ -492,7 +553,9 @@ fn png(pixels: [[u8; 3]; 4]) -> Vec<u8> {
         *pixel = image::Rgb(pixels[i]);
     }
     let mut bytes = Vec::new();
-    image.write_to(&mut Cursor::new(&mut bytes), image::ImageFormat::Png).unwrap();
+    image
+        .write_to(&mut Cursor::new(&mut bytes), image::ImageFormat::Png)
+        .unwrap();
     bytes
 }
 

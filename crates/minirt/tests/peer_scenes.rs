@@ -100,13 +100,18 @@ fn all_verdicts() -> Vec<Verdict> {
 
 fn is_broken(name: &str) -> bool {
     let lower = name.to_lowercase();
-    ["err", "invalid", "bad", "fail"].iter().any(|word| lower.contains(word))
+    ["err", "invalid", "bad", "fail"]
+        .iter()
+        .any(|word| lower.contains(word))
 }
 
 #[test]
 fn flomero_scenes_are_all_accepted_except_earth() {
     let verdicts = all_verdicts();
-    let flomero: Vec<&Verdict> = verdicts.iter().filter(|v| v.name.starts_with("flomero__miniRT")).collect();
+    let flomero: Vec<&Verdict> = verdicts
+        .iter()
+        .filter(|v| v.name.starts_with("flomero__miniRT"))
+        .collect();
     assert_eq!(flomero.len(), 10);
     for verdict in flomero {
         if verdict.name.ends_with("scenes/bonus/earth.rt") {
@@ -132,7 +137,11 @@ fn broken_scenes_are_refused() {
         let Err(error) = &verdict.outcome else {
             panic!("{} should be refused", verdict.name)
         };
-        assert!(error.errors().next().is_some(), "{} refused without an error", verdict.name);
+        assert!(
+            error.errors().next().is_some(),
+            "{} refused without an error",
+            verdict.name
+        );
     }
 }
 
@@ -198,7 +207,10 @@ fn compatibility_table() {
             }
             Ok(warnings) => {
                 counts.1 += 1;
-                (format!("accepted ({warnings} warning{})", if *warnings == 1 { "" } else { "s" }), String::new())
+                (
+                    format!("accepted ({warnings} warning{})", if *warnings == 1 { "" } else { "s" }),
+                    String::new(),
+                )
             }
             Err(error) => {
                 counts.2 += 1;
@@ -224,7 +236,10 @@ fn compatibility_table() {
         let old = std::fs::read_to_string(&doc).unwrap_or_default();
         let (head, tail) = match (old.find(BEGIN), old.find(END)) {
             (Some(b), Some(e)) => (old[..b].to_string(), old[e + END.len()..].to_string()),
-            _ => ("# Compatibility with other miniRT scenes\n\n".to_string(), "\n".to_string()),
+            _ => (
+                "# Compatibility with other miniRT scenes\n\n".to_string(),
+                "\n".to_string(),
+            ),
         };
         std::fs::write(&doc, format!("{head}{BEGIN}{table}{END}{tail}")).unwrap();
     }

@@ -79,8 +79,14 @@ fn one_megabyte_line() {
     let long = format!("A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\nsp {}\n", "9".repeat(1 << 20));
     let errors = read(&long).unwrap_err();
     assert_eq!(errors.diagnostics.len(), 1);
-    assert!(errors.diagnostics[0].message.len() < 200, "the message quotes the field in full");
-    let fields = format!("A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\nsp 0,0,0 1 1,1,1 {}\n", "ab ".repeat(300_000));
+    assert!(
+        errors.diagnostics[0].message.len() < 200,
+        "the message quotes the field in full"
+    );
+    let fields = format!(
+        "A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\nsp 0,0,0 1 1,1,1 {}\n",
+        "ab ".repeat(300_000)
+    );
     let errors = read(&fields).unwrap_err();
     assert_eq!(errors.diagnostics.len(), 1, "one error for all the extra fields");
     assert_eq!(errors.diagnostics[0].kind, DiagnosticKind::ExtraField);
@@ -93,8 +99,14 @@ fn one_megabyte_line() {
 fn huge_numbers_are_checked_not_trusted() {
     let head = "A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\n";
     assert!(read(&format!("{head}sp 0,0,0 1e308 1,1,1\n")).is_ok());
-    assert_eq!(error_kinds(&format!("{head}sp 0,0,0 1e309 1,1,1\n")), [DiagnosticKind::MalformedNumber]);
-    assert_eq!(error_kinds(&format!("{head}sp 1e400,0,0 1 1,1,1\n")), [DiagnosticKind::MalformedVector]);
+    assert_eq!(
+        error_kinds(&format!("{head}sp 0,0,0 1e309 1,1,1\n")),
+        [DiagnosticKind::MalformedNumber]
+    );
+    assert_eq!(
+        error_kinds(&format!("{head}sp 1e400,0,0 1 1,1,1\n")),
+        [DiagnosticKind::MalformedVector]
+    );
     assert_eq!(
         error_kinds(&format!("{head}R 100000 100000\n")),
         [DiagnosticKind::OutOfRange, DiagnosticKind::OutOfRange]
@@ -107,7 +119,10 @@ fn huge_numbers_are_checked_not_trusted() {
         error_kinds("A 0.2 255,255,255\nC 0,0,-10 0,0,1 70 99999999999999999999999999 1\n"),
         [DiagnosticKind::OutOfRange]
     );
-    assert_eq!(error_kinds(&format!("{head}R 0 -5\n")), [DiagnosticKind::OutOfRange, DiagnosticKind::OutOfRange]);
+    assert_eq!(
+        error_kinds(&format!("{head}R 0 -5\n")),
+        [DiagnosticKind::OutOfRange, DiagnosticKind::OutOfRange]
+    );
     assert_eq!(error_kinds(&format!("{head}cy 0,0,0 1e-320,0,0 1 1 1,1,1\n")), []);
 }
 

@@ -6,9 +6,12 @@
 //! - `TC`: solid checker of the world point nudged along the outward normal.
 //! - `TUC`: (u, v) checker on spheres ([`UvMapping::Sphere`]), `TC` elsewhere.
 //! - `TF`: bilinear image lookup. [`UvMapping::Sphere`] and [`UvMapping::Unit`]
-//!   use (u, v) ∈ [0, 1] as they are, wrapping u and clamping v;
+//!   use (u, v) ∈ [0, 1], wrapping u and clamping v;
 //!   [`UvMapping::Planar`] (world units) tiles the image every `scale` units,
-//!   wrapping both. Image row 0 is v = 0. Colors are used as they are.
+//!   wrapping both. On spheres image row 0 is v = 0 (north); on every other
+//!   shape v points up the image (row 0 at v = 1), so that with u to the
+//!   right and v up, as (tangent, bitangent) appear seen from the front,
+//!   pictures are upright and never mirrored. Colors are used as they are.
 //! - `B`: luminance gradient, see [`bump`]; on planar mappings the height
 //!   image tiles every [`PLANAR_BUMP_SPAN`] world units.
 
@@ -134,8 +137,8 @@ impl Texturing {
                 pick(odd_cell, even, odd)
             }
             PreparedTexture::Image { map, scale } => {
-                let (uv, edge) = texture_coordinates(surface, scale);
-                self.color_maps[map].sample(uv.x, uv.y, edge)
+                let placement = place(surface, scale);
+                self.color_maps[map].sample(placement.at.x, placement.at.y, placement.edge)
             }
             PreparedTexture::Missing => MISSING_TEXTURE_COLOR,
         }
@@ -152,8 +155,11 @@ impl Texturing {
         else {
             return normal;
         };
-        let (uv, edge) = texture_coordinates(surface, PLANAR_BUMP_SPAN);
-        let gradient = self.height_maps[map].gradient(uv.x, uv.y, edge);
+        let placement = place(surface, PLANAR_BUMP_SPAN);
+        let (along_columns, along_rows) =
+            self.height_maps[map].gradient(placement.at.x, placement.at.y, placement.edge);
+        // Per unit of image coordinates → per unit of (u, v).
+        let gradient = (along_columns, along_rows * placement.rows_per_v);
         bump::tilt_normal(
             normal,
             surface.normal,
@@ -165,13 +171,39 @@ impl Texturing {
     }
 }
 
-/// Texture coordinates (one copy of the image spans [0, 1]) and the vertical
-/// edge rule for `surface`; `planar_span` is the world size of one copy on
-/// planar mappings.
-fn texture_coordinates(surface: &SurfacePoint, planar_span: f32) -> (Vec2, VerticalEdge) {
+/// Where on one copy of an image a surface point falls: (x, y) with x along
+/// the image's columns and y down its rows, both spanning [0, 1] per copy.
+#[derive(Debug, Clone, Copy)]
+struct ImagePlacement {
+    /// Image coordinates.
+    at: Vec2,
+    /// Whether rows wrap (tiling) or clamp.
+    edge: VerticalEdge,
+    /// dy/dv: +1 when rows grow with v (spheres), −1 when v points up the
+    /// image (every other shape).
+    rows_per_v: f32,
+}
+
+/// The image placement of `surface`; `planar_span` is the world size of one
+/// copy on planar mappings.
+fn place(surface: &SurfacePoint, planar_span: f32) -> ImagePlacement {
+    let uv = surface.uv;
     match surface.mapping {
-        UvMapping::Sphere | UvMapping::Unit => (surface.uv, VerticalEdge::Clamp),
-        UvMapping::Planar => (surface.uv / planar_span, VerticalEdge::Wrap),
+        UvMapping::Sphere => ImagePlacement {
+            at: uv,
+            edge: VerticalEdge::Clamp,
+            rows_per_v: 1.0,
+        },
+        UvMapping::Unit => ImagePlacement {
+            at: Vec2::new(uv.x, 1.0 - uv.y),
+            edge: VerticalEdge::Clamp,
+            rows_per_v: -1.0,
+        },
+        UvMapping::Planar => ImagePlacement {
+            at: Vec2::new(uv.x, -uv.y) / planar_span,
+            edge: VerticalEdge::Wrap,
+            rows_per_v: -1.0,
+        },
     }
 }
 

@@ -133,7 +133,10 @@ pub fn direction(
             Diagnostic::error(
                 DiagnosticKind::BadDirection,
                 Some(value.span),
-                format!("{element} {field} must not be the zero vector, found {}", vector_text(value.value)),
+                format!(
+                    "{element} {field} must not be the zero vector, found {}",
+                    vector_text(value.value)
+                ),
             )
             .with_help("give the direction it points to, e.g. `0,1,0`"),
         );
@@ -161,7 +164,10 @@ mod tests {
         assert_eq!(d[0].kind, DiagnosticKind::OutOfRange);
         assert_eq!(number(&mut d, "light", "intensity", at(1.0), Rule::Unit), Some(1.0));
         assert_eq!(number(&mut d, "light", "intensity", at(1.5), Rule::Unit), None);
-        assert_eq!(number(&mut d, "camera", "fov", at(180.0), Rule::UpTo(180.0)), Some(180.0));
+        assert_eq!(
+            number(&mut d, "camera", "fov", at(180.0), Rule::UpTo(180.0)),
+            Some(180.0)
+        );
         assert_eq!(number(&mut d, "camera", "fov", at(0.0), Rule::UpTo(180.0)), None);
         assert_eq!(number(&mut d, "sphere", "diameter", at(-1e308), Rule::Positive), None);
         assert!(d.last().is_some_and(|e| e.message.ends_with("found -1e308")));
@@ -170,8 +176,14 @@ mod tests {
     #[test]
     fn integers() {
         let mut d = Vec::new();
-        assert_eq!(integer(&mut d, "camera", "samples", at(4096), 1, Some(4096)), Some(4096));
-        assert_eq!(integer(&mut d, "camera", "samples", at(1_000_000_000), 1, Some(4096)), None);
+        assert_eq!(
+            integer(&mut d, "camera", "samples", at(4096), 1, Some(4096)),
+            Some(4096)
+        );
+        assert_eq!(
+            integer(&mut d, "camera", "samples", at(1_000_000_000), 1, Some(4096)),
+            None
+        );
         assert_eq!(integer(&mut d, "camera", "threads", at(i64::MAX), 1, None), None);
         assert_eq!(d.len(), 2);
         assert!(d[0].message.contains("1..=4096, found 1000000000"));

@@ -94,7 +94,13 @@ pub fn decode(bytes: &[u8], source: &str) -> Result<Image, String> {
     let rgb = decoded.into_rgb8();
     let texels = rgb
         .pixels()
-        .map(|p| [f32::from(p[0]) / 255.0, f32::from(p[1]) / 255.0, f32::from(p[2]) / 255.0])
+        .map(|p| {
+            [
+                f32::from(p[0]) / 255.0,
+                f32::from(p[1]) / 255.0,
+                f32::from(p[2]) / 255.0,
+            ]
+        })
         .collect();
     Ok(Image {
         source: source.to_string(),

@@ -50,7 +50,9 @@ fn duplicate_name(what: &str, name: Spanned<&str>, first_line: u32) -> Diagnosti
         Some(name.span),
         format!("{what} name `{}` is already defined", name.value),
     )
-    .with_help(format!("the first definition is on line {first_line}; give this one another name"))
+    .with_help(format!(
+        "the first definition is on line {first_line}; give this one another name"
+    ))
 }
 
 impl<'a> Names<'a> {
@@ -110,7 +112,10 @@ impl<'a> Names<'a> {
                 diagnostics.push(Diagnostic::error(
                     DiagnosticKind::Asset,
                     Some(path.span),
-                    format!("{element} `{}`: image `{}` cannot be used: {why}", texture.name.value, path.value),
+                    format!(
+                        "{element} `{}`: image `{}` cannot be used: {why}",
+                        texture.name.value, path.value
+                    ),
                 ));
                 None
             }
@@ -309,7 +314,10 @@ impl<'a> Names<'a> {
             (Some((_, known)), _) => format!("did you mean `{known}`? defined {what}s: {}", listed(defined)),
             (None, false) => format!("defined {what}s: {}", listed(defined)),
             (None, true) if what == "material" => {
-                format!("no material is defined; add a line such as `M {} 255,255,255 0`", name.value)
+                format!(
+                    "no material is defined; add a line such as `M {} 255,255,255 0`",
+                    name.value
+                )
             }
             (None, true) => format!(
                 "no texture is defined; add a line such as `TC {} 255,255,255 0,0,0 1`",

@@ -57,7 +57,11 @@ fn objects(desc: &SceneDesc<'_>, names: &Names<'_>, diagnostics: &mut Vec<Diagno
         };
         if let (Some((_, texture_span)), Some(material)) = (slots.texture, slots.material) {
             if names.reflection(material) >= 1.0 {
-                diagnostics.push(ineffective_on_mirror(object.shape.element(), texture_span, names.material_name(material)));
+                diagnostics.push(ineffective_on_mirror(
+                    object.shape.element(),
+                    texture_span,
+                    names.material_name(material),
+                ));
             }
         }
         objects.push(Object {

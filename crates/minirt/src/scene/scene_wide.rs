@@ -41,7 +41,12 @@ pub fn ambient(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Optio
         return None;
     };
     for extra in &desc.ambients[1..] {
-        diagnostics.push(duplicate(extra.span, "the ambient light `A`", first.span, "a scene has exactly one"));
+        diagnostics.push(duplicate(
+            extra.span,
+            "the ambient light `A`",
+            first.span,
+            "a scene has exactly one",
+        ));
     }
     let AmbientDesc { ratio, color, .. } = *first;
     let ratio = checks::number(diagnostics, "ambient light", "ratio", ratio, Rule::Unit)?;
@@ -119,7 +124,10 @@ pub fn cameras(
                     if kept.len() == 1 { "" } else { "s" }
                 ),
             )
-            .with_help(format!("cameras are numbered from 0 to {}, in file order", kept.len() - 1)),
+            .with_help(format!(
+                "cameras are numbered from 0 to {}, in file order",
+                kept.len() - 1
+            )),
         );
         return None;
     }
@@ -205,10 +213,22 @@ pub fn lights(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Vec<Li
 pub fn resolution(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Option<Resolution> {
     let first: &ResolutionDesc = desc.resolutions.first()?;
     for extra in &desc.resolutions[1..] {
-        diagnostics.push(duplicate(extra.span, "the resolution `R`", first.span, "a scene has at most one"));
+        diagnostics.push(duplicate(
+            extra.span,
+            "the resolution `R`",
+            first.span,
+            "a scene has at most one",
+        ));
     }
     let width = checks::integer(diagnostics, "resolution", "width", first.width, 1, Some(MAX_RESOLUTION));
-    let height = checks::integer(diagnostics, "resolution", "height", first.height, 1, Some(MAX_RESOLUTION));
+    let height = checks::integer(
+        diagnostics,
+        "resolution",
+        "height",
+        first.height,
+        1,
+        Some(MAX_RESOLUTION),
+    );
     Some(Resolution {
         width: width?,
         height: height?,
