@@ -7,6 +7,7 @@
 use minirt::scene::{AssetLoader, FileLoader, LoadOptions, LoadedAsset};
 use minirt::{DiagnosticKind, Scene, SceneError};
 use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
 
 /// Scenes in the current or older 42 subject's syntax that must be accepted
 /// (folder/path under `peer-scenes`).
@@ -90,12 +91,16 @@ fn scenes_under(dir: &Path, found: &mut Vec<PathBuf>) {
     }
 }
 
-fn all_verdicts() -> Vec<Verdict> {
-    let root = peer_root();
-    let mut scenes = Vec::new();
-    scenes_under(&root, &mut scenes);
-    assert!(scenes.len() > 100, "only {} peer scenes found", scenes.len());
-    scenes.iter().map(|scene| read(&root, scene)).collect()
+/// Every peer scene's verdict, computed once for all the tests.
+fn all_verdicts() -> &'static [Verdict] {
+    static VERDICTS: OnceLock<Vec<Verdict>> = OnceLock::new();
+    VERDICTS.get_or_init(|| {
+        let root = peer_root();
+        let mut scenes = Vec::new();
+        scenes_under(&root, &mut scenes);
+        assert!(scenes.len() > 100, "only {} peer scenes found", scenes.len());
+        scenes.iter().map(|scene| read(&root, scene)).collect()
+    })
 }
 
 fn is_broken(name: &str) -> bool {
@@ -158,7 +163,7 @@ fn subject_scenes_are_accepted() {
 
 #[test]
 fn refusals_name_what_is_wrong() {
-    for verdict in all_verdicts() {
+    for verdict in all_verdicts().iter() {
         if let Err(error) = &verdict.outcome {
             for d in error.errors() {
                 assert!(!d.message.is_empty(), "{}", verdict.name);
@@ -199,7 +204,7 @@ fn compatibility_table() {
     let verdicts = all_verdicts();
     let mut rows = String::new();
     let mut folders: Vec<(String, usize, usize)> = Vec::new();
-    for verdict in &verdicts {
+    for verdict in verdicts {
         let folder = verdict.name.split('/').next().unwrap_or("").to_string();
         if folders.last().map(|(f, _, _)| f.as_str()) != Some(folder.as_str()) {
             folders.push((folder, 0, 0));
