@@ -159,21 +159,23 @@ fn resolve_camera(camera: &CameraDesc, diagnostics: &mut Vec<Diagnostic>) -> Opt
     };
     let samples = optional(camera.samples, "samples", 1, Some(4096));
     let bounces = optional(camera.bounces, "bounces", 0, Some(64));
-    let requested_threads = camera.threads.map(|t| (t.value, t.span));
-    let mut threads = optional(camera.threads, "threads", 1, None);
-    if let (Some(count), Some((_, span))) = (threads, requested_threads) {
-        if count > MAX_THREADS {
+    let threads = match camera.threads {
+        Some(requested) if requested.value > i64::from(MAX_THREADS) => {
             diagnostics.push(
                 Diagnostic::warning(
                     DiagnosticKind::ThreadsClamped,
-                    Some(span),
-                    format!("camera threads {count} is more than {MAX_THREADS}; using {MAX_THREADS}"),
+                    Some(requested.span),
+                    format!(
+                        "camera threads {} is more than {MAX_THREADS}; using {MAX_THREADS}",
+                        requested.value
+                    ),
                 )
                 .with_help(format!("ask for at most {MAX_THREADS} threads")),
             );
-            threads = Some(MAX_THREADS);
+            Some(MAX_THREADS)
         }
-    }
+        requested => optional(requested, "threads", 1, None),
+    };
     if !ok {
         return None;
     }
