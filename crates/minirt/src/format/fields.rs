@@ -101,18 +101,53 @@ pub fn integer(text: &str) -> Result<i64, Problem> {
     Err(number_problem(text))
 }
 
+/// The parts of a comma-joined field: where its first two commas are, how
+/// many commas it has, and whether blanks are inside (one pass over the bytes).
+struct CommaParts {
+    commas: [usize; 2],
+    count: usize,
+    blank: bool,
+}
+
+/// Scans `text` once for commas and blanks.
+fn comma_parts(text: &str) -> CommaParts {
+    let mut parts = CommaParts {
+        commas: [0; 2],
+        count: 0,
+        blank: false,
+    };
+    for (index, byte) in text.bytes().enumerate() {
+        match byte {
+            b',' => {
+                if parts.count < 2 {
+                    parts.commas[parts.count] = index;
+                }
+                parts.count += 1;
+            }
+            b' ' | b'\t' => parts.blank = true,
+            _ => {}
+        }
+    }
+    parts
+}
+
+/// Number of commas in `text`.
+pub fn comma_count(text: &str) -> usize {
+    text.bytes().filter(|&b| b == b',').count()
+}
+
 /// Splits `text` on commas into exactly three parts, or says why not.
-fn three_parts<'a>(text: &'a str, what: &str, example: &str) -> Result<[&'a str; 3], String> {
-    let mut parts = text.split(',');
-    let (Some(a), Some(b), Some(c), None) = (parts.next(), parts.next(), parts.next(), parts.next()) else {
-        let count = text.split(',').count();
+fn three_parts<'a>(text: &'a str, parts: &CommaParts, what: &str, example: &str) -> Result<[&'a str; 3], String> {
+    if parts.count != 2 {
+        let count = parts.count + 1;
         return Err(format!(
             "must be {what} joined by commas (`{example}`), found {count} part{} in `{}`",
             if count == 1 { "" } else { "s" },
             shown(text)
         ));
-    };
-    Ok([a, b, c])
+    }
+    let [first, second] = parts.commas;
+    Ok([&text[..first], &text[first + 1..second], &text[second + 1..]])
 }
 
 /// The help given when blanks split a vector or color into several fields.
@@ -120,14 +155,15 @@ pub const BLANKS_AFTER_COMMAS: &str = "remove the blanks after the commas";
 
 /// A V3: three Numbers joined by commas, no blanks inside (`-50.0,0,20`).
 pub fn vector(text: &str) -> Result<[f64; 3], Problem> {
-    if text.contains(", ") || text.contains(" ,") || text.contains(",\t") || text.contains("\t,") {
+    let commas = comma_parts(text);
+    if commas.blank {
         return Err(Problem::new(
             DiagnosticKind::MalformedVector,
             format!("has blanks after its commas: `{}`", shown(text)),
         )
         .with_help(format!("{BLANKS_AFTER_COMMAS}: `{}`", shown(&without_blanks(text)))));
     }
-    let parts = three_parts(text, "three numbers", "x,y,z")
+    let parts = three_parts(text, &commas, "three numbers", "x,y,z")
         .map_err(|detail| Problem::new(DiagnosticKind::MalformedVector, detail))?;
     let mut values = [0.0; 3];
     for (value, part) in values.iter_mut().zip(parts) {
@@ -163,11 +199,12 @@ fn without_blanks(text: &str) -> String {
 /// An RGB: three integers in 0..=255 joined by commas (`255,128,0`).
 pub fn color(text: &str) -> Result<Rgb, Problem> {
     let malformed = |detail: String| Problem::new(DiagnosticKind::MalformedColor, detail);
-    if text.contains(", ") || text.contains(" ,") || text.contains(",\t") || text.contains("\t,") {
+    let commas = comma_parts(text);
+    if commas.blank {
         return Err(malformed(format!("has blanks after its commas: `{}`", shown(text)))
             .with_help(format!("{BLANKS_AFTER_COMMAS}: `{}`", shown(&without_blanks(text)))));
     }
-    let parts = three_parts(text, "three integers in 0..=255", "r,g,b").map_err(malformed)?;
+    let parts = three_parts(text, &commas, "three integers in 0..=255", "r,g,b").map_err(malformed)?;
     let mut channels = [0u8; 3];
     for (channel, part) in channels.iter_mut().zip(parts) {
         *channel = match integer(part) {

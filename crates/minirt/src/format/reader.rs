@@ -101,14 +101,14 @@ impl<'a, 'd> LineReader<'a, 'd> {
     /// or the next field starts with one.
     fn joined(&mut self, first: Field<'a>) -> Field<'a> {
         let mut last = first;
-        let mut commas = first.text.matches(',').count();
+        let mut commas = fields::comma_count(first.text);
         while commas < 2 || last.text.ends_with(',') {
             let mut look = self.fields.clone();
             let Some(next) = look.next() else { break };
             if !(last.text.ends_with(',') || next.text.starts_with(',')) {
                 break;
             }
-            commas += next.text.matches(',').count();
+            commas += fields::comma_count(next.text);
             self.fields = look;
             self.last = next.span;
             last = next;
