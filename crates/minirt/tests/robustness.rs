@@ -91,6 +91,17 @@ fn one_megabyte_line() {
     let errors = read(&fields).unwrap_err();
     assert_eq!(errors.diagnostics.len(), 1, "one error for all the extra fields");
     assert_eq!(errors.diagnostics[0].kind, DiagnosticKind::ExtraField);
+    let accents = format!(
+        "A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\nsp 0,0,0 1 1,1,1 {}\n",
+        "é ".repeat(300_000)
+    );
+    let started = std::time::Instant::now();
+    let errors = read(&accents).unwrap_err();
+    assert_eq!(errors.diagnostics.len(), 1);
+    assert!(
+        started.elapsed().as_secs() < 5,
+        "columns of a long non-ASCII line are counted in quadratic time"
+    );
     let identifier = "x".repeat(1 << 20);
     let errors = read(&identifier).unwrap_err();
     assert!(errors.diagnostics.iter().all(|d| d.message.len() < 300));

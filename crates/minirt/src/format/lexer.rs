@@ -31,6 +31,8 @@ impl<'a> Line<'a> {
             position: 0,
             line: self.number,
             ascii: self.text.is_ascii(),
+            counted_bytes: 0,
+            counted_chars: 0,
         }
     }
 }
@@ -83,21 +85,31 @@ pub struct Fields<'a> {
     position: usize,
     line: u32,
     ascii: bool,
+    /// For non-ASCII lines: characters counted in the first `counted_bytes`
+    /// bytes (fields are visited left to right, so counting stays linear).
+    counted_bytes: usize,
+    counted_chars: usize,
 }
 
 impl<'a> Fields<'a> {
     /// The 1-based character column of byte offset `byte` in the line.
-    fn column(&self, byte: usize) -> u32 {
+    fn column(&mut self, byte: usize) -> u32 {
         let chars = if self.ascii {
             byte
         } else {
-            self.text[..byte].chars().count()
+            if byte < self.counted_bytes {
+                self.counted_bytes = 0;
+                self.counted_chars = 0;
+            }
+            self.counted_chars += self.text[self.counted_bytes..byte].chars().count();
+            self.counted_bytes = byte;
+            self.counted_chars
         };
         u32::try_from(chars).unwrap_or(u32::MAX).saturating_add(1)
     }
 
     /// A span covering bytes `start..end` of the line.
-    pub fn span_of(&self, start: usize, end: usize) -> Span {
+    fn span_of(&mut self, start: usize, end: usize) -> Span {
         let column = self.column(start);
         let len = if self.ascii {
             end - start
