@@ -573,3 +573,33 @@ impl AssetLoader for PngLoader {
         })
     }
 }
+
+#[test]
+fn messages_read_well_after_error_colon() {
+    let text = "A 2 255,255,255\nC 0,0,-10 0,0,0 180 0 99 64\nC 1,1,1 0,0,1 70\nsph 1\nSP 1\nsp 0, 0, 1 5 1,1,1 a b c d\n\
+                cy 0,0,0 0,2,0 -1 0 1.5,0,0\ntr 0,0,0 0,0,0 0,0,0 1,1,1 m\nM m 1,1,1 2\nM m 1,1,1 0\nMA x 1,1,1 0 2 2 0\n\
+                TF t t.png -1\nTC c 1,1,1 1,1,1 0\nB b b.png 0\nR 0 99999\nR 1 1\nL 0,0,0 nan 300,0,0\nsq 0,0,0 1,1,1 0 1,1,1 c m\n";
+    let diagnostics = refused(text);
+    assert!(diagnostics.len() >= 25, "{}", diagnostics.len());
+    for d in &diagnostics {
+        let first = d.message.chars().next().unwrap_or('?');
+        assert!(!first.is_uppercase(), "message starts with a capital: {}", d.message);
+        assert!(!d.message.ends_with('.'), "message ends with a period: {}", d.message);
+        if let Some(help) = &d.help {
+            assert!(!help.ends_with('.'), "help ends with a period: {help}");
+        }
+    }
+}
+
+#[test]
+fn a_line_with_a_bad_color_still_has_its_shape_checked() {
+    let diagnostics = refused(&format!("{HEAD}pl 0,0,0 0,0,0 255,255,256\n"));
+    let found: Vec<(DiagnosticKind, Option<Span>)> = diagnostics.iter().map(|d| (d.kind, d.span)).collect();
+    assert_eq!(
+        found,
+        [
+            (DiagnosticKind::BadDirection, Some(Span::new(4, 10, 5))),
+            (DiagnosticKind::MalformedColor, Some(Span::new(4, 16, 11))),
+        ]
+    );
+}

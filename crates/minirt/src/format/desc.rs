@@ -45,6 +45,10 @@ pub struct SceneDesc<'a> {
     /// Lines that were recognized but could not be read; the resolver uses
     /// them to avoid follow-up errors (a missing `C` when the `C` line is malformed).
     pub unreadable: Vec<Unreadable<'a>>,
+    /// Shapes whose own fields were readable on an object line with other
+    /// errors (a bad color): the resolver still checks their ranges, so that
+    /// every problem of the line is reported at once.
+    pub partial_shapes: Vec<ShapeDesc>,
     /// Number of lines holding an element (readable or not); 0 means an empty scene.
     pub element_lines: usize,
 }

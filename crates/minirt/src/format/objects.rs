@@ -25,11 +25,15 @@ fn finish_object<'a>(
             });
             Ok(())
         }
-        (_, _, Some((_, names))) => {
-            desc.object_names.truncate(names.start as usize);
+        (_, shape, appearance) => {
+            if let Some((_, names)) = appearance {
+                desc.object_names.truncate(names.start as usize);
+            }
+            if let Some(shape) = shape {
+                desc.partial_shapes.push(shape);
+            }
             Err(None)
         }
-        _ => Err(None),
     }
 }
 

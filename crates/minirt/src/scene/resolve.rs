@@ -25,6 +25,9 @@ pub fn resolve(
     let mut images = ImageCache::new(options.loader);
     let names = Names::resolve(desc, &mut images, diagnostics);
     let objects = objects(desc, &names, diagnostics);
+    for shape in &desc.partial_shapes {
+        let _ = shapes::shape(shape, diagnostics);
+    }
     let errors_after = diagnostics.iter().filter(|d| d.is_error()).count();
     let (Some(ambient), Some((cameras, active_camera)), true) = (ambient, cameras, errors_after == errors_before)
     else {
