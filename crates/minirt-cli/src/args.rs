@@ -3,20 +3,31 @@
 //! any scene is read.
 
 use clap::{Args, Parser, Subcommand};
+use std::ffi::OsString;
 use std::path::PathBuf;
 
 /// Exact CPU ray tracer for .rt (miniRT) scene files.
 #[derive(Debug, Parser)]
-#[command(name = "minirt", version, about, args_conflicts_with_subcommands = true)]
+#[command(name = "minirt", version, about)]
 #[command(after_help = "Exit status: 0 success, 1 the scene has errors, 2 bad command line, \
 3 the output could not be written, 130 interrupted.\n\n`minirt SCENE.rt` is `minirt render SCENE.rt`.")]
 pub struct Cli {
     /// What to do.
     #[command(subcommand)]
-    pub command: Option<Command>,
-    /// Without a subcommand: render this scene (same flags as `render`).
-    #[command(flatten)]
-    pub render: Option<RenderArgs>,
+    pub command: Command,
+}
+
+/// The names that start a subcommand (or ask clap for help or the version).
+const COMMAND_WORDS: &[&str] = &["check", "render", "help", "-h", "--help", "-V", "--version"];
+
+/// `minirt SCENE.rt …` means `minirt render SCENE.rt …`: inserts `render`
+/// when the first argument is not a subcommand or a help/version flag.
+pub fn with_default_command(mut args: Vec<OsString>) -> Vec<OsString> {
+    let first = args.get(1).and_then(|a| a.to_str());
+    if args.len() > 1 && !first.is_some_and(|a| COMMAND_WORDS.contains(&a)) {
+        args.insert(1, OsString::from("render"));
+    }
+    args
 }
 
 /// The subcommands.

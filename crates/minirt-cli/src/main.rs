@@ -16,16 +16,10 @@ use clap::Parser;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
-    let result = match (&cli.command, &cli.render) {
-        (Some(Command::Check(args)), _) => check::run(args),
-        (Some(Command::Render(args)), _) => render_cmd::run(args),
-        (None, Some(args)) => render_cmd::run(args),
-        (None, None) => {
-            use clap::CommandFactory;
-            let _ = Cli::command().print_help();
-            return ExitCode::from(exit::USAGE);
-        }
+    let cli = Cli::parse_from(args::with_default_command(std::env::args_os().collect()));
+    let result = match &cli.command {
+        Command::Check(args) => check::run(args),
+        Command::Render(args) => render_cmd::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

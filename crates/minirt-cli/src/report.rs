@@ -105,7 +105,9 @@ mod tests {
     #[test]
     fn strict_prints_warnings_as_errors() {
         let d = Diagnostic::warning(DiagnosticKind::FovClamped, Some(Span::new(1, 15, 3)), "fov 180");
-        assert!(format_diagnostics("s.rt", "C 0,0,0 0,0,1 180", &[d.clone()], false).contains(": warning: "));
+        assert!(
+            format_diagnostics("s.rt", "C 0,0,0 0,0,1 180", std::slice::from_ref(&d), false).contains(": warning: ")
+        );
         assert!(format_diagnostics("s.rt", "C 0,0,0 0,0,1 180", &[d], true).contains(": error: "));
     }
 }

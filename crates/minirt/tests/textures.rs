@@ -125,8 +125,8 @@ fn camera_ray(direction: DVec3, fov_degrees: f64, width: u32, height: u32, x: u3
 
 /// The coordinate image's bilinear value at image coordinates (x, y) ∈ [0, 1]
 /// (y down the rows), clamped in y, as (red, green) in 0..=255 units (valid
-/// away from the x seam). Spheres use (u, v) as they are; other shapes have v
-/// pointing up the image: y = 1 − v.
+/// away from the x seam). Every shape uses (u, v) as they are: x = u, y = v
+/// (row 0 at v = 0), or (u, v) / scale tiled on planes.
 fn coordinate_texel(x: f64, y: f64) -> (f64, f64) {
     let red = 256.0 * x - 0.5;
     let green = (256.0 * y - 0.5).clamp(0.0, 255.0);
@@ -403,7 +403,7 @@ fn check_triangle_mapping(pipeline: Pipeline) {
         let weight_c = (b - a).cross(point - a).dot(normal) / area_squared;
         let inside = 0.02;
         (weight_b > inside && weight_c > inside && weight_b + weight_c < 1.0 - inside)
-            .then(|| coordinate_texel(weight_b, 1.0 - weight_c))
+            .then(|| coordinate_texel(weight_b, weight_c))
     });
     assert!(checked > 30, "only {checked} pixels on the triangle");
 }
@@ -449,7 +449,7 @@ fn check_cylinder_mapping(pipeline: Pipeline) {
             return None; // caps, outline
         }
         let u = fraction((-point.z).atan2(point.x) / (2.0 * PI));
-        off_seam(u).then(|| coordinate_texel(u, 1.0 - (point.y + 1.0) / 2.0))
+        off_seam(u).then(|| coordinate_texel(u, (point.y + 1.0) / 2.0))
     });
     assert!(checked > 30, "only {checked} pixels on the cylinder side");
 }
@@ -467,7 +467,7 @@ fn rendered_image_on_a_cylinder_wraps_once_around_with_v_along_the_axis() {
 fn check_plane_mapping(pipeline: Pipeline) {
     // Floor through (0,−1,0) with normal +Y: u along +X, v along −Z (the plane
     // tangent frame); one copy of the image every 4 units, wrapping both ways,
-    // v pointing up the image (so rows grow along +Z, towards the viewer).
+    // rows growing with v, i.e. along −Z (the floor's bitangent).
     let eye = DVec3::new(0.7, 2.0, 3.0);
     let case = Case {
         eye,
@@ -488,7 +488,7 @@ fn check_plane_mapping(pipeline: Pipeline) {
             return None;
         }
         let point = eye + ray * ((-1.0 - eye.y) / ray.y);
-        let (x, y) = (fraction(point.x / 4.0), fraction(point.z / 4.0));
+        let (x, y) = (fraction(point.x / 4.0), fraction(-point.z / 4.0));
         (off_seam(x) && off_seam(y)).then(|| coordinate_texel(x, y))
     });
     assert!(checked > 100, "only {checked} floor pixels");

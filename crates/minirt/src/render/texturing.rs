@@ -8,10 +8,9 @@
 //! - `TF`: bilinear image lookup. [`UvMapping::Sphere`] and [`UvMapping::Unit`]
 //!   use (u, v) ∈ [0, 1], wrapping u and clamping v;
 //!   [`UvMapping::Planar`] (world units) tiles the image every `scale` units,
-//!   wrapping both. On spheres image row 0 is v = 0 (north); on every other
-//!   shape v points up the image (row 0 at v = 1), so that with u to the
-//!   right and v up, as (tangent, bitangent) appear seen from the front,
-//!   pictures are upright and never mirrored. Colors are used as they are.
+//!   wrapping both. On every shape image column grows with u and row with v,
+//!   row 0 at v = 0 (the north pole on spheres), exactly as FORMAT.md
+//!   prescribes (no flip). Colors are used as they are.
 //! - `B`: luminance gradient, see [`bump`]; on planar mappings the height
 //!   image tiles every [`PLANAR_BUMP_SPAN`] world units.
 
@@ -158,8 +157,8 @@ impl Texturing {
         let placement = place(surface, PLANAR_BUMP_SPAN);
         let (along_columns, along_rows) =
             self.height_maps[map].gradient(placement.at.x, placement.at.y, placement.edge);
-        // Per unit of image coordinates → per unit of (u, v).
-        let gradient = (along_columns, along_rows * placement.rows_per_v);
+        // Image coordinates grow with (u, v) on every mapping (rows with v).
+        let gradient = (along_columns, along_rows);
         bump::tilt_normal(
             normal,
             surface.normal,
@@ -179,9 +178,6 @@ struct ImagePlacement {
     at: Vec2,
     /// Whether rows wrap (tiling) or clamp.
     edge: VerticalEdge,
-    /// dy/dv: +1 when rows grow with v (spheres), −1 when v points up the
-    /// image (every other shape).
-    rows_per_v: f32,
 }
 
 /// The image placement of `surface`; `planar_span` is the world size of one
@@ -189,20 +185,13 @@ struct ImagePlacement {
 fn place(surface: &SurfacePoint, planar_span: f32) -> ImagePlacement {
     let uv = surface.uv;
     match surface.mapping {
-        UvMapping::Sphere => ImagePlacement {
+        UvMapping::Sphere | UvMapping::Unit => ImagePlacement {
             at: uv,
             edge: VerticalEdge::Clamp,
-            rows_per_v: 1.0,
-        },
-        UvMapping::Unit => ImagePlacement {
-            at: Vec2::new(uv.x, 1.0 - uv.y),
-            edge: VerticalEdge::Clamp,
-            rows_per_v: -1.0,
         },
         UvMapping::Planar => ImagePlacement {
-            at: Vec2::new(uv.x, -uv.y) / planar_span,
+            at: uv / planar_span,
             edge: VerticalEdge::Wrap,
-            rows_per_v: -1.0,
         },
     }
 }

@@ -119,15 +119,13 @@ pub fn cameras(
                 DiagnosticKind::NoSuchCamera,
                 None,
                 format!(
-                    "camera index {active} does not exist: the scene has {} camera{}",
+                    "camera {} was asked for, but the scene has {} camera{}",
+                    active + 1,
                     kept.len(),
                     if kept.len() == 1 { "" } else { "s" }
                 ),
             )
-            .with_help(format!(
-                "cameras are numbered from 0 to {}, in file order",
-                kept.len() - 1
-            )),
+            .with_help(format!("cameras are numbered from 1 to {}, in file order", kept.len())),
         );
         return None;
     }

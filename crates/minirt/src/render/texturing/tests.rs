@@ -100,9 +100,9 @@ fn image_texture_on_unit_mapping_reads_the_prescribed_texel() {
     for &(u, v) in &[(0.1, 0.2), (0.5, 0.5), (0.73, 0.91), (0.33, 0.004)] {
         let point = surface(Vec3::ZERO, Vec3::Y, Vec2::new(u, v), UvMapping::Unit);
         let color = texturing.color(TextureId(0), &point);
-        // Bilinear between texel centers: x = 256·u − 0.5; v points up the image, clamped.
+        // Bilinear between texel centers: x = 256·u − 0.5, y = 256·v − 0.5 (rows grow with v), clamped.
         let expected_x = 256.0 * u - 0.5;
-        let expected_y = (256.0 * (1.0 - v) - 0.5).min(255.0);
+        let expected_y = (256.0 * v - 0.5).clamp(0.0, 255.0);
         assert!((color.x * 255.0 - expected_x).abs() < 1e-2, "u {u}: {color}");
         assert!((color.y * 255.0 - expected_y).abs() < 1e-2, "v {v}: {color}");
     }
@@ -215,9 +215,8 @@ fn ramp_bump_tilts_by_the_documented_amount() {
 
 #[test]
 fn bump_v_direction_follows_the_image_orientation() {
-    // Height grows down the image rows. On a sphere rows grow with v, so the
-    // height rises along the bitangent (+Z here) and the normal leans to −Z;
-    // elsewhere v points up the image and the normal leans to +Z.
+    // Height grows down the image rows. Rows grow with v on every mapping, so
+    // the height rises along the bitangent (+Z here) and the normal leans to −Z.
     let rows = coordinate_image(256);
     let rows_green_only = Image {
         texels: rows.texels.iter().map(|t| [t[1], t[1], t[1]]).collect(),
@@ -229,8 +228,8 @@ fn bump_v_direction_follows_the_image_orientation() {
         texturing.bump(BumpId(0), &point, Vec3::Y).z
     };
     assert!(lean(UvMapping::Sphere) < -0.01);
-    assert!(lean(UvMapping::Unit) > 0.01);
-    assert!(lean(UvMapping::Planar) > 0.01);
+    assert!(lean(UvMapping::Unit) < -0.01);
+    assert!(lean(UvMapping::Planar) < -0.01);
 }
 
 #[test]
