@@ -45,7 +45,9 @@ impl FileLoader {
         if let Some(dir) = &self.scene_dir {
             list.push(dir.join(written));
         }
-        list.push(written.to_path_buf());
+        if !list.iter().any(|candidate| candidate == written) {
+            list.push(written.to_path_buf());
+        }
         list
     }
 }
@@ -76,5 +78,26 @@ pub struct NoAssets;
 impl AssetLoader for NoAssets {
     fn load(&self, path: &str) -> Result<LoadedAsset, String> {
         Err(format!("no file system here to read `{path}` from"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_scene_in_the_working_directory_looks_in_one_place() {
+        let loader = FileLoader::for_scene_file(Path::new("room.rt"));
+        assert_eq!(loader.candidates("wood.png"), vec![PathBuf::from("wood.png")]);
+    }
+
+    #[test]
+    fn a_scene_elsewhere_looks_beside_itself_then_in_the_working_directory() {
+        let loader = FileLoader::for_scene_file(Path::new("scenes/room.rt"));
+        assert_eq!(
+            loader.candidates("wood.png"),
+            vec![PathBuf::from("scenes/wood.png"), PathBuf::from("wood.png")]
+        );
+        assert_eq!(loader.candidates("/abs/wood.png"), vec![PathBuf::from("/abs/wood.png")]);
     }
 }
