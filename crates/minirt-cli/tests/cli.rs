@@ -283,3 +283,48 @@ fn the_camera_flag_picks_one_of_several_old_style_cameras() {
     let out = minirt(&["check", "two.rt", "--camera", "3"], dir.path());
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
 }
+
+#[cfg(unix)]
+#[test]
+fn ctrl_c_stops_the_render_promptly_and_leaves_no_file() {
+    use std::time::{Duration, Instant};
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "slow.rt", SMALL_SCENE);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_minirt"))
+        .args([
+            "render",
+            "slow.rt",
+            "-o",
+            "slow.png",
+            "--width",
+            "4000",
+            "--height",
+            "4000",
+            "--samples",
+            "256",
+        ])
+        .current_dir(dir.path())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the binary starts");
+    std::thread::sleep(Duration::from_millis(1500));
+    let sent = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(sent.success());
+    let interrupted = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("wait") {
+            break status;
+        }
+        assert!(
+            interrupted.elapsed() < Duration::from_secs(20),
+            "still running 20 s after Ctrl-C"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    assert_eq!(status.code(), Some(130), "{status:?}");
+    assert!(outputs_in(dir.path()).is_empty(), "{:?}", outputs_in(dir.path()));
+}
