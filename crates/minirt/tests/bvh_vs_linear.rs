@@ -6,41 +6,11 @@
 use glam::Vec3;
 use minirt::geometry::{Accelerator, Cone, Cylinder, Plane, Ray, Shape, Sphere, Square, Triangle};
 
-/// A small deterministic generator (SplitMix64), so failures reproduce.
-struct Rng(u64);
+mod common;
+
+use common::Rng;
 
 impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [low, high).
-    fn range(&mut self, low: f32, high: f32) -> f32 {
-        let unit = (self.next_u64() >> 40) as f32 / (1u64 << 24) as f32;
-        low + (high - low) * unit
-    }
-
-    fn point(&mut self, extent: f32) -> Vec3 {
-        Vec3::new(
-            self.range(-extent, extent),
-            self.range(-extent, extent),
-            self.range(-extent, extent),
-        )
-    }
-
-    fn unit(&mut self) -> Vec3 {
-        loop {
-            let v = self.point(1.0);
-            if v.length_squared() > 1e-4 && v.length_squared() <= 1.0 {
-                return v.normalize();
-            }
-        }
-    }
-
     /// A unit direction; one time in eight an axis direction (zero components).
     fn direction(&mut self) -> Vec3 {
         if self.next_u64() % 8 == 0 {
