@@ -123,6 +123,12 @@ impl PreparedScene {
         &self.camera
     }
 
+    /// Replaces the camera frame (for the viewer's moves): the same as
+    /// preparing the scene again with `camera` active, without rebuilding the rest.
+    pub fn set_camera(&mut self, camera: &crate::scene::Camera) {
+        self.camera = CameraBasis::new(camera);
+    }
+
     /// The number of objects.
     pub fn object_count(&self) -> usize {
         self.looks.len()

@@ -5,13 +5,11 @@
 //! count and any tile order. Cancellation is polled before each tile and
 //! before each row inside a tile; progress is reported after each tile.
 
-use crate::geometry::Ray;
 use crate::render::film::Film;
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
-use crate::render::sampler::{sample_offset, strata};
 use crate::render::settings::RenderSettings;
-use crate::render::shade::trace;
+use crate::render::progressive::render_sample;
 use glam::Vec3;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -170,19 +168,12 @@ pub fn render_pixel(
     y: u32,
     stats: &mut RenderStats,
 ) -> Vec3 {
+    // Samples 0..n summed in index order, then divided: the order the
+    // viewer's `progressive::Accumulator` uses too (same bits when complete).
     let samples = settings.samples_per_pixel();
-    let grid = strata(samples);
     let mut sum = Vec3::ZERO;
     for index in 0..samples {
-        let (offset_x, offset_y) = sample_offset(x, y, index, samples, grid);
-        let ray: Ray = prepared.camera.ray(
-            x as f32 + offset_x,
-            y as f32 + offset_y,
-            settings.width,
-            settings.height,
-        );
-        stats.camera_rays += 1;
-        sum += trace(prepared, &ray, settings.bounces, stats);
+        sum += render_sample(prepared, settings, x, y, index, stats);
     }
     sum / samples as f32
 }

@@ -1,0 +1,72 @@
+//! The viewer's progressive accumulation must converge to exactly the batch
+//! render: same sampler, same order of summation, same bits.
+
+use minirt::render::{render, Accumulator, NoProgress, PreparedScene, RenderSettings};
+use minirt::Scene;
+
+const SCENE: &str = "R 37 23\nA 0.2 255,255,255\nC 0,1,6 0,-0.2,-1 70 5 2 2\nL -3,4,4 0.8 255,240,220\n\
+M mirror 0 0 0.8\nsp 0,0.5,0 2 200,40,40\nsp 2,0.5,-1 1 40,200,40 mirror\npl 0,-0.5,0 0,1,0 120,120,200\n";
+
+fn settings_and_scene() -> (Scene, RenderSettings) {
+    let scene = Scene::from_str(SCENE, "progressive.rt").expect("the test scene is valid");
+    let settings = RenderSettings::from_scene(&scene);
+    (scene, settings)
+}
+
+#[test]
+fn all_passes_equal_the_batch_render_bit_for_bit() {
+    let (scene, settings) = settings_and_scene();
+    assert_eq!((settings.width, settings.height, settings.samples), (37, 23, 5));
+    let prepared = PreparedScene::new(&scene);
+    let (batch, batch_stats) = render(&prepared, &settings, &NoProgress).expect("not cancelled");
+
+    let mut accumulator = Accumulator::new(settings.width, settings.height);
+    let mut camera_rays = 0;
+    while !accumulator.is_complete(&settings) {
+        camera_rays += accumulator.add_pass(&prepared, &settings, &NoProgress).expect("not cancelled").camera_rays;
+    }
+    assert_eq!(accumulator.samples_done(), 5);
+    assert_eq!(camera_rays, batch_stats.camera_rays);
+    let progressive = accumulator.film();
+    assert_eq!(progressive.pixels.len(), batch.pixels.len());
+    for (index, (a, b)) in progressive.pixels.iter().zip(&batch.pixels).enumerate() {
+        assert_eq!(a.to_array().map(f32::to_bits), b.to_array().map(f32::to_bits), "pixel {index}");
+    }
+    // Extra passes change nothing once complete.
+    accumulator.add_pass(&prepared, &settings, &NoProgress).expect("not cancelled");
+    assert_eq!(accumulator.film(), batch);
+}
+
+#[test]
+fn a_partial_accumulation_differs_and_cancel_leaves_it_untouched() {
+    let (scene, settings) = settings_and_scene();
+    let prepared = PreparedScene::new(&scene);
+    let (batch, _) = render(&prepared, &settings, &NoProgress).expect("not cancelled");
+    let mut accumulator = Accumulator::new(settings.width, settings.height);
+    accumulator.add_pass(&prepared, &settings, &NoProgress).expect("not cancelled");
+    assert_eq!(accumulator.samples_done(), 1);
+    assert_ne!(accumulator.film(), batch, "one jittered sample cannot equal five");
+
+    struct Stop;
+    impl minirt::render::Progress for Stop {
+        fn is_cancelled(&self) -> bool {
+            true
+        }
+    }
+    let before = accumulator.clone();
+    assert!(accumulator.add_pass(&prepared, &settings, &Stop).is_err());
+    assert_eq!(accumulator, before);
+}
+
+#[test]
+fn set_camera_equals_preparing_again() {
+    let (mut scene, settings) = settings_and_scene();
+    let mut prepared = PreparedScene::new(&scene);
+    scene.cameras[0].position.x += 1.5;
+    prepared.set_camera(scene.camera());
+    let fresh = PreparedScene::new(&scene);
+    assert_eq!(prepared.camera(), fresh.camera());
+    let (moved, _) = render(&prepared, &settings, &NoProgress).expect("not cancelled");
+    let (again, _) = render(&fresh, &settings, &NoProgress).expect("not cancelled");
+    assert_eq!(moved, again);
+}
