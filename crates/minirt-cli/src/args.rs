@@ -10,7 +10,8 @@ use std::path::PathBuf;
 #[derive(Debug, Parser)]
 #[command(name = "minirt", version, about)]
 #[command(after_help = "Exit status: 0 success, 1 the scene has errors, 2 bad command line, \
-3 the output could not be written, 130 interrupted.\n\n`minirt SCENE.rt` is `minirt render SCENE.rt`.")]
+3 the output could not be written, 130 interrupted.\n\n`minirt SCENE.rt` is `minirt view SCENE.rt` when a display is available (and no render-only flag \
+is given), else `minirt render SCENE.rt`.")]
 pub struct Cli {
     /// What to do.
     #[command(subcommand)]
@@ -18,16 +19,45 @@ pub struct Cli {
 }
 
 /// The names that start a subcommand (or ask clap for help or the version).
-const COMMAND_WORDS: &[&str] = &["check", "render", "help", "-h", "--help", "-V", "--version"];
+const COMMAND_WORDS: &[&str] = &["check", "render", "view", "help", "-h", "--help", "-V", "--version"];
 
-/// `minirt SCENE.rt …` means `minirt render SCENE.rt …`: inserts `render`
-/// when the first argument is not a subcommand or a help/version flag.
-pub fn with_default_command(mut args: Vec<OsString>) -> Vec<OsString> {
+/// Flags only `render` knows: with one of them, a bare scene is always rendered to a file.
+const RENDER_ONLY_FLAGS: &[&str] = &["-o", "--output", "--width", "--height", "-q", "--quiet", "--stats"];
+
+/// Which subcommand a bare `minirt SCENE.rt …` became.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DefaultCommand {
+    /// The first argument was a subcommand (or help): nothing inserted.
+    Explicit,
+    /// `view` was inserted: a display is available.
+    View,
+    /// `render` was inserted because a render-only flag was given.
+    Render,
+    /// `render` was inserted because there is no display to view on.
+    RenderWithoutDisplay,
+}
+
+/// `minirt SCENE.rt …` means `minirt view SCENE.rt …` when a display is
+/// available and no render-only flag is given, else `minirt render SCENE.rt …`:
+/// inserts the subcommand when the first argument is not one (or a help/version flag).
+pub fn with_default_command(mut args: Vec<OsString>, display_available: bool) -> (Vec<OsString>, DefaultCommand) {
     let first = args.get(1).and_then(|a| a.to_str());
-    if args.len() > 1 && !first.is_some_and(|a| COMMAND_WORDS.contains(&a)) {
-        args.insert(1, OsString::from("render"));
+    if args.len() <= 1 || first.is_some_and(|a| COMMAND_WORDS.contains(&a)) {
+        return (args, DefaultCommand::Explicit);
     }
-    args
+    let render_only = args.iter().skip(1).filter_map(|a| a.to_str()).any(|arg| {
+        RENDER_ONLY_FLAGS
+            .iter()
+            .any(|flag| arg == *flag || (flag.starts_with("--") && arg.starts_with(&format!("{flag}="))))
+    });
+    let choice = match (render_only, display_available) {
+        (true, _) => DefaultCommand::Render,
+        (false, true) => DefaultCommand::View,
+        (false, false) => DefaultCommand::RenderWithoutDisplay,
+    };
+    let word = if choice == DefaultCommand::View { "view" } else { "render" };
+    args.insert(1, OsString::from(word));
+    (args, choice)
 }
 
 /// The subcommands.
@@ -37,6 +67,33 @@ pub enum Command {
     Check(CheckArgs),
     /// Render a scene to a PNG, PPM or EXR file.
     Render(RenderArgs),
+    /// Open a live window on a scene: progressive render, fly the camera, reload on save.
+    #[command(after_help = VIEW_KEYS)]
+    View(ViewArgs),
+}
+
+/// The keys of `minirt view`, for its `--help`.
+pub const VIEW_KEYS: &str = "Keys:\n  W/A/S/D          move forward / left / back / right\n  \
+Q/E, Shift/Space  move down / up\n  arrows, left drag look around\n  wheel            move forward / back\n  \
++ / -            larger / smaller steps\n  R                reset the camera to the scene's\n  \
+C                print the camera as a `C` line\n  Ctrl+S or P      save the picture as SCENE.png in the current directory\n  \
+Escape, close    quit\n\nThe window reloads the scene when the file or its textures change; a broken save keeps \
+the last good picture and prints the errors. Without a display, `minirt view` exits with status 2.";
+
+/// `minirt view`.
+#[derive(Debug, Args)]
+pub struct ViewArgs {
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// Rays per pixel to converge to (overrides the camera's; default 100).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub samples: Option<u32>,
+    /// Mirror-reflection bounces (overrides the camera's; default 3).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(0..=64))]
+    pub bounces: Option<u32>,
+    /// Render threads (overrides the camera's; default all CPUs; above 32 is clamped to 32).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    pub threads: Option<u32>,
 }
 
 /// Flags shared by every command that reads a scene.
@@ -90,4 +147,27 @@ pub struct RenderArgs {
     /// Print time per stage and rays by kind.
     #[arg(long)]
     pub stats: bool,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn words(args: &[&str]) -> Vec<OsString> {
+        args.iter().map(OsString::from).collect()
+    }
+
+    #[test]
+    fn a_bare_scene_views_only_with_a_display_and_no_render_flags() {
+        let (args, choice) = with_default_command(words(&["minirt", "a.rt"]), true);
+        assert_eq!((args, choice), (words(&["minirt", "view", "a.rt"]), DefaultCommand::View));
+        let (args, choice) = with_default_command(words(&["minirt", "a.rt"]), false);
+        assert_eq!(args, words(&["minirt", "render", "a.rt"]));
+        assert_eq!(choice, DefaultCommand::RenderWithoutDisplay);
+        let (args, choice) = with_default_command(words(&["minirt", "a.rt", "--output=x.png"]), true);
+        assert_eq!((args[1].clone(), choice), (OsString::from("render"), DefaultCommand::Render));
+        let (args, choice) = with_default_command(words(&["minirt", "check", "a.rt"]), true);
+        assert_eq!((args, choice), (words(&["minirt", "check", "a.rt"]), DefaultCommand::Explicit));
+        assert_eq!(with_default_command(words(&["minirt"]), true).1, DefaultCommand::Explicit);
+    }
 }

@@ -10,16 +10,24 @@ mod output;
 mod progress_bar;
 mod render_cmd;
 mod report;
+mod view_cmd;
 
 use args::{Cli, Command};
 use clap::Parser;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let cli = Cli::parse_from(args::with_default_command(std::env::args_os().collect()));
+    let (args, choice) = args::with_default_command(std::env::args_os().collect(), minirt_view::display_available());
+    let cli = Cli::parse_from(args);
     let result = match &cli.command {
         Command::Check(args) => check::run(args),
-        Command::Render(args) => render_cmd::run(args),
+        Command::Render(args) => {
+            if choice == args::DefaultCommand::RenderWithoutDisplay && !args.quiet {
+                eprintln!("note: no display (DISPLAY and WAYLAND_DISPLAY unset): rendering to a file instead of opening a window");
+            }
+            render_cmd::run(args)
+        }
+        Command::View(args) => view_cmd::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -91,19 +91,24 @@ fn settings_for(scene: &minirt::Scene, args: &RenderArgs) -> RenderSettings {
     if let Some(height) = args.height {
         settings.height = height;
     }
-    if let Some(samples) = args.samples {
+    apply_overrides(&mut settings, args.samples, args.bounces, args.threads);
+    settings
+}
+
+/// The samples, bounces and threads flags (shared with `minirt view`).
+pub fn apply_overrides(settings: &mut RenderSettings, samples: Option<u32>, bounces: Option<u32>, threads: Option<u32>) {
+    if let Some(samples) = samples {
         settings.samples = samples;
     }
-    if let Some(bounces) = args.bounces {
+    if let Some(bounces) = bounces {
         settings.bounces = bounces;
     }
-    if let Some(threads) = args.threads {
+    if let Some(threads) = threads {
         if threads > MAX_THREADS {
             eprintln!("warning: --threads {threads} is above {MAX_THREADS}; using {MAX_THREADS}");
         }
         settings.threads = threads.min(MAX_THREADS) as usize;
     }
-    settings
 }
 
 fn rays_per_second(rays: u64, time: Duration) -> f64 {

@@ -16,6 +16,9 @@ fn minirt(args: &[&str], dir: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_minirt"))
         .args(args)
         .current_dir(dir)
+        // Tests never open windows, whatever the machine running them has.
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
         .output()
         .expect("the binary runs")
 }
@@ -282,4 +285,24 @@ fn the_camera_flag_picks_one_of_several_old_style_cameras() {
     assert!(stdout(&out).contains("2 cameras"), "{}", stdout(&out));
     let out = minirt(&["check", "two.rt", "--camera", "3"], dir.path());
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+}
+
+#[test]
+fn view_without_a_display_exits_with_status_2_and_says_why() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "ok.rt", SMALL_SCENE);
+    let out = minirt(&["view", "ok.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("needs a display"), "{}", stderr(&out));
+    assert!(outputs_in(dir.path()).is_empty());
+}
+
+#[test]
+fn a_bare_scene_without_a_display_renders_and_says_so() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "plain.rt", SMALL_SCENE);
+    let out = minirt(&["plain.rt", "--samples", "1"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(stderr(&out).contains("no display"), "{}", stderr(&out));
+    assert!(dir.path().join("plain.png").exists());
 }

@@ -1,0 +1,41 @@
+//! `minirt view`: load the scene like `check` and `render` do, then hand it
+//! to the `minirt-view` window, with a reload function that prints nothing
+//! itself but returns the same error report `minirt check` prints.
+
+use crate::args::ViewArgs;
+use crate::exit::{Failure, USAGE};
+use crate::load::load_scene;
+use crate::render_cmd::apply_overrides;
+use minirt::render::RenderSettings;
+use minirt_view::{ViewError, ViewOptions};
+
+/// Runs `minirt view`.
+pub fn run(args: &ViewArgs) -> Result<(), Failure> {
+    if !minirt_view::display_available() {
+        return Err(no_display("neither DISPLAY nor WAYLAND_DISPLAY is set"));
+    }
+    let scene = load_scene(&args.scene)?;
+    let scene_args = args.scene.clone();
+    let (samples, bounces, threads) = (args.samples, args.bounces, args.threads);
+    let options = ViewOptions {
+        scene_path: args.scene.scene.clone(),
+        scene,
+        reload: Box::new(move || load_scene(&scene_args).map_err(|failure| failure.message)),
+        settings_for: Box::new(move |scene| {
+            let mut settings = RenderSettings::from_scene(scene);
+            apply_overrides(&mut settings, samples, bounces, threads);
+            settings
+        }),
+    };
+    minirt_view::run(options).map_err(|error| match error {
+        ViewError::NoDisplay(reason) => no_display(&reason),
+        ViewError::Window(reason) => Failure::new(USAGE, format!("error: minirt view: {reason}")),
+    })
+}
+
+fn no_display(reason: &str) -> Failure {
+    Failure::new(
+        USAGE,
+        format!("error: minirt view needs a display: {reason}; use `minirt render` to write the picture to a file"),
+    )
+}

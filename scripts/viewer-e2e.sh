@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# End-to-end test of `minirt view` under a virtual X server: open the window on
+# a small scene, wait until it converges, press Ctrl+S, check the saved PNG has
+# exactly the pixels `minirt render` writes, press Escape, expect status 0.
+# Then check that without any display `minirt view` exits with status 2.
+# Installs xvfb, xdotool and imagemagick with apt-get when they are missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+repo=$(pwd)
+
+fail() {
+    echo "viewer-e2e: FAIL: $*" >&2
+    if [[ -n "${work:-}" && -f "$work/viewer.out" ]]; then
+        echo "--- viewer stdout:" >&2; cat "$work/viewer.out" >&2 || true
+        echo "--- viewer stderr:" >&2; cat "$work/viewer.err" >&2 || true
+    fi
+    exit 1
+}
+
+need_packages=()
+command -v Xvfb >/dev/null 2>&1 || need_packages+=(xvfb)
+command -v xdotool >/dev/null 2>&1 || need_packages+=(xdotool)
+command -v compare >/dev/null 2>&1 || need_packages+=(imagemagick)
+if ((${#need_packages[@]})); then
+    echo "viewer-e2e: installing ${need_packages[*]}"
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq >/dev/null
+    apt-get install -y -qq "${need_packages[@]}" >/dev/null
+fi
+
+cargo build -q -p minirt-cli
+minirt="$repo/target/debug/minirt"
+[[ -x "$minirt" ]] || fail "no binary at $minirt"
+
+work=$(mktemp -d)
+xvfb_pid=""
+viewer_pid=""
+cleanup() {
+    [[ -n "$viewer_pid" ]] && kill "$viewer_pid" 2>/dev/null || true
+    [[ -n "$xvfb_pid" ]] && kill "$xvfb_pid" 2>/dev/null || true
+    rm -rf "$work"
+}
+trap cleanup EXIT
+
+cat >"$work/e2e.rt" <<'SCENE'
+R 64 48
+A 0.2 255,255,255
+C 0,1,6 0,-0.2,-1 70 6 2
+L -3,4,4 0.8 255,240,220
+M mirror 0 0 0.8
+sp 0,0.5,0 2 200,40,40
+sp 2,0.5,-1 1 40,200,40 mirror
+pl 0,-0.5,0 0,1,0 120,120,200
+SCENE
+
+# 1. No display at all: status 2, a message, no window, no hang.
+set +e
+env -u DISPLAY -u WAYLAND_DISPLAY timeout 20 "$minirt" view "$work/e2e.rt" >"$work/nodisplay.out" 2>"$work/nodisplay.err"
+status=$?
+set -e
+[[ $status -eq 2 ]] || fail "without a display \`minirt view\` exited with $status, expected 2: $(cat "$work/nodisplay.err")"
+grep -q "display" "$work/nodisplay.err" || fail "without a display the message does not mention the display"
+echo "viewer-e2e: ok: no display → status 2"
+
+# 2. The window under Xvfb.
+display_number=99
+while [[ -e "/tmp/.X${display_number}-lock" || -e "/tmp/.X11-unix/X${display_number}" ]]; do
+    display_number=$((display_number + 1))
+done
+Xvfb ":$display_number" -screen 0 1024x768x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+xvfb_pid=$!
+export DISPLAY=":$display_number"
+unset WAYLAND_DISPLAY
+for _ in $(seq 1 100); do
+    [[ -e "/tmp/.X11-unix/X${display_number}" ]] && break
+    kill -0 "$xvfb_pid" 2>/dev/null || fail "Xvfb did not start: $(cat "$work/xvfb.log")"
+    sleep 0.1
+done
+[[ -e "/tmp/.X11-unix/X${display_number}" ]] || fail "Xvfb socket never appeared"
+
+cd "$work"
+"$minirt" view e2e.rt >"$work/viewer.out" 2>"$work/viewer.err" &
+viewer_pid=$!
+
+wait_for_line() { # pattern seconds what
+    local deadline=$((SECONDS + $2))
+    while ! grep -q "$1" "$work/viewer.out" 2>/dev/null; do
+        kill -0 "$viewer_pid" 2>/dev/null || fail "the viewer exited while waiting for $3"
+        ((SECONDS < deadline)) || fail "timed out after $2 s waiting for $3"
+        sleep 0.2
+    done
+}
+
+wait_for_line "^converged:" 120 "convergence"
+window=$(timeout 20 xdotool search --sync --name "e2e.rt" | head -n 1) || fail "no window titled e2e.rt"
+[[ -n "$window" ]] || fail "no window titled e2e.rt"
+xdotool windowfocus --sync "$window" 2>/dev/null || xdotool windowfocus "$window" || true
+sleep 0.3
+xdotool key --clearmodifiers ctrl+s
+wait_for_line "^saved " 30 "the picture to be saved"
+[[ -f "$work/e2e.png" ]] || fail "saved line printed but $work/e2e.png is missing"
+
+"$minirt" render e2e.rt -o "$work/reference.png" -q || fail "minirt render failed"
+differing=$(compare -metric AE "$work/e2e.png" "$work/reference.png" null: 2>&1 || true)
+[[ "$differing" == "0" || "$differing" == "0 (0)" ]] || fail "saved picture differs from minirt render in $differing pixels"
+echo "viewer-e2e: ok: converged picture is identical to minirt render"
+
+xdotool key Escape
+deadline=$((SECONDS + 20))
+while kill -0 "$viewer_pid" 2>/dev/null; do
+    ((SECONDS < deadline)) || fail "the viewer did not quit within 20 s of Escape"
+    sleep 0.2
+done
+set +e
+wait "$viewer_pid"
+status=$?
+set -e
+viewer_pid=""
+[[ $status -eq 0 ]] || fail "the viewer exited with status $status after Escape, expected 0"
+echo "viewer-e2e: ok: Escape quits with status 0"
+echo "viewer-e2e: all passed"
