@@ -12,7 +12,7 @@ mod render_cmd;
 mod report;
 mod view_cmd;
 
-use args::{Cli, Command};
+use args::{Cli, Command, DefaultCommand};
 use clap::Parser;
 use std::process::ExitCode;
 
@@ -22,7 +22,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Check(args) => check::run(args),
         Command::Render(args) => {
-            if choice == args::DefaultCommand::RenderWithoutDisplay && !args.quiet {
+            if choice == DefaultCommand::RenderWithoutDisplay && !args.quiet {
                 eprintln!("note: no display (DISPLAY and WAYLAND_DISPLAY unset): rendering to a file instead of opening a window");
             }
             render_cmd::run(args)

@@ -59,6 +59,8 @@ const PREVIEW_BLOCK: u32 = 8;
 
 /// Runs until the job channel closes.
 pub fn run(jobs: Receiver<Job>, newest: Arc<AtomicU64>, frame: Arc<Mutex<Option<Frame>>>, notify: Notify) {
+    // Behind a lock so the pool's threads may share it (`Notify` is only `Send`).
+    let notify = Mutex::new(notify);
     let mut prepared: Option<PreparedScene> = None;
     let mut pools: Option<(usize, rayon::ThreadPool)> = None;
     let mut next = jobs.recv().ok();
@@ -109,7 +111,7 @@ fn render_job(
     job: &Job,
     newest: &AtomicU64,
     frame: &Mutex<Option<Frame>>,
-    notify: &Notify,
+    notify: &Mutex<Notify>,
 ) {
     let started = Instant::now();
     let settings = &job.settings;
@@ -125,7 +127,7 @@ fn render_job(
             samples_total: settings.samples_per_pixel(),
             elapsed: started.elapsed(),
         });
-        notify();
+        (notify.lock().unwrap_or_else(PoisonError::into_inner))();
     };
     match preview(prepared, settings, PREVIEW_BLOCK, &cancel) {
         Some(film) => publish(film, 0),

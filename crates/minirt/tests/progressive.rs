@@ -5,7 +5,7 @@ use minirt::render::{render, Accumulator, NoProgress, PreparedScene, RenderSetti
 use minirt::Scene;
 
 const SCENE: &str = "R 37 23\nA 0.2 255,255,255\nC 0,1,6 0,-0.2,-1 70 5 2 2\nL -3,4,4 0.8 255,240,220\n\
-M mirror 0 0 0.8\nsp 0,0.5,0 2 200,40,40\nsp 2,0.5,-1 1 40,200,40 mirror\npl 0,-0.5,0 0,1,0 120,120,200\n";
+M mirror 230,230,230 0.8\nsp 0,0.5,0 2 200,40,40\nsp 2,0.5,-1 1 40,200,40 mirror\npl 0,-0.5,0 0,1,0 120,120,200\n";
 
 fn settings_and_scene() -> (Scene, RenderSettings) {
     let scene = Scene::from_str(SCENE, "progressive.rt").expect("the test scene is valid");
