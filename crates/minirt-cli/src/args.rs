@@ -55,7 +55,11 @@ pub fn with_default_command(mut args: Vec<OsString>, display_available: bool) ->
         (false, true) => DefaultCommand::View,
         (false, false) => DefaultCommand::RenderWithoutDisplay,
     };
-    let word = if choice == DefaultCommand::View { "view" } else { "render" };
+    let word = if choice == DefaultCommand::View {
+        "view"
+    } else {
+        "render"
+    };
     args.insert(1, OsString::from(word));
     (args, choice)
 }
@@ -160,14 +164,26 @@ mod tests {
     #[test]
     fn a_bare_scene_views_only_with_a_display_and_no_render_flags() {
         let (args, choice) = with_default_command(words(&["minirt", "a.rt"]), true);
-        assert_eq!((args, choice), (words(&["minirt", "view", "a.rt"]), DefaultCommand::View));
+        assert_eq!(
+            (args, choice),
+            (words(&["minirt", "view", "a.rt"]), DefaultCommand::View)
+        );
         let (args, choice) = with_default_command(words(&["minirt", "a.rt"]), false);
         assert_eq!(args, words(&["minirt", "render", "a.rt"]));
         assert_eq!(choice, DefaultCommand::RenderWithoutDisplay);
         let (args, choice) = with_default_command(words(&["minirt", "a.rt", "--output=x.png"]), true);
-        assert_eq!((args[1].clone(), choice), (OsString::from("render"), DefaultCommand::Render));
+        assert_eq!(
+            (args[1].clone(), choice),
+            (OsString::from("render"), DefaultCommand::Render)
+        );
         let (args, choice) = with_default_command(words(&["minirt", "check", "a.rt"]), true);
-        assert_eq!((args, choice), (words(&["minirt", "check", "a.rt"]), DefaultCommand::Explicit));
-        assert_eq!(with_default_command(words(&["minirt"]), true).1, DefaultCommand::Explicit);
+        assert_eq!(
+            (args, choice),
+            (words(&["minirt", "check", "a.rt"]), DefaultCommand::Explicit)
+        );
+        assert_eq!(
+            with_default_command(words(&["minirt"]), true).1,
+            DefaultCommand::Explicit
+        );
     }
 }

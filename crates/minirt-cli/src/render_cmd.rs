@@ -96,7 +96,12 @@ fn settings_for(scene: &minirt::Scene, args: &RenderArgs) -> RenderSettings {
 }
 
 /// The samples, bounces and threads flags (shared with `minirt view`).
-pub fn apply_overrides(settings: &mut RenderSettings, samples: Option<u32>, bounces: Option<u32>, threads: Option<u32>) {
+pub fn apply_overrides(
+    settings: &mut RenderSettings,
+    samples: Option<u32>,
+    bounces: Option<u32>,
+    threads: Option<u32>,
+) {
     if let Some(samples) = samples {
         settings.samples = samples;
     }

@@ -190,11 +190,7 @@ impl App {
         if let Some((generation, samples, elapsed)) = converged {
             if generation != self.announced && generation == self.newest.load(Ordering::Relaxed) {
                 self.announced = generation;
-                println!(
-                    "converged: {} samples in {:.2} s",
-                    samples,
-                    elapsed.as_secs_f64()
-                );
+                println!("converged: {} samples in {:.2} s", samples, elapsed.as_secs_f64());
                 let _ = std::io::stdout().flush();
             }
         }

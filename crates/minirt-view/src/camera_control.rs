@@ -22,7 +22,9 @@ pub fn look(camera: &mut Camera, yaw: f64, pitch: f64) {
     let direction = camera.direction.normalize();
     let current_pitch = direction.y.clamp(-1.0, 1.0).asin().to_degrees();
     let heading = direction.x.atan2(-direction.z).to_degrees();
-    let new_pitch = (current_pitch + pitch).clamp(-MAX_PITCH_DEGREES, MAX_PITCH_DEGREES).to_radians();
+    let new_pitch = (current_pitch + pitch)
+        .clamp(-MAX_PITCH_DEGREES, MAX_PITCH_DEGREES)
+        .to_radians();
     let new_heading = (heading + yaw).to_radians();
     camera.direction = DVec3::new(
         new_pitch.cos() * new_heading.sin(),
@@ -113,16 +115,26 @@ mod tests {
 
     #[test]
     fn c_line_round_trips_through_the_parser() {
-        for camera_line in ["C -1.5,2,10 0.3,-0.2,-1 70", "C 0,1,6 0,0,-1 90 16 4", "C 3,3,3 -1,-1,-1 45 8 2 2"] {
+        for camera_line in [
+            "C -1.5,2,10 0.3,-0.2,-1 70",
+            "C 0,1,6 0,0,-1 90 16 4",
+            "C 3,3,3 -1,-1,-1 45 8 2 2",
+        ] {
             let mut camera = camera_of(&format!("{BASE}{camera_line}\n"));
             look(&mut camera, 17.0, -8.0);
             translate(&mut camera, 0.7, -0.3, 0.2, 1.3);
             let line = c_line(&camera);
             let parsed = camera_of(&format!("{BASE}{line}\n"));
             assert!((parsed.position - camera.position).length() < 1e-5, "{line}");
-            assert!((parsed.direction - camera.direction.normalize()).length() < 1e-5, "{line}");
+            assert!(
+                (parsed.direction - camera.direction.normalize()).length() < 1e-5,
+                "{line}"
+            );
             assert_eq!(parsed.fov_degrees, camera.fov_degrees, "{line}");
-            assert_eq!((parsed.samples, parsed.bounces, parsed.threads), (camera.samples, camera.bounces, camera.threads));
+            assert_eq!(
+                (parsed.samples, parsed.bounces, parsed.threads),
+                (camera.samples, camera.bounces, camera.threads)
+            );
         }
         let camera = camera_of(&format!("{BASE}C 0,0,0 0,0,-1 60 5\n"));
         assert_eq!(c_line(&camera), "C 0,0,0 0,0,-1 60 5");

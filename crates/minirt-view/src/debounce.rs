@@ -79,7 +79,10 @@ mod tests {
         let ms = |n: u64| start + Duration::from_millis(n);
         let mut debouncer = Debouncer::new(vec![at(1)], Duration::from_millis(200));
         assert!(!debouncer.observe(vec![at(1)], ms(0)));
-        assert!(!debouncer.observe(vec![at(2)], ms(250)), "first sight of a change waits");
+        assert!(
+            !debouncer.observe(vec![at(2)], ms(250)),
+            "first sight of a change waits"
+        );
         assert!(!debouncer.observe(vec![at(3)], ms(500)), "still changing");
         assert!(!debouncer.observe(vec![at(3)], ms(600)), "not quiet long enough");
         assert!(debouncer.observe(vec![at(3)], ms(750)));

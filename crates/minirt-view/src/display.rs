@@ -59,6 +59,9 @@ mod tests {
         film.pixels[1] = Vec3::new(0.0, 0.5, 1.0);
         let mut buffer = vec![7u32; 4 * 2];
         blit(&film, &mut buffer, 4, 2);
-        assert_eq!(buffer, vec![0xFF0000, 0xFF0000, 0x0080FF, 0x0080FF, 0xFF0000, 0xFF0000, 0x0080FF, 0x0080FF]);
+        assert_eq!(
+            buffer,
+            vec![0xFF0000, 0xFF0000, 0x0080FF, 0x0080FF, 0xFF0000, 0xFF0000, 0x0080FF, 0x0080FF]
+        );
     }
 }

@@ -64,7 +64,9 @@ pub fn display_available() -> bool {
 /// Opens the window and runs until Escape or close.
 pub fn run(options: ViewOptions) -> Result<(), ViewError> {
     if !display_available() {
-        return Err(ViewError::NoDisplay("neither DISPLAY nor WAYLAND_DISPLAY is set".into()));
+        return Err(ViewError::NoDisplay(
+            "neither DISPLAY nor WAYLAND_DISPLAY is set".into(),
+        ));
     }
     app::run(options)
 }

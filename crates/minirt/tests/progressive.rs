@@ -23,17 +23,26 @@ fn all_passes_equal_the_batch_render_bit_for_bit() {
     let mut accumulator = Accumulator::new(settings.width, settings.height);
     let mut camera_rays = 0;
     while !accumulator.is_complete(&settings) {
-        camera_rays += accumulator.add_pass(&prepared, &settings, &NoProgress).expect("not cancelled").camera_rays;
+        camera_rays += accumulator
+            .add_pass(&prepared, &settings, &NoProgress)
+            .expect("not cancelled")
+            .camera_rays;
     }
     assert_eq!(accumulator.samples_done(), 5);
     assert_eq!(camera_rays, batch_stats.camera_rays);
     let progressive = accumulator.film();
     assert_eq!(progressive.pixels.len(), batch.pixels.len());
     for (index, (a, b)) in progressive.pixels.iter().zip(&batch.pixels).enumerate() {
-        assert_eq!(a.to_array().map(f32::to_bits), b.to_array().map(f32::to_bits), "pixel {index}");
+        assert_eq!(
+            a.to_array().map(f32::to_bits),
+            b.to_array().map(f32::to_bits),
+            "pixel {index}"
+        );
     }
     // Extra passes change nothing once complete.
-    accumulator.add_pass(&prepared, &settings, &NoProgress).expect("not cancelled");
+    accumulator
+        .add_pass(&prepared, &settings, &NoProgress)
+        .expect("not cancelled");
     assert_eq!(accumulator.film(), batch);
 }
 
@@ -43,7 +52,9 @@ fn a_partial_accumulation_differs_and_cancel_leaves_it_untouched() {
     let prepared = PreparedScene::new(&scene);
     let (batch, _) = render(&prepared, &settings, &NoProgress).expect("not cancelled");
     let mut accumulator = Accumulator::new(settings.width, settings.height);
-    accumulator.add_pass(&prepared, &settings, &NoProgress).expect("not cancelled");
+    accumulator
+        .add_pass(&prepared, &settings, &NoProgress)
+        .expect("not cancelled");
     assert_eq!(accumulator.samples_done(), 1);
     assert_ne!(accumulator.film(), batch, "one jittered sample cannot equal five");
 

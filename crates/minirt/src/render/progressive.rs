@@ -26,9 +26,12 @@ pub fn render_sample(
 ) -> Vec3 {
     let samples = settings.samples_per_pixel();
     let (offset_x, offset_y) = sample_offset(x, y, index, samples, strata(samples));
-    let ray = prepared
-        .camera
-        .ray(x as f32 + offset_x, y as f32 + offset_y, settings.width, settings.height);
+    let ray = prepared.camera.ray(
+        x as f32 + offset_x,
+        y as f32 + offset_y,
+        settings.width,
+        settings.height,
+    );
     stats.camera_rays += 1;
     trace(prepared, &ray, settings.bounces, stats)
 }

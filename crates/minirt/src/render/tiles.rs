@@ -8,8 +8,8 @@
 use crate::render::film::Film;
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
-use crate::render::settings::RenderSettings;
 use crate::render::progressive::render_sample;
+use crate::render::settings::RenderSettings;
 use glam::Vec3;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicU64, Ordering};
