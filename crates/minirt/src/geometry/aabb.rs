@@ -131,7 +131,7 @@ impl Aabb {
 
 /// Factor on slab exit distances covering the rounding of the slab test
 /// (1 + 2·γ₃ in the sense of Ize, "Robust BVH ray traversal", rounded up).
-const ROUNDING_GUARD: f32 = 1.0 + 5e-7;
+pub(super) const ROUNDING_GUARD: f32 = 1.0 + 5e-7;
 
 /// `1 / direction` per component, with zero (and denormal) components mapped
 /// to ±`f32::MAX` instead of ±∞, so that the slab test never computes `0 · ∞`.

@@ -6,9 +6,9 @@
 //! The BVH knows nothing about shapes: it orders primitive indices and
 //! calls back for each leaf's range; [`super::Accelerator`] does the rest.
 
-use super::aabb::{safe_inverse, Aabb};
+use super::aabb::{safe_inverse, Aabb, ROUNDING_GUARD};
 use super::Ray;
-use glam::{Vec3, Vec3A};
+use glam::{Vec3, Vec3A, Vec4, Vec4Swizzles};
 
 /// Largest number of primitives in a leaf.
 pub const MAX_LEAF_SIZE: usize = 4;
@@ -48,17 +48,29 @@ impl Child {
     }
 }
 
-/// An interior node: the boxes of its two children side by side, so one
-/// cache line answers both slab tests.
+/// An interior node: the boxes of its two children side by side, one SIMD
+/// vector per axis laid out `[min₀, min₁, max₀, max₁]`, so one cache line
+/// and one pass of 4-wide instructions answer both slab tests.
 #[derive(Debug, Clone, Copy)]
 #[repr(C, align(64))]
 struct Node {
-    min: [Vec3; 2],
-    max: [Vec3; 2],
+    x: Vec4,
+    y: Vec4,
+    z: Vec4,
     children: [Child; 2],
 }
 
 impl Node {
+    /// The node whose children `children` have boxes `left` and `right`.
+    fn new(left: Aabb, right: Aabb, children: [Child; 2]) -> Node {
+        Node {
+            x: Vec4::new(left.min.x, right.min.x, left.max.x, right.max.x),
+            y: Vec4::new(left.min.y, right.min.y, left.max.y, right.max.y),
+            z: Vec4::new(left.min.z, right.min.z, left.max.z, right.max.z),
+            children,
+        }
+    }
+
     /// The same node with its interior children's indices moved by `shift`.
     fn shifted(self, shift: u32) -> Node {
         Node {
@@ -67,12 +79,32 @@ impl Node {
         }
     }
 
-    #[inline]
+    /// The box of child `side` (0 or 1).
+    #[cfg(test)]
     fn bounds(&self, side: usize) -> Aabb {
         Aabb {
-            min: self.min[side],
-            max: self.max[side],
+            min: Vec3::new(self.x[side], self.y[side], self.z[side]),
+            max: Vec3::new(self.x[side + 2], self.y[side + 2], self.z[side + 2]),
         }
+    }
+
+    /// Entry distances of the ray into both children's boxes within
+    /// `[0, t_max]` (`None` for a miss). The same arithmetic as
+    /// [`Aabb::hit_distance`] per child, so the answers are identical.
+    #[inline(always)]
+    fn hit_distances(&self, origin: &[Vec4; 3], inverse: &[Vec4; 3], t_max: f32) -> [Option<f32>; 2] {
+        let tx = (self.x - origin[0]) * inverse[0];
+        let ty = (self.y - origin[1]) * inverse[1];
+        let tz = (self.z - origin[2]) * inverse[2];
+        // Lanes 0 and 1 of min(t, swapped t) hold min(t_min_side, t_max_side) per child.
+        let (sx, sy, sz) = (tx.zwxy(), ty.zwxy(), tz.zwxy());
+        let near = tx.min(sx).max(ty.min(sy)).max(tz.min(sz)).max(Vec4::ZERO);
+        let far = (tx.max(sx).min(ty.max(sy)).min(tz.max(sz)) * ROUNDING_GUARD).min(Vec4::splat(t_max));
+        let crossed = near.cmple(far).bitmask();
+        [
+            (crossed & 1 != 0).then_some(near.x),
+            (crossed & 2 != 0).then_some(near.y),
+        ]
     }
 }
 
@@ -138,6 +170,8 @@ impl Bvh {
         if self.root_bounds.hit_distance(origin, inverse, 0.0, limit).is_none() {
             return;
         }
+        let wide_origin = [origin.x, origin.y, origin.z].map(Vec4::splat);
+        let wide_inverse = [inverse.x, inverse.y, inverse.z].map(Vec4::splat);
         let mut stack = [(self.root, 0.0f32); STACK_SIZE];
         let mut depth = 0;
         let mut next = Some(self.root);
@@ -164,8 +198,7 @@ impl Bvh {
                 continue;
             }
             let node = &self.nodes[child.index as usize];
-            let first = node.bounds(0).hit_distance(origin, inverse, 0.0, limit);
-            let second = node.bounds(1).hit_distance(origin, inverse, 0.0, limit);
+            let [first, second] = node.hit_distances(&wide_origin, &wide_inverse, limit);
             next = match (first, second) {
                 (Some(a), Some(b)) => {
                     let (near, far, far_entry) = if a <= b { (0, 1, b) } else { (1, 0, a) };
@@ -309,11 +342,11 @@ fn build_parallel(
     let left_shift = 1;
     let right_shift = 1 + left_nodes.len() as u32;
     let mut nodes = Vec::with_capacity(1 + left_nodes.len() + right_nodes.len());
-    nodes.push(Node {
-        min: [left_bounds.min, right_bounds.min],
-        max: [left_bounds.max, right_bounds.max],
-        children: [left.shifted(left_shift), right.shifted(right_shift)],
-    });
+    nodes.push(Node::new(
+        left_bounds,
+        right_bounds,
+        [left.shifted(left_shift), right.shifted(right_shift)],
+    ));
     nodes.extend(left_nodes.into_iter().map(|node| node.shifted(left_shift)));
     nodes.extend(right_nodes.into_iter().map(|node| node.shifted(right_shift)));
     (nodes, Child { index: 0, count: 0 }, range.bounds)
@@ -338,19 +371,11 @@ fn build_sequential(
     }
     let (middle, left_range, right_range) = split(primitives, depth, &range.centroid_bounds);
     let node_index = nodes.len();
-    nodes.push(Node {
-        min: [Vec3::ZERO; 2],
-        max: [Vec3::ZERO; 2],
-        children: [Child { index: 0, count: 0 }; 2],
-    });
+    nodes.push(Node::new(Aabb::EMPTY, Aabb::EMPTY, [Child { index: 0, count: 0 }; 2]));
     let (left_primitives, right_primitives) = primitives.split_at_mut(middle);
     let (left, left_bounds) = build_sequential(nodes, left_primitives, offset, depth + 1, left_range);
     let (right, right_bounds) = build_sequential(nodes, right_primitives, offset + middle, depth + 1, right_range);
-    nodes[node_index] = Node {
-        min: [left_bounds.min, right_bounds.min],
-        max: [left_bounds.max, right_bounds.max],
-        children: [left, right],
-    };
+    nodes[node_index] = Node::new(left_bounds, right_bounds, [left, right]);
     let node = Child {
         index: node_index as u32,
         count: 0,
