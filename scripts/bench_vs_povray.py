@@ -5,7 +5,7 @@ Writes each benchmark scene twice, as `.rt` for minirt and as `.pov` for
 POV-Ray, then runs the two renderers alternately (N runs each), and prints
 the median wall time, the ratio minirt / POV-Ray, and minirt's peak memory.
 
-Usage: scripts/bench_vs_povray.py [--runs 5] [--only NAME] [--minirt PATH] [--keep DIR]
+Usage: scripts/bench_vs_povray.py [--runs 5] [--mesh-runs N] [--only NAME] [--minirt PATH] [--keep DIR]
 """
 
 import argparse
@@ -216,6 +216,8 @@ def main():
     parser.add_argument("--keep", help="write scenes and pictures here instead of a temporary folder")
     parser.add_argument("--mesh-rings", type=int, default=1000, help="torus rings (triangles = 2*rings*segments)")
     parser.add_argument("--mesh-segments", type=int, default=500)
+    parser.add_argument("--mesh-runs", type=int, help="runs for the mesh (POV-Ray needs minutes per run on 2 cores); "
+                        "default --runs")
     args = parser.parse_args()
     out_dir = args.keep or tempfile.mkdtemp(prefix="minirt-bench-")
     os.makedirs(out_dir, exist_ok=True)
@@ -239,7 +241,7 @@ def main():
         rt_text, pov_text = torus_mesh(args.mesh_rings, args.mesh_segments)
         rt = write("mesh.rt", rt_text)
         pov = write("mesh.pov", pov_text)
-        compare("mesh-1M", rt, pov, 1, args.runs, args.minirt, out_dir, 0.3)
+        compare("mesh-1M", rt, pov, 1, args.mesh_runs or args.runs, args.minirt, out_dir, 0.3)
 
 
 if __name__ == "__main__":
