@@ -25,7 +25,11 @@ impl Rng {
 
     /// Uniform in the cube [−extent, extent)³.
     pub fn point(&mut self, extent: f32) -> Vec3 {
-        Vec3::new(self.range(-extent, extent), self.range(-extent, extent), self.range(-extent, extent))
+        Vec3::new(
+            self.range(-extent, extent),
+            self.range(-extent, extent),
+            self.range(-extent, extent),
+        )
     }
 
     /// A uniformly distributed unit vector.
