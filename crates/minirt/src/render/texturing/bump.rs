@@ -7,7 +7,9 @@
 //! displacement of `strength · RELIEF · h` copies of the image along the
 //! outward normal, so the normal tilts by
 //!
-//!     N' = normalize(N − σ · strength · RELIEF · (∂h/∂u · T + ∂h/∂v · B))
+//! ```text
+//! N' = normalize(N − σ · strength · RELIEF · (∂h/∂u · T + ∂h/∂v · B))
+//! ```
 //!
 //! with T, B the surface's tangent and bitangent and σ = +1 when N is the
 //! outward normal, −1 when it was flipped to face a viewer behind the surface
