@@ -32,17 +32,7 @@ impl Plane {
 
     /// Surface information at `hit`; the point is projected back onto the plane.
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
-        let point = project_onto_plane(ray.origin + ray.direction * hit.t, self.point, self.normal);
-        let (tangent, bitangent) = tangent_frame(self.normal);
-        let local = point - self.point;
-        SurfacePoint {
-            point,
-            normal: self.normal,
-            uv: Vec2::new(local.dot(tangent), local.dot(bitangent)),
-            tangent,
-            bitangent,
-            mapping: UvMapping::Planar,
-        }
+        planar_surface(ray, hit, self.point, self.normal)
     }
 }
 
@@ -60,6 +50,23 @@ pub(crate) fn plane_distance(point: Vec3, normal: Vec3, ray: &Ray) -> Option<f32
 
 /// `position` moved along `normal` onto the plane through `point`.
 #[inline]
+/// The surface point of a hit on the plane through `origin` with unit
+/// `normal`: projected back onto the plane, planar (u, v) in world units
+/// from `origin` along the plane's tangent frame. Shared by planes and squares.
+pub(crate) fn planar_surface(ray: &Ray, hit: &Hit, origin: Vec3, normal: Vec3) -> SurfacePoint {
+    let point = project_onto_plane(ray.origin + ray.direction * hit.t, origin, normal);
+    let (tangent, bitangent) = tangent_frame(normal);
+    let local = point - origin;
+    SurfacePoint {
+        point,
+        normal,
+        uv: Vec2::new(local.dot(tangent), local.dot(bitangent)),
+        tangent,
+        bitangent,
+        mapping: UvMapping::Planar,
+    }
+}
+
 pub(crate) fn project_onto_plane(position: Vec3, point: Vec3, normal: Vec3) -> Vec3 {
     position - normal * (position - point).dot(normal)
 }

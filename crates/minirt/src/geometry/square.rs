@@ -6,9 +6,9 @@
 //! `v = (P − center)·bitangent`, world units in `[−side/2, side/2]`.
 
 use super::frame::tangent_frame;
-use super::plane::{plane_distance, project_onto_plane};
-use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping};
-use glam::{Vec2, Vec3};
+use super::plane::{planar_surface, plane_distance};
+use super::{Aabb, Hit, Ray, SurfacePoint};
+use glam::Vec3;
 
 /// A square in f32.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,17 +42,7 @@ impl Square {
 
     /// Surface information at `hit`.
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
-        let point = project_onto_plane(ray.origin + ray.direction * hit.t, self.center, self.normal);
-        let (tangent, bitangent) = tangent_frame(self.normal);
-        let local = point - self.center;
-        SurfacePoint {
-            point,
-            normal: self.normal,
-            uv: Vec2::new(local.dot(tangent), local.dot(bitangent)),
-            tangent,
-            bitangent,
-            mapping: UvMapping::Planar,
-        }
+        planar_surface(ray, hit, self.center, self.normal)
     }
 
     /// Bounding box.
@@ -67,6 +57,7 @@ impl Square {
 mod tests {
     use super::*;
     use crate::geometry::testing::{assert_close, assert_near, ray};
+    use glam::Vec2;
 
     fn floor_tile() -> Square {
         Square::new(Vec3::new(1.0, 0.0, 1.0), Vec3::Y, 2.0)
