@@ -179,39 +179,85 @@ def torus_mesh(rings, segments):
 
 
 def timed(cmd):
-    """Wall time and peak RSS (MB) of one run of `cmd`."""
+    """Wall time (s), CPU time (user + system, s) and peak RSS (MB) of one run of `cmd`."""
     start = time.perf_counter()
-    proc = subprocess.run(["/usr/bin/time", "-f", "%M"] + cmd, stdout=subprocess.DEVNULL,
+    proc = subprocess.run(["/usr/bin/time", "-f", "%M %U %S"] + cmd, stdout=subprocess.DEVNULL,
                           stderr=subprocess.PIPE, text=True)
     wall = time.perf_counter() - start
     if proc.returncode != 0:
         sys.exit(f"failed ({proc.returncode}): {' '.join(cmd)}\n{proc.stderr[-2000:]}")
-    peak_kb = int(proc.stderr.strip().splitlines()[-1])
-    return wall, peak_kb / 1024
+    peak_kb, user, system = proc.stderr.strip().splitlines()[-1].split()
+    return wall, float(user) + float(system), int(peak_kb) / 1024
 
 
-def compare(name, rt_path, pov_path, samples, runs, minirt, out_dir, target):
-    mini_cmd = [minirt, "render", rt_path, "-o", os.path.join(out_dir, name + "-minirt.png"), "--quiet",
+def cpu_counters():
+    """(steal, total) jiffies of all CPUs from /proc/stat (zeros where unreadable)."""
+    try:
+        with open("/proc/stat") as f:
+            fields = [int(v) for v in f.readline().split()[1:]]
+    except (OSError, ValueError):
+        return 0, 0
+    return (fields[7] if len(fields) > 7 else 0), sum(fields)
+
+
+def steal_share(before, after):
+    """Share of CPU time the hypervisor took from this machine between two `cpu_counters()`."""
+    total = after[1] - before[1]
+    return (after[0] - before[0]) / total if total > 0 else 0.0
+
+
+def compare(name, rt_path, pov_path, samples, runs, minirt, out_dir, target, baseline=None):
+    """Alternates minirt (and `baseline`, another minirt binary, when given) with POV-Ray."""
+    def mini_cmd(binary, tag):
+        return [binary, "render", rt_path, "-o", os.path.join(out_dir, f"{name}-{tag}.png"), "--quiet",
                 "--width", str(WIDTH), "--height", str(HEIGHT), "--samples", str(samples), "--threads", "2"]
     aa = ["+A0.0", "+AM1", "+R4"] if samples > 1 else ["-A"]
     pov_cmd = ["povray", "-D", "+WT2", "-V", "-GR", f"+W{WIDTH}", f"+H{HEIGHT}", f"+I{pov_path}",
                "+O" + os.path.join(out_dir, name + "-povray.png")] + aa
-    mini, pov, peaks = [], [], []
+    commands = {"minirt": mini_cmd(minirt, "minirt"), "povray": pov_cmd}
+    if baseline:
+        commands["baseline"] = mini_cmd(baseline, "baseline")
+    results = {key: [] for key in commands}
+    before = cpu_counters()
     for _ in range(runs):
-        wall, peak = timed(mini_cmd)
-        mini.append(wall)
-        peaks.append(peak)
-        pov.append(timed(pov_cmd)[0])
-    m, p = statistics.median(mini), statistics.median(pov)
+        for key, cmd in commands.items():
+            results[key].append(timed(cmd))
+    steal = steal_share(before, cpu_counters())
+
+    def median(key, column):
+        return statistics.median(run[column] for run in results[key])
+    m, p = median("minirt", 0), median("povray", 0)
+    m_cpu, p_cpu = median("minirt", 1), median("povray", 1)
+    peak = max(run[2] for run in results["minirt"])
     verdict = "ok" if m / p <= target else "MISSED"
     print(f"{name:<16} minirt {m:7.3f} s   povray {p:7.3f} s   ratio {m / p:5.3f} (target <= {target}) {verdict}"
-          f"   minirt peak {max(peaks):6.0f} MB")
+          f"   | CPU {m_cpu:7.3f} s vs {p_cpu:7.3f} s, ratio {m_cpu / p_cpu:5.3f}"
+          f"   | minirt peak {peak:6.0f} MB   | steal {steal:4.0%}")
+    if baseline:
+        b, b_cpu = median("baseline", 0), median("baseline", 1)
+        print(f"{'':<16} baseline {b:7.3f} s (CPU {b_cpu:7.3f} s): minirt / baseline = {m / b:5.3f} wall, "
+              f"{m_cpu / b_cpu:5.3f} CPU")
+
+
+def fixed_cost(runs, minirt, out_dir):
+    """Target 4: start, read, render and write a tiny scene (one sphere, 64 x 48 pixels)."""
+    path = os.path.join(out_dir, "tiny.rt")
+    with open(path, "w") as f:
+        f.write("R 64 48\nA 0.2 255,255,255\nC 0,0,-5 0,0,1 60\nL 2,3,-4 0.7 255,255,255\n"
+                "sp 0,0,0 2 200,60,60\n")
+    cmd = [minirt, "render", path, "-o", os.path.join(out_dir, "tiny.png"), "--quiet", "--samples", "1"]
+    walls = sorted(timed(cmd)[0] for _ in range(runs))
+    m = statistics.median(walls)
+    verdict = "ok" if m <= 0.1 else "MISSED"
+    print(f"{'tiny (fixed)':<16} minirt {m:7.3f} s   (min {walls[0]:.3f}, max {walls[-1]:.3f}; target <= 0.1 s) "
+          f"{verdict}")
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=5)
-    parser.add_argument("--only", help="typical, typical16 or mesh")
+    parser.add_argument("--only", help="typical, typical16, mesh or tiny")
+    parser.add_argument("--baseline", help="a second minirt binary, run alternately too (A/B of a change)")
     parser.add_argument("--minirt", default="target/release/minirt")
     parser.add_argument("--keep", help="write scenes and pictures here instead of a temporary folder")
     parser.add_argument("--mesh-rings", type=int, default=1000, help="torus rings (triangles = 2*rings*segments)")
@@ -232,16 +278,18 @@ def main():
     if args.only in (None, "typical"):
         rt = write("typical.rt", typical_scene(1))
         pov = write("typical.pov", rt_to_pov(typical_scene(1), 1))
-        compare("typical-1spp", rt, pov, 1, args.runs, args.minirt, out_dir, 0.25)
+        compare("typical-1spp", rt, pov, 1, args.runs, args.minirt, out_dir, 0.25, args.baseline)
     if args.only in (None, "typical16"):
         rt = write("typical16.rt", typical_scene(16))
         pov = write("typical16.pov", rt_to_pov(typical_scene(16), 16))
-        compare("typical-16spp", rt, pov, 16, args.runs, args.minirt, out_dir, 0.33)
+        compare("typical-16spp", rt, pov, 16, args.runs, args.minirt, out_dir, 0.33, args.baseline)
     if args.only in (None, "mesh"):
         rt_text, pov_text = torus_mesh(args.mesh_rings, args.mesh_segments)
         rt = write("mesh.rt", rt_text)
         pov = write("mesh.pov", pov_text)
-        compare("mesh-1M", rt, pov, 1, args.mesh_runs or args.runs, args.minirt, out_dir, 0.3)
+        compare("mesh-1M", rt, pov, 1, args.mesh_runs or args.runs, args.minirt, out_dir, 0.3, args.baseline)
+    if args.only in (None, "tiny"):
+        fixed_cost(max(args.runs, 5), args.minirt, out_dir)
 
 
 if __name__ == "__main__":

@@ -7,7 +7,7 @@
 
 use super::bvh::{Bvh, Visit};
 use super::offset::MIN_DISTANCE;
-use super::{Hit, Ray, Shape};
+use super::{Hit, Ray, Shape, TriangleRay};
 
 /// Shapes prepared for ray queries. Read-only once built; `Send + Sync`.
 #[derive(Debug, Clone)]
@@ -67,13 +67,13 @@ impl Accelerator {
 
     /// The nearest hit with `0 < t < t_max`.
     pub fn nearest(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        let mut nearest = Nearest::new(t_max);
+        let mut nearest = Nearest::new(ray, t_max);
         for &index in &self.unbounded {
-            nearest.consider(&self.shapes[index as usize], index, ray);
+            nearest.consider(&self.shapes[index as usize], index);
         }
         self.bvh.traverse(ray, nearest.search_limit(), |first, count, _| {
             for position in first..first + count {
-                nearest.consider(&self.ordered[position], self.ordered_index[position], ray);
+                nearest.consider(&self.ordered[position], self.ordered_index[position]);
             }
             Visit::Continue(nearest.search_limit())
         });
@@ -82,19 +82,14 @@ impl Accelerator {
 
     /// True when anything is hit with `0 < t < t_max` (shadow rays); stops at the first hit found.
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        if self.unbounded.iter().any(|&index| {
-            self.shapes[index as usize]
-                .intersect(ray, MIN_DISTANCE, t_max)
-                .is_some()
-        }) {
+        let frame = TriangleRay::new(ray.direction);
+        let blocks = |shape: &Shape| shape.intersect_with(ray, &frame, MIN_DISTANCE, t_max).is_some();
+        if self.unbounded.iter().any(|&index| blocks(&self.shapes[index as usize])) {
             return true;
         }
         let mut found = false;
         self.bvh.traverse(ray, t_max, |first, count, limit| {
-            if self.ordered[first..first + count]
-                .iter()
-                .any(|shape| shape.intersect(ray, MIN_DISTANCE, t_max).is_some())
-            {
+            if self.ordered[first..first + count].iter().any(blocks) {
                 found = true;
                 Visit::Stop
             } else {
@@ -106,9 +101,9 @@ impl Accelerator {
 
     /// [`Accelerator::nearest`] by testing every shape (reference for tests).
     pub fn nearest_linear(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        let mut nearest = Nearest::new(t_max);
+        let mut nearest = Nearest::new(ray, t_max);
         for (index, shape) in self.shapes.iter().enumerate() {
-            nearest.consider(shape, index as u32, ray);
+            nearest.consider(shape, index as u32);
         }
         nearest.hit
     }
@@ -121,15 +116,22 @@ impl Accelerator {
     }
 }
 
-/// The nearest hit so far, with the lower-index rule for ties.
-struct Nearest {
+/// The nearest hit of one ray so far, with the lower-index rule for ties.
+struct Nearest<'a> {
+    ray: &'a Ray,
+    frame: TriangleRay,
     t_max: f32,
     hit: Option<Hit>,
 }
 
-impl Nearest {
-    fn new(t_max: f32) -> Nearest {
-        Nearest { t_max, hit: None }
+impl<'a> Nearest<'a> {
+    fn new(ray: &'a Ray, t_max: f32) -> Nearest<'a> {
+        Nearest {
+            ray,
+            frame: TriangleRay::new(ray.direction),
+            t_max,
+            hit: None,
+        }
     }
 
     /// Exclusive distance limit for further tests: `t_max` before any hit,
@@ -144,8 +146,8 @@ impl Nearest {
     }
 
     #[inline]
-    fn consider(&mut self, shape: &Shape, index: u32, ray: &Ray) {
-        if let Some((t, part, extra)) = shape.intersect(ray, MIN_DISTANCE, self.search_limit()) {
+    fn consider(&mut self, shape: &Shape, index: u32) {
+        if let Some((t, part, extra)) = shape.intersect_with(self.ray, &self.frame, MIN_DISTANCE, self.search_limit()) {
             let better = match self.hit {
                 Some(best) => t < best.t || (t == best.t && index < best.shape),
                 None => true,

@@ -19,6 +19,11 @@ const BIN_COUNT: usize = 12;
 const MEDIAN_DEPTH: usize = 40;
 /// Traversal stack capacity: `MEDIAN_DEPTH + 32` covers any u32 primitive count.
 const STACK_SIZE: usize = MEDIAN_DEPTH + 34;
+/// Smaller stacks for shallower trees: the stack is cleared for every ray, and
+/// clearing 74 entries cost a third of the traversal time of a 15-shape scene.
+const SMALL_STACK: usize = 12;
+/// See [`SMALL_STACK`]; enough for a million triangles.
+const MEDIUM_STACK: usize = 40;
 
 /// A reference to a subtree: an interior node (`count == 0`, `index` into
 /// the nodes) or a leaf of `count ≥ 1` primitives starting at `index` in the
@@ -114,6 +119,9 @@ pub struct Bvh {
     nodes: Vec<Node>,
     root: Child,
     root_bounds: Aabb,
+    /// The most interior nodes on one root-to-leaf path: the deepest the
+    /// traversal stack can get.
+    stack_need: usize,
 }
 
 /// What a leaf callback tells the traversal.
@@ -143,10 +151,12 @@ impl Bvh {
             let range = RangeBounds::of(&primitives);
             build_parallel(&mut primitives, 0, 0, range)
         };
+        let stack_need = interior_depth(&nodes, root);
         let bvh = Bvh {
             nodes,
             root,
             root_bounds,
+            stack_need,
         };
         (bvh, primitives.iter().map(|primitive| primitive.index).collect())
     }
@@ -160,7 +170,24 @@ impl Bvh {
     /// `[0, t_max]`, calling `leaf(first, count, t_max)`; the callback returns
     /// the new limit or asks to stop.
     #[inline]
-    pub fn traverse(&self, ray: &Ray, t_max: f32, mut leaf: impl FnMut(usize, usize, f32) -> Visit) {
+    pub fn traverse(&self, ray: &Ray, t_max: f32, leaf: impl FnMut(usize, usize, f32) -> Visit) {
+        if self.stack_need <= SMALL_STACK {
+            self.traverse_with_stack::<SMALL_STACK>(ray, t_max, leaf)
+        } else if self.stack_need <= MEDIUM_STACK {
+            self.traverse_with_stack::<MEDIUM_STACK>(ray, t_max, leaf)
+        } else {
+            self.traverse_with_stack::<STACK_SIZE>(ray, t_max, leaf)
+        }
+    }
+
+    /// [`Bvh::traverse`] with a stack of `N ≥ stack_need` entries.
+    #[inline]
+    fn traverse_with_stack<const N: usize>(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        mut leaf: impl FnMut(usize, usize, f32) -> Visit,
+    ) {
         if self.root_bounds.is_empty() {
             return;
         }
@@ -172,7 +199,8 @@ impl Bvh {
         }
         let wide_origin = [origin.x, origin.y, origin.z].map(Vec4::splat);
         let wide_inverse = [inverse.x, inverse.y, inverse.z].map(Vec4::splat);
-        let mut stack = [(self.root, 0.0f32); STACK_SIZE];
+        // All-zero entries, so clearing is one memset.
+        let mut stack = [(Child { index: 0, count: 0 }, 0.0f32); N];
         let mut depth = 0;
         let mut next = Some(self.root);
         loop {
@@ -212,6 +240,20 @@ impl Bvh {
             };
         }
     }
+}
+
+/// The most interior nodes on any path from `root` down to a leaf.
+fn interior_depth(nodes: &[Node], root: Child) -> usize {
+    let mut deepest = 0;
+    let mut pending = vec![(root, 0)];
+    while let Some((child, depth)) = pending.pop() {
+        if child.is_leaf() {
+            deepest = deepest.max(depth);
+        } else if let Some(node) = nodes.get(child.index as usize) {
+            pending.extend(node.children.iter().map(|&below| (below, depth + 1)));
+        }
+    }
+    deepest
 }
 
 /// A primitive being sorted into leaves: its box and its index in the input.
@@ -362,14 +404,19 @@ fn build_sequential(
     depth: usize,
     range: RangeBounds,
 ) -> (Child, Aabb) {
-    if primitives.len() <= MAX_LEAF_SIZE {
-        let leaf = Child {
-            index: offset as u32,
-            count: primitives.len() as u32,
-        };
+    let leaf = Child {
+        index: offset as u32,
+        count: primitives.len() as u32,
+    };
+    if primitives.len() == 1 {
         return (leaf, range.bounds);
     }
     let (middle, left_range, right_range) = split(primitives, depth, &range.centroid_bounds);
+    if primitives.len() <= MAX_LEAF_SIZE
+        && !split_pays(&range, (middle, &left_range), (primitives.len() - middle, &right_range))
+    {
+        return (leaf, range.bounds);
+    }
     let node_index = nodes.len();
     nodes.push(Node::new(Aabb::EMPTY, Aabb::EMPTY, [Child { index: 0, count: 0 }; 2]));
     let (left_primitives, right_primitives) = primitives.split_at_mut(middle);
@@ -381,6 +428,21 @@ fn build_sequential(
         count: 0,
     };
     (node, range.bounds)
+}
+
+/// Cost of visiting a node relative to testing one primitive, in the surface
+/// area heuristic that decides whether a small range becomes a leaf.
+const TRAVERSAL_COST: f32 = 1.0;
+
+/// True when splitting a small range into `left` and `right` (each a count
+/// and its boxes) is expected to cost fewer primitive tests than one leaf:
+/// `TRAVERSAL_COST·A + A_left·n_left + A_right·n_right < A·n`. Separate shapes
+/// get their own boxes; overlapping ones share a leaf.
+fn split_pays(whole: &RangeBounds, left: (usize, &RangeBounds), right: (usize, &RangeBounds)) -> bool {
+    let area = whole.bounds.half_area();
+    let split =
+        TRAVERSAL_COST * area + left.1.bounds.half_area() * left.0 as f32 + right.1.bounds.half_area() * right.0 as f32;
+    area > 0.0 && split < area * (left.0 + right.0) as f32
 }
 
 /// Reorders `primitives` into two non-empty halves and returns where the
@@ -497,9 +559,11 @@ mod tests {
     /// every primitive inside its leaf's box, every child box inside its parent's.
     fn check(bvh: &Bvh, order: &[u32], boxes: &[Aabb]) {
         let mut seen = vec![false; boxes.len()];
-        let mut stack = vec![(bvh.root, bvh.root_bounds)];
-        while let Some((child, child_bounds)) = stack.pop() {
+        let mut stack = vec![(bvh.root, bvh.root_bounds, 0)];
+        let mut deepest = 0;
+        while let Some((child, child_bounds, depth)) = stack.pop() {
             if child.is_leaf() {
+                deepest = deepest.max(depth);
                 assert!(child.count as usize <= MAX_LEAF_SIZE);
                 for &primitive in &order[child.index as usize..(child.index + child.count) as usize] {
                     assert!(!seen[primitive as usize], "primitive {primitive} twice");
@@ -512,11 +576,13 @@ mod tests {
                 for side in 0..2 {
                     let inner = node.bounds(side);
                     assert!(child_bounds.contains(inner.min) && child_bounds.contains(inner.max));
-                    stack.push((node.children[side], inner));
+                    stack.push((node.children[side], inner, depth + 1));
                 }
             }
         }
         assert!(seen.iter().all(|&s| s), "some primitive is in no leaf");
+        assert_eq!(bvh.stack_need, deepest, "stack need is the interior depth");
+        assert!(bvh.stack_need <= STACK_SIZE);
     }
 
     #[test]

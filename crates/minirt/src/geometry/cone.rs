@@ -13,6 +13,7 @@
 
 use super::cylinder::{cap_surface, disc_reach};
 use super::frame::{tangent_frame, turn_fraction};
+use super::plane::project_onto_plane;
 use super::quadratic::{first_root_in, quadratic_roots};
 use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping};
 use glam::{Vec2, Vec3};
@@ -95,6 +96,35 @@ impl Cone {
         if hit.part == BASE {
             return cap_surface(raw, self.apex + self.axis * self.height, self.axis);
         }
+        let (point, normal, radial, projected_along) = self.side_point(raw);
+        SurfacePoint {
+            point,
+            normal,
+            uv: Vec2::new(turn_fraction(self.axis, radial), 1.0 - projected_along / self.height),
+            tangent: self.axis.cross(radial).normalize(),
+            bitangent: -(self.axis + radial * self.slope).normalize(),
+            mapping: UvMapping::Unit,
+        }
+    }
+
+    /// The point and outward normal of [`Cone::surface`], without the rest.
+    #[inline]
+    pub fn point_and_normal(&self, ray: &Ray, hit: &Hit) -> (Vec3, Vec3) {
+        let raw = ray.origin + ray.direction * hit.t;
+        if hit.part == BASE {
+            return (
+                project_onto_plane(raw, self.apex + self.axis * self.height, self.axis),
+                self.axis,
+            );
+        }
+        let (point, normal, ..) = self.side_point(raw);
+        (point, normal)
+    }
+
+    /// The side point nearest `raw`: the point, its outward normal, the unit
+    /// direction from the axis to it, and its distance along the axis from the apex.
+    #[inline]
+    fn side_point(&self, raw: Vec3) -> (Vec3, Vec3, Vec3, f32) {
         let local = raw - self.apex;
         let along = local.dot(self.axis);
         let across = local - self.axis * along;
@@ -103,14 +133,8 @@ impl Cone {
         let projected_along =
             ((along + self.slope * across.length()) / (1.0 + self.slope * self.slope)).clamp(0.0, self.height);
         let point = self.apex + self.axis * projected_along + radial * (self.slope * projected_along);
-        SurfacePoint {
-            point,
-            normal: (radial - self.axis * self.slope).normalize(),
-            uv: Vec2::new(turn_fraction(self.axis, radial), 1.0 - projected_along / self.height),
-            tangent: self.axis.cross(radial).normalize(),
-            bitangent: -(self.axis + radial * self.slope).normalize(),
-            mapping: UvMapping::Unit,
-        }
+        let normal = (radial - self.axis * self.slope).normalize();
+        (point, normal, radial, projected_along)
     }
 
     /// Bounding box: the apex and the base disc.

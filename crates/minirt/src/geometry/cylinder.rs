@@ -90,13 +90,9 @@ impl Cylinder {
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
         let raw = ray.origin + ray.direction * hit.t;
         if hit.part == SIDE {
-            let local = raw - self.center;
-            let along = local.dot(self.axis).clamp(-self.half_height, self.half_height);
-            let normal = (local - self.axis * local.dot(self.axis))
-                .try_normalize()
-                .unwrap_or_else(|| tangent_frame(self.axis).0);
+            let (point, normal, along) = self.side_point(raw);
             SurfacePoint {
-                point: self.center + self.axis * along + normal * self.radius,
+                point,
                 normal,
                 uv: Vec2::new(
                     turn_fraction(self.axis, normal),
@@ -107,10 +103,41 @@ impl Cylinder {
                 mapping: UvMapping::Unit,
             }
         } else {
-            let normal = if hit.part == TOP_CAP { self.axis } else { -self.axis };
-            let cap_center = self.center + normal * self.half_height;
+            let (cap_center, normal) = self.cap(hit.part);
             cap_surface(raw, cap_center, normal)
         }
+    }
+
+    /// The point and outward normal of [`Cylinder::surface`], without the rest.
+    #[inline]
+    pub fn point_and_normal(&self, ray: &Ray, hit: &Hit) -> (Vec3, Vec3) {
+        let raw = ray.origin + ray.direction * hit.t;
+        if hit.part == SIDE {
+            let (point, normal, _) = self.side_point(raw);
+            (point, normal)
+        } else {
+            let (cap_center, normal) = self.cap(hit.part);
+            (project_onto_plane(raw, cap_center, normal), normal)
+        }
+    }
+
+    /// The side point nearest `raw`: the point, its outward normal and its
+    /// signed distance along the axis from the center.
+    #[inline]
+    fn side_point(&self, raw: Vec3) -> (Vec3, Vec3, f32) {
+        let local = raw - self.center;
+        let along = local.dot(self.axis).clamp(-self.half_height, self.half_height);
+        let normal = (local - self.axis * local.dot(self.axis))
+            .try_normalize()
+            .unwrap_or_else(|| tangent_frame(self.axis).0);
+        (self.center + self.axis * along + normal * self.radius, normal, along)
+    }
+
+    /// Center and outward normal of the cap `part` ([`TOP_CAP`] or [`BOTTOM_CAP`]).
+    #[inline]
+    fn cap(&self, part: u8) -> (Vec3, Vec3) {
+        let normal = if part == TOP_CAP { self.axis } else { -self.axis };
+        (self.center + normal * self.half_height, normal)
     }
 
     /// Bounding box: the union of the two cap discs' boxes.

@@ -33,7 +33,7 @@ pub use offset::{offset_distance, offset_origin, ABSOLUTE_OFFSET, MIN_DISTANCE, 
 pub use plane::Plane;
 pub use sphere::Sphere;
 pub use square::Square;
-pub use triangle::Triangle;
+pub use triangle::{Triangle, TriangleRay};
 
 use crate::scene;
 use glam::{DVec3, Vec2, Vec3};
@@ -156,6 +156,13 @@ impl Shape {
     /// triangles (zero otherwise).
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<(f32, u8, Vec2)> {
+        self.intersect_with(ray, &TriangleRay::new(ray.direction), t_min, t_max)
+    }
+
+    /// [`Shape::intersect`] with the ray's triangle frame computed once
+    /// beforehand (`frame` must be `TriangleRay::new(ray.direction)`).
+    #[inline]
+    pub fn intersect_with(&self, ray: &Ray, frame: &TriangleRay, t_min: f32, t_max: f32) -> Option<(f32, u8, Vec2)> {
         match self {
             Shape::Sphere(sphere) => sphere.intersect(ray, t_min, t_max).map(|t| (t, 0, Vec2::ZERO)),
             Shape::Plane(plane) => plane.intersect(ray, t_min, t_max).map(|t| (t, 0, Vec2::ZERO)),
@@ -164,7 +171,7 @@ impl Shape {
                 .map(|(t, part)| (t, part, Vec2::ZERO)),
             Shape::Cone(cone) => cone.intersect(ray, t_min, t_max).map(|(t, part)| (t, part, Vec2::ZERO)),
             Shape::Triangle(triangle) => triangle
-                .intersect(ray, t_min, t_max)
+                .intersect_with(ray, frame, t_min, t_max)
                 .map(|(t, barycentrics)| (t, 0, barycentrics)),
             Shape::Square(square) => square.intersect(ray, t_min, t_max).map(|t| (t, 0, Vec2::ZERO)),
         }
@@ -182,6 +189,20 @@ impl Shape {
             Shape::Cone(cone) => cone.surface(ray, hit),
             Shape::Triangle(triangle) => triangle.surface(hit),
             Shape::Square(square) => square.surface(ray, hit),
+        }
+    }
+
+    /// The point and outward normal of [`Shape::surface`] alone, bit for bit
+    /// the same, for shading that needs no (u, v) or tangents.
+    #[inline]
+    pub fn point_and_normal(&self, ray: &Ray, hit: &Hit) -> (Vec3, Vec3) {
+        match self {
+            Shape::Sphere(sphere) => sphere.point_and_normal(ray, hit),
+            Shape::Plane(plane) => plane.point_and_normal(ray, hit),
+            Shape::Cylinder(cylinder) => cylinder.point_and_normal(ray, hit),
+            Shape::Cone(cone) => cone.point_and_normal(ray, hit),
+            Shape::Triangle(triangle) => triangle.point_and_normal(hit),
+            Shape::Square(square) => square.point_and_normal(ray, hit),
         }
     }
 
@@ -277,5 +298,66 @@ mod tests {
             extra: Vec2::ZERO,
         };
         assert!((cylinder.surface(&ray, &hit).normal - Vec3::Z).length() < 1e-6);
+    }
+
+    #[test]
+    fn point_and_normal_equal_the_full_surface_bit_for_bit() {
+        let shapes = [
+            Shape::Sphere(Sphere::new(Vec3::new(0.1, 0.2, 0.3), 1.3)),
+            Shape::Plane(Plane::new(
+                Vec3::new(0.0, -1.0, 0.0),
+                Vec3::new(0.1, 1.0, 0.2).normalize(),
+            )),
+            Shape::Cylinder(Cylinder::new(
+                Vec3::ZERO,
+                Vec3::new(0.3, 1.0, 0.1).normalize(),
+                0.8,
+                2.0,
+            )),
+            Shape::Cone(Cone::new(
+                Vec3::new(0.0, 1.0, 0.0),
+                Vec3::new(0.1, -1.0, 0.2).normalize(),
+                1.0,
+                2.0,
+            )),
+            Shape::Triangle(Triangle::new(
+                Vec3::new(-1.0, -1.0, 0.2),
+                Vec3::new(1.5, -0.5, 0.0),
+                Vec3::new(0.0, 1.2, -0.3),
+            )),
+            Shape::Square(Square::new(Vec3::ZERO, Vec3::new(0.2, 0.3, 1.0).normalize(), 2.0)),
+        ];
+        let mut parts_seen = std::collections::HashSet::new();
+        for shape in &shapes {
+            // Rays from a ring of origins towards points around the shape, so every part is hit.
+            for step in 0..400 {
+                let angle = step as f32 * 0.173;
+                let origin = Vec3::new(4.0 * angle.cos(), 3.0 * (angle * 0.37).sin(), 4.0 * angle.sin());
+                let target = Vec3::new((angle * 1.3).sin(), (angle * 0.7).cos(), (angle * 2.1).sin()) * 0.7;
+                let ray = Ray {
+                    origin,
+                    direction: (target - origin).normalize(),
+                };
+                let Some((t, part, extra)) = shape.intersect(&ray, 0.0, f32::INFINITY) else {
+                    continue;
+                };
+                let hit = Hit {
+                    t,
+                    shape: 0,
+                    part,
+                    extra,
+                };
+                let surface = shape.surface(&ray, &hit);
+                let (point, normal) = shape.point_and_normal(&ray, &hit);
+                assert_eq!(
+                    (point, normal),
+                    (surface.point, surface.normal),
+                    "{shape:?} part {part}"
+                );
+                parts_seen.insert((std::mem::discriminant(shape), part));
+            }
+        }
+        // Every shape, and both caps of the cylinder and the cone's base, were hit.
+        assert_eq!(parts_seen.len(), 6 + 2 + 1, "{parts_seen:?}");
     }
 }

@@ -34,6 +34,12 @@ impl Plane {
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
         planar_surface(ray, hit, self.point, self.normal)
     }
+
+    /// The point and normal of [`Plane::surface`], without the rest.
+    #[inline]
+    pub fn point_and_normal(&self, ray: &Ray, hit: &Hit) -> (Vec3, Vec3) {
+        (planar_point(ray, hit, self.point, self.normal), self.normal)
+    }
 }
 
 /// Distance along `ray` to the plane through `point` with unit `normal`
@@ -48,13 +54,11 @@ pub(crate) fn plane_distance(point: Vec3, normal: Vec3, ray: &Ray) -> Option<f32
     t.is_finite().then_some(t)
 }
 
-/// `position` moved along `normal` onto the plane through `point`.
-#[inline]
 /// The surface point of a hit on the plane through `origin` with unit
 /// `normal`: projected back onto the plane, planar (u, v) in world units
 /// from `origin` along the plane's tangent frame. Shared by planes and squares.
 pub(crate) fn planar_surface(ray: &Ray, hit: &Hit, origin: Vec3, normal: Vec3) -> SurfacePoint {
-    let point = project_onto_plane(ray.origin + ray.direction * hit.t, origin, normal);
+    let point = planar_point(ray, hit, origin, normal);
     let (tangent, bitangent) = tangent_frame(normal);
     let local = point - origin;
     SurfacePoint {
@@ -67,6 +71,14 @@ pub(crate) fn planar_surface(ray: &Ray, hit: &Hit, origin: Vec3, normal: Vec3) -
     }
 }
 
+/// The hit point of [`planar_surface`] alone.
+#[inline]
+pub(crate) fn planar_point(ray: &Ray, hit: &Hit, origin: Vec3, normal: Vec3) -> Vec3 {
+    project_onto_plane(ray.origin + ray.direction * hit.t, origin, normal)
+}
+
+/// `position` moved along `normal` onto the plane through `point`.
+#[inline]
 pub(crate) fn project_onto_plane(position: Vec3, point: Vec3, normal: Vec3) -> Vec3 {
     position - normal * (position - point).dot(normal)
 }

@@ -42,9 +42,7 @@ impl Sphere {
 
     /// Surface information at `hit`; the point is projected back onto the sphere.
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
-        let raw = ray.origin + ray.direction * hit.t;
-        let normal = (raw - self.center).try_normalize().unwrap_or(Vec3::Y);
-        let point = self.center + normal * self.radius;
+        let (point, normal) = self.point_and_normal(ray, hit);
         let u = 0.5 - normal.z.atan2(normal.x) / (2.0 * PI);
         let v = normal.y.clamp(-1.0, 1.0).acos() / PI;
         let tangent = Vec3::new(normal.z, 0.0, -normal.x).try_normalize().unwrap_or(Vec3::X);
@@ -57,6 +55,14 @@ impl Sphere {
             bitangent,
             mapping: UvMapping::Sphere,
         }
+    }
+
+    /// The point and outward normal of [`Sphere::surface`], without the rest.
+    #[inline]
+    pub fn point_and_normal(&self, ray: &Ray, hit: &Hit) -> (Vec3, Vec3) {
+        let raw = ray.origin + ray.direction * hit.t;
+        let normal = (raw - self.center).try_normalize().unwrap_or(Vec3::Y);
+        (self.center + normal * self.radius, normal)
     }
 
     /// Bounding box.

@@ -6,7 +6,7 @@
 //! `v = (P − center)·bitangent`, world units in `[−side/2, side/2]`.
 
 use super::frame::tangent_frame;
-use super::plane::{planar_surface, plane_distance};
+use super::plane::{planar_point, planar_surface, plane_distance};
 use super::{Aabb, Hit, Ray, SurfacePoint};
 use glam::Vec3;
 
@@ -43,6 +43,12 @@ impl Square {
     /// Surface information at `hit`.
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
         planar_surface(ray, hit, self.center, self.normal)
+    }
+
+    /// The point and normal of [`Square::surface`], without the rest.
+    #[inline]
+    pub fn point_and_normal(&self, ray: &Ray, hit: &Hit) -> (Vec3, Vec3) {
+        (planar_point(ray, hit, self.center, self.normal), self.normal)
     }
 
     /// Bounding box.

@@ -13,6 +13,49 @@
 use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping};
 use glam::{Vec2, Vec3};
 
+/// The per-ray part of the watertight test: which axis the ray's direction
+/// is largest along (`z`), the other two in winding order, and the shear
+/// that maps the direction onto that axis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TriangleRay {
+    x: usize,
+    y: usize,
+    z: usize,
+    shear_x: f32,
+    shear_y: f32,
+    shear_z: f32,
+}
+
+impl TriangleRay {
+    /// The frame for a ray with unit `direction`: z along the largest
+    /// direction component, x and y swapped when it is negative to keep the winding.
+    #[inline]
+    pub fn new(direction: Vec3) -> TriangleRay {
+        let magnitude = direction.abs();
+        let z = if magnitude.x >= magnitude.y && magnitude.x >= magnitude.z {
+            0
+        } else if magnitude.y >= magnitude.z {
+            1
+        } else {
+            2
+        };
+        let (mut x, mut y) = ((z + 1) % 3, (z + 2) % 3);
+        let components = direction.to_array();
+        if components[z] < 0.0 {
+            std::mem::swap(&mut x, &mut y);
+        }
+        let shear_z = 1.0 / components[z];
+        TriangleRay {
+            x,
+            y,
+            z,
+            shear_x: components[x] * shear_z,
+            shear_y: components[y] * shear_z,
+            shear_z,
+        }
+    }
+}
+
 /// A triangle in f32.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Triangle {
@@ -30,27 +73,30 @@ impl Triangle {
     /// and `c` at the hit.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<(f32, Vec2)> {
-        let direction = ray.direction;
-        // The ray-aligned frame: z along the largest direction component,
-        // x and y swapped when it is negative to keep the winding.
-        let magnitude = direction.abs();
-        let z = if magnitude.x >= magnitude.y && magnitude.x >= magnitude.z {
-            0
-        } else if magnitude.y >= magnitude.z {
-            1
-        } else {
-            2
-        };
-        let (mut x, mut y) = ((z + 1) % 3, (z + 2) % 3);
-        if direction[z] < 0.0 {
-            std::mem::swap(&mut x, &mut y);
-        }
-        let shear_z = 1.0 / direction[z];
-        let shear_x = direction[x] * shear_z;
-        let shear_y = direction[y] * shear_z;
+        self.intersect_with(ray, &TriangleRay::new(ray.direction), t_min, t_max)
+    }
 
-        let [a, b, c] = self.vertices.map(|vertex| vertex - ray.origin);
-        let sheared = |p: Vec3| (p[x] - shear_x * p[z], p[y] - shear_y * p[z]);
+    /// [`Triangle::intersect`] with the ray's frame computed beforehand
+    /// (`frame` must be `TriangleRay::new(ray.direction)`), so that a ray
+    /// meeting many triangles pays for it once. Same answers, bit for bit.
+    #[inline]
+    pub fn intersect_with(&self, ray: &Ray, frame: &TriangleRay, t_min: f32, t_max: f32) -> Option<(f32, Vec2)> {
+        let TriangleRay {
+            x,
+            y,
+            z,
+            shear_x,
+            shear_y,
+            shear_z,
+        } = *frame;
+        let origin = ray.origin.to_array();
+        // The vertices relative to the origin, permuted into the ray frame.
+        let relative = |vertex: Vec3| {
+            let vertex = vertex.to_array();
+            Vec3::new(vertex[x] - origin[x], vertex[y] - origin[y], vertex[z] - origin[z])
+        };
+        let [a, b, c] = self.vertices.map(relative);
+        let sheared = |p: Vec3| (p.x - shear_x * p.z, p.y - shear_y * p.z);
         let (ax, ay) = sheared(a);
         let (bx, by) = sheared(b);
         let (cx, cy) = sheared(c);
@@ -73,7 +119,7 @@ impl Triangle {
         if determinant == 0.0 {
             return None;
         }
-        let scaled_t = (weight_a * a[z] + weight_b * b[z] + weight_c * c[z]) * shear_z;
+        let scaled_t = (weight_a * a.z + weight_b * b.z + weight_c * c.z) * shear_z;
         let t = scaled_t / determinant;
         if !(t > t_min && t < t_max) {
             return None;
@@ -84,15 +130,23 @@ impl Triangle {
     /// Surface information at `hit` (whose `extra` holds the barycentrics).
     pub fn surface(&self, hit: &Hit) -> SurfacePoint {
         let [a, b, c] = self.vertices;
-        let (u, v) = (hit.extra.x, hit.extra.y);
+        let (point, normal) = self.point_and_normal(hit);
         SurfacePoint {
-            point: a * (1.0 - u - v) + b * u + c * v,
-            normal: self.normal(),
+            point,
+            normal,
             uv: hit.extra,
             tangent: (b - a).normalize(),
             bitangent: (c - a).normalize(),
             mapping: UvMapping::Unit,
         }
+    }
+
+    /// The point and normal of [`Triangle::surface`], without the rest.
+    #[inline]
+    pub fn point_and_normal(&self, hit: &Hit) -> (Vec3, Vec3) {
+        let [a, b, c] = self.vertices;
+        let (u, v) = (hit.extra.x, hit.extra.y);
+        (a * (1.0 - u - v) + b * u + c * v, self.normal())
     }
 
     /// Unit normal `(b − a) × (c − a)`.

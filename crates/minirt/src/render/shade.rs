@@ -37,19 +37,27 @@ pub fn trace(scene: &PreparedScene, ray: &Ray, bounces_left: u32, stats: &mut Re
     let (Some(shape), Some(look)) = (shapes.get(hit.shape as usize), scene.looks.get(hit.shape as usize)) else {
         return Vec3::ZERO;
     };
-    let surface = shape.surface(ray, &hit);
-    let geometric_normal = face_towards(surface.normal, -ray.direction);
-    let normal = match look.bump {
-        Some(bump) => scene.texturing.bump(bump, &surface, geometric_normal),
-        None => geometric_normal,
+    // (u, v) and tangents are only worked out for textured or bumped surfaces.
+    let (point, outward, surface) = if look.texture.is_none() && look.bump.is_none() {
+        let (point, outward) = shape.point_and_normal(ray, &hit);
+        (point, outward, None)
+    } else {
+        let surface = shape.surface(ray, &hit);
+        (surface.point, surface.normal, Some(surface))
     };
-    let base_color = match look.texture {
-        Some(texture) => scene.texturing.color(texture, &surface),
-        None => look.color,
+    let geometric_normal = face_towards(outward, -ray.direction);
+    let normal = match (look.bump, &surface) {
+        (Some(bump), Some(surface)) => scene.texturing.bump(bump, surface, geometric_normal),
+        _ => geometric_normal,
     };
-    let point = surface.point;
+    let base_color = match (look.texture, &surface) {
+        (Some(texture), Some(surface)) => scene.texturing.color(texture, surface),
+        _ => look.color,
+    };
     let view = -ray.direction;
 
+    // Shadow and mirror rays all leave from the same point, on the viewer's side.
+    let origin = offset_origin(point, geometric_normal);
     let mut local = base_color * scene.ambient;
     for light in &scene.lights {
         let to_light = light.position - point;
@@ -61,7 +69,6 @@ pub fn trace(scene: &PreparedScene, ray: &Ray, bounces_left: u32, stats: &mut Re
         if geometric_normal.dot(light_direction) <= 0.0 {
             continue;
         }
-        let origin = offset_origin(point, geometric_normal);
         let to_light_from_origin = light.position - origin;
         let shadow_distance = to_light_from_origin.length();
         let shadow_ray = Ray {
@@ -80,7 +87,7 @@ pub fn trace(scene: &PreparedScene, ray: &Ray, bounces_left: u32, stats: &mut Re
     }
     let reflected = if bounces_left > 0 {
         let mirror = Ray {
-            origin: offset_origin(point, geometric_normal),
+            origin,
             direction: reflect(ray.direction, normal).normalize(),
         };
         stats.reflection_rays += 1;
