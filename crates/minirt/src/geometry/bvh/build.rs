@@ -1,0 +1,357 @@
+//! The binary hierarchy the wide one is made from: binned SAH over the
+//! primitives' boxes (12 bins on the longest centroid axis), median splits
+//! beyond a depth limit, small ranges kept as leaves when the SAH says a split
+//! does not pay, and large ranges built in parallel. The tree is the same for
+//! any number of threads.
+
+use super::{Child, MAX_LEAF_SIZE};
+use crate::geometry::aabb::Aabb;
+use glam::{Vec3, Vec3A};
+
+/// Number of SAH bins per axis.
+const BIN_COUNT: usize = 12;
+/// Depth beyond which nodes are split at the median (halving the count), which
+/// bounds the tree depth by `MEDIAN_DEPTH + log2(n)`.
+pub(super) const MEDIAN_DEPTH: usize = 40;
+
+/// An interior node of the binary tree: its two children and their boxes.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct BinaryNode {
+    /// Boxes of the left and right child.
+    pub bounds: [Aabb; 2],
+    /// The left and right child.
+    pub children: [Child; 2],
+}
+
+impl BinaryNode {
+    /// The same node with its interior children's indices moved by `shift`.
+    fn shifted(self, shift: u32) -> BinaryNode {
+        BinaryNode {
+            children: self.children.map(|child| child.shifted(shift)),
+            ..self
+        }
+    }
+}
+
+/// A built binary tree: its nodes (parent before children), the root, the
+/// root's box, and the primitive order its leaves index into (entries are
+/// indices into the input boxes).
+pub(super) struct BinaryTree {
+    pub nodes: Vec<BinaryNode>,
+    pub root: Child,
+    pub root_bounds: Aabb,
+    pub order: Vec<u32>,
+}
+
+/// Builds the binary tree over one box per primitive.
+pub(super) fn build_binary(boxes: &[Aabb]) -> BinaryTree {
+    let mut primitives: Vec<Primitive> = boxes
+        .iter()
+        .enumerate()
+        .map(|(index, &bounds)| Primitive {
+            bounds,
+            index: index as u32,
+        })
+        .collect();
+    let (nodes, root, root_bounds) = if primitives.is_empty() {
+        (Vec::new(), Child { index: 0, count: 0 }, Aabb::EMPTY)
+    } else {
+        let range = RangeBounds::of(&primitives);
+        build_parallel(&mut primitives, 0, 0, range)
+    };
+    BinaryTree {
+        nodes,
+        root,
+        root_bounds,
+        order: primitives.iter().map(|primitive| primitive.index).collect(),
+    }
+}
+
+/// A primitive being sorted into leaves: its box and its index in the input.
+/// The records themselves are partitioned, so the build reads memory in order.
+#[derive(Clone, Copy)]
+struct Primitive {
+    bounds: Aabb,
+    index: u32,
+}
+
+impl Primitive {
+    /// Twice the centroid (the factor does not matter for binning and saves a multiply).
+    #[inline]
+    fn doubled_centroid(&self) -> Vec3 {
+        self.bounds.min + self.bounds.max
+    }
+}
+
+/// One SAH bin: the box of the primitives whose centroid falls in it, the
+/// box of those (doubled) centroids, and their number.
+#[derive(Clone, Copy)]
+struct Bin {
+    bounds: Aabb,
+    centroid_bounds: Aabb,
+    count: u32,
+}
+
+impl Bin {
+    const EMPTY: Bin = Bin {
+        bounds: Aabb::EMPTY,
+        centroid_bounds: Aabb::EMPTY,
+        count: 0,
+    };
+
+    fn merged(self, other: Bin) -> Bin {
+        Bin {
+            bounds: self.bounds.union(other.bounds),
+            centroid_bounds: self.centroid_bounds.union(other.centroid_bounds),
+            count: self.count + other.count,
+        }
+    }
+}
+
+/// A [`Bin`] while it is being filled, in SIMD vectors.
+#[derive(Clone, Copy)]
+struct WideBin {
+    min: Vec3A,
+    max: Vec3A,
+    centroid_min: Vec3A,
+    centroid_max: Vec3A,
+    count: u32,
+}
+
+impl WideBin {
+    const EMPTY: WideBin = WideBin {
+        min: Vec3A::splat(f32::INFINITY),
+        max: Vec3A::splat(f32::NEG_INFINITY),
+        centroid_min: Vec3A::splat(f32::INFINITY),
+        centroid_max: Vec3A::splat(f32::NEG_INFINITY),
+        count: 0,
+    };
+
+    fn narrow(self) -> Bin {
+        Bin {
+            bounds: Aabb {
+                min: self.min.into(),
+                max: self.max.into(),
+            },
+            centroid_bounds: Aabb {
+                min: self.centroid_min.into(),
+                max: self.centroid_max.into(),
+            },
+            count: self.count,
+        }
+    }
+}
+
+/// The boxes of a range of primitives, known before it is built.
+#[derive(Clone, Copy)]
+struct RangeBounds {
+    /// Box of the primitives.
+    bounds: Aabb,
+    /// Box of their doubled centroids.
+    centroid_bounds: Aabb,
+}
+
+impl RangeBounds {
+    fn of(primitives: &[Primitive]) -> RangeBounds {
+        let mut range = RangeBounds {
+            bounds: Aabb::EMPTY,
+            centroid_bounds: Aabb::EMPTY,
+        };
+        for primitive in primitives {
+            range.bounds = range.bounds.union(primitive.bounds);
+            range.centroid_bounds = range.centroid_bounds.grown(primitive.doubled_centroid());
+        }
+        range
+    }
+}
+
+/// Ranges with at least this many primitives build their two halves in
+/// parallel (the split itself stays sequential, so the tree is the same for
+/// any number of threads).
+pub(super) const PARALLEL_THRESHOLD: usize = 32 * 1024;
+
+/// Builds the subtree over `primitives` (whose boxes are `range`; leaf
+/// indices are offset by `offset`, the slice's place in the whole order).
+/// Returns its nodes (indices local to the returned `Vec`), the reference to
+/// it and its box.
+fn build_parallel(
+    primitives: &mut [Primitive],
+    offset: usize,
+    depth: usize,
+    range: RangeBounds,
+) -> (Vec<BinaryNode>, Child, Aabb) {
+    if primitives.len() < PARALLEL_THRESHOLD {
+        let mut nodes = Vec::with_capacity(primitives.len() / 2 + 1);
+        let (child, bounds) = build_sequential(&mut nodes, primitives, offset, depth, range);
+        return (nodes, child, bounds);
+    }
+    let (middle, left_range, right_range) = split(primitives, depth, &range.centroid_bounds);
+    let (left_primitives, right_primitives) = primitives.split_at_mut(middle);
+    let ((left_nodes, left, left_bounds), (right_nodes, right, right_bounds)) = rayon::join(
+        || build_parallel(left_primitives, offset, depth + 1, left_range),
+        || build_parallel(right_primitives, offset + middle, depth + 1, right_range),
+    );
+    // Parent first, then the left subtree, then the right one (depth-first order).
+    let left_shift = 1;
+    let right_shift = 1 + left_nodes.len() as u32;
+    let mut nodes = Vec::with_capacity(1 + left_nodes.len() + right_nodes.len());
+    nodes.push(BinaryNode {
+        bounds: [left_bounds, right_bounds],
+        children: [left.shifted(left_shift), right.shifted(right_shift)],
+    });
+    nodes.extend(left_nodes.into_iter().map(|node| node.shifted(left_shift)));
+    nodes.extend(right_nodes.into_iter().map(|node| node.shifted(right_shift)));
+    (nodes, Child { index: 0, count: 0 }, range.bounds)
+}
+
+/// Builds the subtree over `primitives` (whose boxes are `range`) into
+/// `nodes`, depth first; leaf indices are offset by `offset`. Returns the
+/// reference to the subtree and its box.
+fn build_sequential(
+    nodes: &mut Vec<BinaryNode>,
+    primitives: &mut [Primitive],
+    offset: usize,
+    depth: usize,
+    range: RangeBounds,
+) -> (Child, Aabb) {
+    let leaf = Child {
+        index: offset as u32,
+        count: primitives.len() as u32,
+    };
+    if primitives.len() == 1 {
+        return (leaf, range.bounds);
+    }
+    let (middle, left_range, right_range) = split(primitives, depth, &range.centroid_bounds);
+    if primitives.len() <= MAX_LEAF_SIZE
+        && !split_pays(&range, (middle, &left_range), (primitives.len() - middle, &right_range))
+    {
+        return (leaf, range.bounds);
+    }
+    let node_index = nodes.len();
+    nodes.push(BinaryNode {
+        bounds: [Aabb::EMPTY; 2],
+        children: [Child { index: 0, count: 0 }; 2],
+    });
+    let (left_primitives, right_primitives) = primitives.split_at_mut(middle);
+    let (left, left_bounds) = build_sequential(nodes, left_primitives, offset, depth + 1, left_range);
+    let (right, right_bounds) = build_sequential(nodes, right_primitives, offset + middle, depth + 1, right_range);
+    nodes[node_index] = BinaryNode {
+        bounds: [left_bounds, right_bounds],
+        children: [left, right],
+    };
+    let node = Child {
+        index: node_index as u32,
+        count: 0,
+    };
+    (node, range.bounds)
+}
+
+/// Cost of visiting a node relative to testing one primitive, in the surface
+/// area heuristic that decides whether a small range becomes a leaf.
+const TRAVERSAL_COST: f32 = 1.0;
+
+/// True when splitting a small range into `left` and `right` (each a count
+/// and its boxes) is expected to cost fewer primitive tests than one leaf:
+/// `TRAVERSAL_COST·A + A_left·n_left + A_right·n_right < A·n`. Separate shapes
+/// get their own boxes; overlapping ones share a leaf.
+fn split_pays(whole: &RangeBounds, left: (usize, &RangeBounds), right: (usize, &RangeBounds)) -> bool {
+    let area = whole.bounds.half_area();
+    let split =
+        TRAVERSAL_COST * area + left.1.bounds.half_area() * left.0 as f32 + right.1.bounds.half_area() * right.0 as f32;
+    area > 0.0 && split < area * (left.0 + right.0) as f32
+}
+
+/// Reorders `primitives` into two non-empty halves and returns where the
+/// second starts, with both halves' boxes: at the cheapest SAH bin boundary,
+/// or at the median when binning cannot separate the centroids or the tree
+/// is deep.
+fn split(primitives: &mut [Primitive], depth: usize, centroid_bounds: &Aabb) -> (usize, RangeBounds, RangeBounds) {
+    let axis = centroid_bounds.longest_axis();
+    let low = centroid_bounds.min[axis];
+    let extent = centroid_bounds.max[axis] - low;
+    if extent > 0.0 && depth < MEDIAN_DEPTH {
+        let scale = BIN_COUNT as f32 / extent;
+        let bin_of =
+            |primitive: &Primitive| (((primitive.doubled_centroid()[axis] - low) * scale) as usize).min(BIN_COUNT - 1);
+        // Accumulate in SIMD registers (one min/max instruction per box), then convert.
+        let mut wide = [WideBin::EMPTY; BIN_COUNT];
+        for primitive in primitives.iter() {
+            let (min, max) = (Vec3A::from(primitive.bounds.min), Vec3A::from(primitive.bounds.max));
+            let centroid = min + max;
+            let bin = &mut wide[bin_of(primitive)];
+            bin.min = bin.min.min(min);
+            bin.max = bin.max.max(max);
+            bin.centroid_min = bin.centroid_min.min(centroid);
+            bin.centroid_max = bin.centroid_max.max(centroid);
+            bin.count += 1;
+        }
+        let bins = wide.map(WideBin::narrow);
+        if let Some(boundary) = cheapest_boundary(&bins) {
+            let count = partition(primitives, |primitive| bin_of(primitive) < boundary);
+            let left = bins[..boundary].iter().fold(Bin::EMPTY, |a, &b| a.merged(b));
+            let right = bins[boundary..].iter().fold(Bin::EMPTY, |a, &b| a.merged(b));
+            if count > 0 && count < primitives.len() && count == left.count as usize {
+                let as_range = |bin: Bin| RangeBounds {
+                    bounds: bin.bounds,
+                    centroid_bounds: bin.centroid_bounds,
+                };
+                return (count, as_range(left), as_range(right));
+            }
+        }
+    }
+    let half = primitives.len() / 2;
+    primitives.select_nth_unstable_by(half, |a, b| {
+        a.doubled_centroid()[axis].total_cmp(&b.doubled_centroid()[axis])
+    });
+    let (left, right) = primitives.split_at(half);
+    (half, RangeBounds::of(left), RangeBounds::of(right))
+}
+
+/// The bin boundary (1..BIN_COUNT) minimizing `area_left·count_left +
+/// area_right·count_right`, or `None` if every split leaves a side empty.
+fn cheapest_boundary(bins: &[Bin; BIN_COUNT]) -> Option<usize> {
+    let mut right_costs = [f32::INFINITY; BIN_COUNT];
+    let mut right = Aabb::EMPTY;
+    let mut right_count = 0u32;
+    for boundary in (1..BIN_COUNT).rev() {
+        right = right.union(bins[boundary].bounds);
+        right_count += bins[boundary].count;
+        if right_count > 0 {
+            right_costs[boundary] = right.half_area() * right_count as f32;
+        }
+    }
+    let mut left = Aabb::EMPTY;
+    let mut left_count = 0u32;
+    let mut best: Option<(usize, f32)> = None;
+    for boundary in 1..BIN_COUNT {
+        left = left.union(bins[boundary - 1].bounds);
+        left_count += bins[boundary - 1].count;
+        if left_count == 0 || !right_costs[boundary].is_finite() {
+            continue;
+        }
+        let cost = left.half_area() * left_count as f32 + right_costs[boundary];
+        if best.map_or(true, |(_, best_cost)| cost < best_cost) {
+            best = Some((boundary, cost));
+        }
+    }
+    best.map(|(boundary, _)| boundary)
+}
+
+/// Moves the items satisfying `goes_left` to the front; returns how many there are.
+fn partition<T>(items: &mut [T], mut goes_left: impl FnMut(&T) -> bool) -> usize {
+    let (mut front, mut back) = (0, items.len());
+    loop {
+        while front < back && goes_left(&items[front]) {
+            front += 1;
+        }
+        while front < back && !goes_left(&items[back - 1]) {
+            back -= 1;
+        }
+        if front >= back {
+            return front;
+        }
+        items.swap(front, back - 1);
+        front += 1;
+        back -= 1;
+    }
+}
