@@ -221,12 +221,14 @@ fn build_sequential(
     if primitives.len() == 1 {
         return (leaf, range.bounds);
     }
-    let (middle, left_range, right_range) = split(primitives, depth, &range.centroid_bounds);
-    if primitives.len() <= MAX_LEAF_SIZE
-        && !split_pays(&range, (middle, &left_range), (primitives.len() - middle, &right_range))
-    {
+    let halves = if primitives.len() <= MAX_LEAF_SIZE {
+        small_split(primitives, &range)
+    } else {
+        Some(split(primitives, depth, &range.centroid_bounds))
+    };
+    let Some((middle, left_range, right_range)) = halves else {
         return (leaf, range.bounds);
-    }
+    };
     let node_index = nodes.len();
     nodes.push(BinaryNode {
         bounds: [Aabb::EMPTY; 2],
@@ -250,15 +252,27 @@ fn build_sequential(
 /// area heuristic that decides whether a small range becomes a leaf.
 const TRAVERSAL_COST: f32 = 1.0;
 
-/// True when splitting a small range into `left` and `right` (each a count
-/// and its boxes) is expected to cost fewer primitive tests than one leaf:
-/// `TRAVERSAL_COST·A + A_left·n_left + A_right·n_right < A·n`. Separate shapes
-/// get their own boxes; overlapping ones share a leaf.
-fn split_pays(whole: &RangeBounds, left: (usize, &RangeBounds), right: (usize, &RangeBounds)) -> bool {
+/// The best split of a range small enough to be a leaf, if the surface area
+/// heuristic says it pays: `TRAVERSAL_COST·A + A_left·n_left +
+/// A_right·n_right < A·n`, trying every boundary along the longest centroid
+/// axis. Separate shapes get their own boxes; overlapping ones share a leaf.
+fn small_split(primitives: &mut [Primitive], whole: &RangeBounds) -> Option<(usize, RangeBounds, RangeBounds)> {
+    let axis = whole.centroid_bounds.longest_axis();
+    primitives.sort_unstable_by(|a, b| a.doubled_centroid()[axis].total_cmp(&b.doubled_centroid()[axis]));
     let area = whole.bounds.half_area();
-    let split =
-        TRAVERSAL_COST * area + left.1.bounds.half_area() * left.0 as f32 + right.1.bounds.half_area() * right.0 as f32;
-    area > 0.0 && split < area * (left.0 + right.0) as f32
+    let leaf_cost = area * primitives.len() as f32;
+    let mut best: Option<(f32, usize, RangeBounds, RangeBounds)> = None;
+    for middle in 1..primitives.len() {
+        let (left, right) = primitives.split_at(middle);
+        let (left, right) = (RangeBounds::of(left), RangeBounds::of(right));
+        let cost = TRAVERSAL_COST * area
+            + left.bounds.half_area() * middle as f32
+            + right.bounds.half_area() * (primitives.len() - middle) as f32;
+        if cost < leaf_cost && best.as_ref().map_or(true, |(best_cost, ..)| cost < *best_cost) {
+            best = Some((cost, middle, left, right));
+        }
+    }
+    best.map(|(_, middle, left, right)| (middle, left, right))
 }
 
 /// Reorders `primitives` into two non-empty halves and returns where the
