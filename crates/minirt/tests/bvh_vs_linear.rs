@@ -4,7 +4,7 @@
 //! equals `occluded_linear`.
 
 use glam::Vec3;
-use minirt::geometry::{Accelerator, Cone, Cylinder, Plane, Ray, Shape, Sphere, Square, Triangle};
+use minirt::geometry::{Accelerator, Cone, Cylinder, Plane, Ray, Shape, Sphere, Square, Triangle, NO_HINT};
 
 mod common;
 
@@ -90,6 +90,23 @@ fn compare(shapes: Vec<Shape>, rng: &mut Rng, ray_count: usize, extent: f32, off
             "occluded differs for ray {ray_number}: {ray:?}, t_max {t_max}"
         );
         assert_eq!(accelerator.occluded(&ray, t_max), slow.is_some());
+        // A hint (any shape, a stale one, or none) never changes the answer, and
+        // after a blocked ray it names a shape that really blocks it.
+        let shape_count = accelerator.shapes().len() as u32;
+        let mut hint = match ray_number % 4 {
+            0 => NO_HINT,
+            1 => shape_count + 7,
+            _ => (rng.range(0.0, 1.0) * shape_count as f32) as u32 % shape_count.max(1),
+        };
+        let hinted = accelerator.occluded_with_hint(&ray, t_max, &mut hint);
+        assert_eq!(hinted, slow.is_some(), "hinted occluded differs for ray {ray_number}");
+        if hinted {
+            let blocker = &accelerator.shapes()[hint as usize];
+            assert!(
+                blocker.intersect(&ray, 0.0, t_max).is_some(),
+                "hint {hint} does not block"
+            );
+        }
         if let Some(hit) = slow {
             hits += 1;
             assert!(hit.t > 0.0 && hit.t < t_max);

@@ -82,21 +82,42 @@ impl Accelerator {
 
     /// True when anything is hit with `0 < t < t_max` (shadow rays); stops at the first hit found.
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        let mut hint = NO_HINT;
+        self.occluded_with_hint(ray, t_max, &mut hint)
+    }
+
+    /// [`Accelerator::occluded`], trying shape `*hint` first (an index into
+    /// [`Accelerator::shapes`], e.g. the occluder of a neighbouring pixel's
+    /// shadow ray towards the same light), and leaving in `hint` the occluder
+    /// found, or [`NO_HINT`] when nothing blocks the ray. The answer is the
+    /// same for any hint; only the speed changes.
+    pub fn occluded_with_hint(&self, ray: &Ray, t_max: f32, hint: &mut u32) -> bool {
         let frame = TriangleRay::new(ray.direction);
         let blocks = |shape: &Shape| shape.intersect_with(ray, &frame, MIN_DISTANCE, t_max).is_some();
-        if self.unbounded.iter().any(|&index| blocks(&self.shapes[index as usize])) {
+        if self.shapes.get(*hint as usize).is_some_and(blocks) {
             return true;
         }
-        let mut found = false;
+        if let Some(&index) = self
+            .unbounded
+            .iter()
+            .find(|&&index| blocks(&self.shapes[index as usize]))
+        {
+            *hint = index;
+            return true;
+        }
+        let mut found = None;
         self.bvh.traverse(ray, t_max, |first, count, limit| {
-            if self.ordered[first..first + count].iter().any(blocks) {
-                found = true;
-                Visit::Stop
-            } else {
-                Visit::Continue(limit)
+            match self.ordered[first..first + count].iter().position(blocks) {
+                Some(position) => {
+                    found = Some(self.ordered_index[first + position]);
+                    Visit::Stop
+                }
+                None => Visit::Continue(limit),
             }
         });
-        found
+        // A ray that gets through clears the hint, so runs of lit pixels pay no extra test.
+        *hint = found.unwrap_or(NO_HINT);
+        found.is_some()
     }
 
     /// [`Accelerator::nearest`] by testing every shape (reference for tests).
@@ -115,6 +136,9 @@ impl Accelerator {
             .any(|shape| shape.intersect(ray, MIN_DISTANCE, t_max).is_some())
     }
 }
+
+/// A hint that names no shape.
+pub const NO_HINT: u32 = u32::MAX;
 
 /// The nearest hit of one ray so far, with the lower-index rule for ties.
 struct Nearest<'a> {

@@ -25,7 +25,7 @@ mod testing;
 mod triangle;
 
 pub use aabb::{safe_inverse, Aabb};
-pub use accelerator::Accelerator;
+pub use accelerator::{Accelerator, NO_HINT};
 pub use cone::Cone;
 pub use cylinder::Cylinder;
 pub use frame::{tangent_frame, turn_fraction};

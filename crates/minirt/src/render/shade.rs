@@ -21,11 +21,21 @@
 //!   black as the reflected color: color = (1 − r) · local. A ray that hits
 //!   nothing is black.
 
-use crate::geometry::offset_origin;
-use crate::geometry::Ray;
+use crate::geometry::{offset_origin, Ray, NO_HINT};
 use crate::render::prepared::{PreparedScene, SurfaceLook};
 use crate::render::tiles::RenderStats;
 use glam::Vec3;
+use std::cell::Cell;
+
+/// Lights that get a last-occluder hint (further lights go without).
+const HINTED_LIGHTS: usize = 16;
+
+thread_local! {
+    /// Per thread and light: the shape that last blocked a shadow ray towards
+    /// it. Neighbouring pixels are mostly shadowed by the same shape, so it is
+    /// tried first; the answer never depends on it, only the speed.
+    static LAST_OCCLUDERS: Cell<[u32; HINTED_LIGHTS]> = const { Cell::new([NO_HINT; HINTED_LIGHTS]) };
+}
 
 /// The color seen along `ray`, with `bounces_left` mirror bounces still
 /// allowed. Counts the shadow and reflection rays it casts into `stats`.
@@ -59,7 +69,8 @@ pub fn trace(scene: &PreparedScene, ray: &Ray, bounces_left: u32, stats: &mut Re
     // Shadow and mirror rays all leave from the same point, on the viewer's side.
     let origin = offset_origin(point, geometric_normal);
     let mut local = base_color * scene.ambient;
-    for light in &scene.lights {
+    let mut hints = LAST_OCCLUDERS.with(Cell::get);
+    for (light_index, light) in scene.lights.iter().enumerate() {
         let to_light = light.position - point;
         let distance = to_light.length();
         if distance <= 0.0 {
@@ -76,11 +87,16 @@ pub fn trace(scene: &PreparedScene, ray: &Ray, bounces_left: u32, stats: &mut Re
             direction: to_light_from_origin / shadow_distance,
         };
         stats.shadow_rays += 1;
-        if scene.accelerator.occluded(&shadow_ray, shadow_distance) {
+        let blocked = match hints.get_mut(light_index) {
+            Some(hint) => scene.accelerator.occluded_with_hint(&shadow_ray, shadow_distance, hint),
+            None => scene.accelerator.occluded(&shadow_ray, shadow_distance),
+        };
+        if blocked {
             continue;
         }
         local += phong_light(base_color, normal, view, light_direction, light.radiance, look);
     }
+    LAST_OCCLUDERS.with(|cell| cell.set(hints));
 
     if look.reflection <= 0.0 {
         return local;
