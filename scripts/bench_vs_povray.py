@@ -3,9 +3,14 @@
 
 Writes each benchmark scene twice, as `.rt` for minirt and as `.pov` for
 POV-Ray, then runs the two renderers alternately (N runs each), and prints
-the median wall time, the ratio minirt / POV-Ray, and minirt's peak memory.
+the median wall time and the ratio minirt / POV-Ray, the same for CPU time
+(user + system, less disturbed by a busy host), minirt's peak memory, and the
+share of CPU time the hypervisor stole during the runs (/proc/stat). With
+`--baseline OLD_BINARY` a second minirt is run alternately too, for an A/B
+of a change. `tiny` times start + read + render + write of a 64x48 scene.
 
-Usage: scripts/bench_vs_povray.py [--runs 5] [--mesh-runs N] [--only NAME] [--minirt PATH] [--keep DIR]
+Usage: scripts/bench_vs_povray.py [--runs 5] [--mesh-runs N] [--only typical|typical16|mesh|tiny]
+                                  [--minirt PATH] [--baseline PATH] [--keep DIR]
 """
 
 import argparse

@@ -155,14 +155,11 @@ fn widen_node(binary: &[BinaryNode], index: usize, nodes: &mut Vec<WideNode>) ->
     }
     let own = nodes.len();
     nodes.push(WideNode::new(&slots[..used]));
-    for slot in &mut slots[..used] {
-        if !slot.0.is_leaf() {
-            slot.0 = Child {
-                index: widen_node(binary, slot.0.index as usize, nodes),
-                count: 0,
-            };
+    // Interior children still point into `binary`; give them their wide indices.
+    for (lane, (child, _)) in slots[..used].iter().enumerate() {
+        if !child.is_leaf() {
+            nodes[own].index[lane] = widen_node(binary, child.index as usize, nodes);
         }
     }
-    nodes[own] = WideNode::new(&slots[..used]);
     own as u32
 }
