@@ -338,23 +338,19 @@ mod tests {
                     origin,
                     direction: (target - origin).normalize(),
                 };
-                let Some((t, part, extra)) = shape.intersect(&ray, 0.0, f32::INFINITY) else {
+                let Some(found) = shape.intersect(&ray, 0.0, f32::INFINITY) else {
                     continue;
                 };
-                let hit = Hit {
-                    t,
-                    shape: 0,
-                    part,
-                    extra,
-                };
+                let hit = testing::hit_from(found);
                 let surface = shape.surface(&ray, &hit);
                 let (point, normal) = shape.point_and_normal(&ray, &hit);
                 assert_eq!(
                     (point, normal),
                     (surface.point, surface.normal),
-                    "{shape:?} part {part}"
+                    "{shape:?} part {}",
+                    hit.part
                 );
-                parts_seen.insert((std::mem::discriminant(shape), part));
+                parts_seen.insert((std::mem::discriminant(shape), hit.part));
             }
         }
         // Every shape, and both caps of the cylinder and the cone's base, were hit.
