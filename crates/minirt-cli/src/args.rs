@@ -89,7 +89,14 @@ the last good picture and prints the errors. Without a display, `minirt view` ex
 pub struct ViewArgs {
     #[command(flatten)]
     pub scene: SceneArgs,
-    /// Rays per pixel to converge to (overrides the camera's; default 100).
+    #[command(flatten)]
+    pub trace: TraceArgs,
+}
+
+/// The samples, bounces and threads flags of `render` and `view`.
+#[derive(Debug, Args, Clone, Copy)]
+pub struct TraceArgs {
+    /// Rays per pixel (overrides the camera's; default 100).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: Option<u32>,
     /// Mirror-reflection bounces (overrides the camera's; default 3).
@@ -136,15 +143,8 @@ pub struct RenderArgs {
     /// Image height in pixels (overrides `R`; default 800).
     #[arg(long, value_name = "H", value_parser = clap::value_parser!(u32).range(1..=16384))]
     pub height: Option<u32>,
-    /// Rays per pixel (overrides the camera's; default 100).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=4096))]
-    pub samples: Option<u32>,
-    /// Mirror-reflection bounces (overrides the camera's; default 3).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(0..=64))]
-    pub bounces: Option<u32>,
-    /// Render threads (overrides the camera's; default all CPUs; above 32 is clamped to 32).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
-    pub threads: Option<u32>,
+    #[command(flatten)]
+    pub trace: TraceArgs,
     /// Print nothing but errors and warnings.
     #[arg(short, long)]
     pub quiet: bool,

@@ -1,7 +1,7 @@
 //! `minirt render`: read the scene, apply the command line's overrides, render
 //! with a progress bar, and write the picture in the format its name asks for.
 
-use crate::args::RenderArgs;
+use crate::args::{RenderArgs, TraceArgs};
 use crate::exit::{Failure, INTERRUPTED, OUTPUT_ERROR, USAGE};
 use crate::load::load_scene;
 use crate::output::PendingOutput;
@@ -91,24 +91,19 @@ fn settings_for(scene: &minirt::Scene, args: &RenderArgs) -> RenderSettings {
     if let Some(height) = args.height {
         settings.height = height;
     }
-    apply_overrides(&mut settings, args.samples, args.bounces, args.threads);
+    apply_overrides(&mut settings, &args.trace);
     settings
 }
 
 /// The samples, bounces and threads flags (shared with `minirt view`).
-pub fn apply_overrides(
-    settings: &mut RenderSettings,
-    samples: Option<u32>,
-    bounces: Option<u32>,
-    threads: Option<u32>,
-) {
-    if let Some(samples) = samples {
+pub fn apply_overrides(settings: &mut RenderSettings, overrides: &TraceArgs) {
+    if let Some(samples) = overrides.samples {
         settings.samples = samples;
     }
-    if let Some(bounces) = bounces {
+    if let Some(bounces) = overrides.bounces {
         settings.bounces = bounces;
     }
-    if let Some(threads) = threads {
+    if let Some(threads) = overrides.threads {
         if threads > MAX_THREADS {
             eprintln!("warning: --threads {threads} is above {MAX_THREADS}; using {MAX_THREADS}");
         }

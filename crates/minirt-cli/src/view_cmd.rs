@@ -16,14 +16,14 @@ pub fn run(args: &ViewArgs) -> Result<(), Failure> {
     }
     let scene = load_scene(&args.scene)?;
     let scene_args = args.scene.clone();
-    let (samples, bounces, threads) = (args.samples, args.bounces, args.threads);
+    let overrides = args.trace;
     let options = ViewOptions {
         scene_path: args.scene.scene.clone(),
         scene,
         reload: Box::new(move || load_scene(&scene_args).map_err(|failure| failure.message)),
         settings_for: Box::new(move |scene| {
             let mut settings = RenderSettings::from_scene(scene);
-            apply_overrides(&mut settings, samples, bounces, threads);
+            apply_overrides(&mut settings, &overrides);
             settings
         }),
     };

@@ -11,9 +11,9 @@
 //! apex (increasing v). The base is [`UvMapping::Planar`]: world-unit
 //! coordinates centered on the base center in its [`tangent_frame`].
 
-use super::cylinder::{cap_surface, disc_reach};
+use super::cylinder::disc_reach;
 use super::frame::{tangent_frame, turn_fraction};
-use super::plane::project_onto_plane;
+use super::plane::{planar_surface, project_onto_plane};
 use super::quadratic::{first_root_in, quadratic_roots};
 use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping};
 use glam::{Vec2, Vec3};
@@ -94,7 +94,7 @@ impl Cone {
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
         let raw = ray.origin + ray.direction * hit.t;
         if hit.part == BASE {
-            return cap_surface(raw, self.apex + self.axis * self.height, self.axis);
+            return planar_surface(raw, self.apex + self.axis * self.height, self.axis);
         }
         let (point, normal, radial, projected_along) = self.side_point(raw);
         SurfacePoint {

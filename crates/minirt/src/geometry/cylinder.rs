@@ -12,7 +12,7 @@
 //! in the cap's own [`tangent_frame`] (of its outward normal).
 
 use super::frame::{tangent_frame, turn_fraction};
-use super::plane::project_onto_plane;
+use super::plane::{planar_surface, project_onto_plane};
 use super::quadratic::{first_root_in, quadratic_roots};
 use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping};
 use glam::{Vec2, Vec3};
@@ -104,7 +104,7 @@ impl Cylinder {
             }
         } else {
             let (cap_center, normal) = self.cap(hit.part);
-            cap_surface(raw, cap_center, normal)
+            planar_surface(raw, cap_center, normal)
         }
     }
 
@@ -148,21 +148,6 @@ impl Cylinder {
         Aabb::from_corners(top - reach, top + reach)
             .union(Aabb::from_corners(bottom - reach, bottom + reach))
             .padded()
-    }
-}
-
-/// Surface of a cap disc (cylinder or cone) at `raw`, projected onto the disc's plane.
-pub(crate) fn cap_surface(raw: Vec3, cap_center: Vec3, normal: Vec3) -> SurfacePoint {
-    let point = project_onto_plane(raw, cap_center, normal);
-    let (tangent, bitangent) = tangent_frame(normal);
-    let local = point - cap_center;
-    SurfacePoint {
-        point,
-        normal,
-        uv: Vec2::new(local.dot(tangent), local.dot(bitangent)),
-        tangent,
-        bitangent,
-        mapping: UvMapping::Planar,
     }
 }
 

@@ -32,7 +32,7 @@ impl Plane {
 
     /// Surface information at `hit`; the point is projected back onto the plane.
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
-        planar_surface(ray, hit, self.point, self.normal)
+        planar_surface(ray.origin + ray.direction * hit.t, self.point, self.normal)
     }
 
     /// The point and normal of [`Plane::surface`], without the rest.
@@ -54,11 +54,12 @@ pub(crate) fn plane_distance(point: Vec3, normal: Vec3, ray: &Ray) -> Option<f32
     t.is_finite().then_some(t)
 }
 
-/// The surface point of a hit on the plane through `origin` with unit
-/// `normal`: projected back onto the plane, planar (u, v) in world units
-/// from `origin` along the plane's tangent frame. Shared by planes and squares.
-pub(crate) fn planar_surface(ray: &Ray, hit: &Hit, origin: Vec3, normal: Vec3) -> SurfacePoint {
-    let point = planar_point(ray, hit, origin, normal);
+/// The surface point at `raw` (a hit on or next to the plane through
+/// `origin` with unit `normal`): projected onto the plane, planar (u, v) in
+/// world units from `origin` along the plane's tangent frame. Shared by
+/// planes, squares and the caps of cylinders and cones.
+pub(crate) fn planar_surface(raw: Vec3, origin: Vec3, normal: Vec3) -> SurfacePoint {
+    let point = project_onto_plane(raw, origin, normal);
     let (tangent, bitangent) = tangent_frame(normal);
     let local = point - origin;
     SurfacePoint {

@@ -42,7 +42,7 @@ impl Square {
 
     /// Surface information at `hit`.
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
-        planar_surface(ray, hit, self.center, self.normal)
+        planar_surface(ray.origin + ray.direction * hit.t, self.center, self.normal)
     }
 
     /// The point and normal of [`Square::surface`], without the rest.
