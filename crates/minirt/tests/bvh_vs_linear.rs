@@ -1,7 +1,8 @@
 //! The BVH must be an exact optimization: for random scenes of mixed shapes
 //! (planes included) and thousands of random rays, `nearest` equals
-//! `nearest_linear` (same shape, same distance, same part) and `occluded`
-//! equals `occluded_linear`.
+//! `nearest_linear` (same shape, same distance, same part), `occluded`
+//! equals `occluded_linear`, and the four-ray `nearest_packet` gives each ray
+//! exactly its `nearest` answer.
 
 use glam::Vec3;
 use minirt::geometry::{Accelerator, Cone, Cylinder, Plane, Ray, Shape, Sphere, Square, Triangle, NO_HINT};
@@ -119,6 +120,54 @@ fn compare(shapes: Vec<Shape>, rng: &mut Rng, ray_count: usize, extent: f32, off
     }
     // The scenes are dense enough that a good share of rays hit something.
     assert!(hits > ray_count / 10, "only {hits} of {ray_count} rays hit");
+    compare_packets(&accelerator, rng, ray_count / 4, extent, offset);
+}
+
+/// Packets of four rays from one origin, every other packet coherent (close
+/// directions, like a 2×2 block of camera rays) and the others in random
+/// directions, with random lanes left out: each cast ray gets its single-ray
+/// answer, each left-out one `None`.
+fn compare_packets(accelerator: &Accelerator, rng: &mut Rng, packet_count: usize, extent: f32, offset: Vec3) {
+    let mut hits = 0;
+    for packet_number in 0..packet_count {
+        let origin = offset + rng.point(extent * 1.2);
+        let base = rng.direction();
+        let rays: [Ray; 4] = std::array::from_fn(|_| {
+            let direction = if packet_number % 2 == 0 {
+                (base + rng.point(0.02)).normalize()
+            } else {
+                rng.direction()
+            };
+            Ray { origin, direction }
+        });
+        let cast = if packet_number % 3 == 0 {
+            15
+        } else {
+            (rng.next_u64() % 16) as u32
+        };
+        let t_max = if packet_number % 5 == 0 {
+            rng.range(0.0, extent * 2.0)
+        } else {
+            f32::INFINITY
+        };
+        let answers = accelerator.nearest_packet(&rays, cast, t_max);
+        for (lane, (ray, answer)) in rays.iter().zip(answers).enumerate() {
+            let expected = if cast & (1 << lane) != 0 {
+                accelerator.nearest(ray, t_max)
+            } else {
+                None
+            };
+            hits += usize::from(answer.is_some());
+            assert_eq!(
+                answer, expected,
+                "packet {packet_number} lane {lane}: {ray:?}, t_max {t_max}"
+            );
+        }
+    }
+    assert!(
+        packet_count < 10 || hits > packet_count / 4,
+        "only {hits} packet rays hit"
+    );
 }
 
 #[test]

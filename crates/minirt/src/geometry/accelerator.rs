@@ -5,9 +5,10 @@
 //! Ties (two shapes hit at exactly the same distance) go to the lower shape
 //! index, in every query, so that the BVH and the linear scan agree exactly.
 
-use super::bvh::{Bvh, Visit};
+use super::bvh::{Bvh, Visit, PACKET_SIZE};
 use super::offset::MIN_DISTANCE;
 use super::{Hit, Ray, Shape, TriangleRay};
+use glam::Vec4;
 
 /// Shapes prepared for ray queries. Read-only once built; `Send + Sync`.
 #[derive(Debug, Clone)]
@@ -78,6 +79,39 @@ impl Accelerator {
             Visit::Continue(nearest.search_limit())
         });
         nearest.hit
+    }
+
+    /// [`Accelerator::nearest`] for up to four coherent rays at once (e.g. the
+    /// camera rays of a 2×2 block of pixels): ray `i` is cast when bit `i` of
+    /// `cast` is set, and its answer is exactly what `nearest` gives it; the
+    /// others get `None`.
+    pub fn nearest_packet(&self, rays: &[Ray; PACKET_SIZE], cast: u32, t_max: f32) -> [Option<Hit>; PACKET_SIZE] {
+        let mut nearest = [0, 1, 2, 3].map(|lane| {
+            let limit = if cast & (1 << lane) != 0 {
+                t_max
+            } else {
+                f32::NEG_INFINITY
+            };
+            Nearest::new(&rays[lane], limit)
+        });
+        for &index in &self.unbounded {
+            for ray in nearest.iter_mut().filter(|ray| ray.t_max >= 0.0) {
+                ray.consider(&self.shapes[index as usize], index);
+            }
+        }
+        let limits = |nearest: &[Nearest; PACKET_SIZE]| Vec4::from_array(nearest.each_ref().map(Nearest::search_limit));
+        self.bvh
+            .traverse_packet(rays, limits(&nearest), |first, count, mut wanted| {
+                while wanted != 0 {
+                    let ray = &mut nearest[wanted.trailing_zeros() as usize];
+                    wanted &= wanted - 1;
+                    for position in first..first + count {
+                        ray.consider(&self.ordered[position], self.ordered_index[position]);
+                    }
+                }
+                limits(&nearest)
+            });
+        nearest.map(|ray| ray.hit)
     }
 
     /// True when anything is hit with `0 < t < t_max` (shadow rays); stops at the first hit found.

@@ -26,6 +26,7 @@ mod triangle;
 
 pub use aabb::{safe_inverse, Aabb};
 pub use accelerator::{Accelerator, NO_HINT};
+pub use bvh::PACKET_SIZE;
 pub use cone::Cone;
 pub use cylinder::Cylinder;
 pub use frame::{tangent_frame, turn_fraction};

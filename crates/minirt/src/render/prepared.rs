@@ -118,6 +118,11 @@ impl PreparedScene {
         }
     }
 
+    /// The ray queries over every object's shape (indexed like `Scene::objects`).
+    pub fn accelerator(&self) -> &Accelerator {
+        &self.accelerator
+    }
+
     /// The camera frame used for primary rays.
     pub fn camera(&self) -> &CameraBasis {
         &self.camera

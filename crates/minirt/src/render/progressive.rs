@@ -1,9 +1,10 @@
 //! Progressive rendering: the image built one sample index at a time, for the
 //! live viewer. Every pixel's color is the sum of its samples 0, 1, 2, … in
 //! index order, divided by their count — exactly the accumulation order of
-//! [`crate::render::tiles::render_pixel`], so once all `settings.samples`
+//! [`crate::render::render`], so once all `settings.samples`
 //! passes are in, [`Accumulator::film`] is bit-identical to [`crate::render::render`].
 
+use crate::geometry::Ray;
 use crate::render::film::Film;
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
@@ -24,16 +25,26 @@ pub fn render_sample(
     index: u32,
     stats: &mut RenderStats,
 ) -> Vec3 {
+    stats.camera_rays += 1;
+    trace(
+        prepared,
+        &camera_ray(prepared, settings, x, y, index),
+        settings.bounces,
+        stats,
+    )
+}
+
+/// The camera ray of sample `index` of pixel (`x`, `y`).
+#[inline]
+pub fn camera_ray(prepared: &PreparedScene, settings: &RenderSettings, x: u32, y: u32, index: u32) -> Ray {
     let samples = settings.samples_per_pixel();
     let (offset_x, offset_y) = sample_offset(x, y, index, samples, strata(samples));
-    let ray = prepared.camera.ray(
+    prepared.camera.ray(
         x as f32 + offset_x,
         y as f32 + offset_y,
         settings.width,
         settings.height,
-    );
-    stats.camera_rays += 1;
-    trace(prepared, &ray, settings.bounces, stats)
+    )
 }
 
 /// Running per-pixel sums of the first `samples_done` samples of an image.

@@ -21,7 +21,7 @@
 //!   black as the reflected color: color = (1 − r) · local. A ray that hits
 //!   nothing is black.
 
-use crate::geometry::{offset_origin, Ray, NO_HINT};
+use crate::geometry::{offset_origin, Hit, Ray, NO_HINT};
 use crate::render::prepared::{PreparedScene, SurfaceLook};
 use crate::render::tiles::RenderStats;
 use glam::Vec3;
@@ -40,7 +40,19 @@ thread_local! {
 /// The color seen along `ray`, with `bounces_left` mirror bounces still
 /// allowed. Counts the shadow and reflection rays it casts into `stats`.
 pub fn trace(scene: &PreparedScene, ray: &Ray, bounces_left: u32, stats: &mut RenderStats) -> Vec3 {
-    let Some(hit) = scene.accelerator.nearest(ray, f32::INFINITY) else {
+    shade(
+        scene,
+        ray,
+        scene.accelerator.nearest(ray, f32::INFINITY),
+        bounces_left,
+        stats,
+    )
+}
+
+/// The color seen along `ray` whose nearest hit is `hit` (`None`: nothing,
+/// black), as [`trace`] gives it, for rays whose hits were found together.
+pub fn shade(scene: &PreparedScene, ray: &Ray, hit: Option<Hit>, bounces_left: u32, stats: &mut RenderStats) -> Vec3 {
+    let Some(hit) = hit else {
         return Vec3::ZERO;
     };
     let shapes = scene.accelerator.shapes();

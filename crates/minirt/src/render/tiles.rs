@@ -8,8 +8,9 @@
 use crate::render::film::Film;
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
-use crate::render::progressive::render_sample;
+use crate::render::progressive::camera_ray;
 use crate::render::settings::RenderSettings;
+use crate::render::shade::shade;
 use glam::Vec3;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -140,7 +141,13 @@ pub fn render_rect(prepared: &PreparedScene, settings: &RenderSettings, rect: Ti
 }
 
 /// The pixels of `rect`, row-major, and the rays they cost; `None` if
-/// `progress` cancelled the render between two rows.
+/// `progress` cancelled the render between two rows of blocks.
+///
+/// Pixels go in 2×2 blocks: each sample index is cast for the block's
+/// pixels as one ray packet, whose answers are those of single rays. A
+/// pixel's color is the equal-weight mean of its samples, summed in index
+/// order — the order of the viewer's `progressive::Accumulator` too, so the
+/// bits agree once it is complete.
 fn render_tile_pixels(
     prepared: &PreparedScene,
     settings: &RenderSettings,
@@ -148,34 +155,38 @@ fn render_tile_pixels(
     progress: Option<&dyn Progress>,
 ) -> Option<(Vec<Vec3>, RenderStats)> {
     let mut stats = RenderStats::default();
-    let mut pixels = Vec::with_capacity(rect.pixel_count() as usize);
-    for y in rect.y..rect.y + rect.height {
+    let mut sums = vec![Vec3::ZERO; rect.pixel_count() as usize];
+    let samples = settings.samples_per_pixel();
+    for top in (0..rect.height).step_by(2) {
         if progress.is_some_and(|progress| progress.is_cancelled()) {
             return None;
         }
-        for x in rect.x..rect.x + rect.width {
-            pixels.push(render_pixel(prepared, settings, x, y, &mut stats));
+        for left in (0..rect.width).step_by(2) {
+            // The block's pixels in the tile, lane by lane; lanes past the
+            // tile's edge repeat the first pixel and are not cast.
+            let mut block = [(left, top), (left + 1, top), (left, top + 1), (left + 1, top + 1)];
+            let mut cast = 0;
+            for (lane, pixel) in block.iter_mut().enumerate() {
+                if pixel.0 < rect.width && pixel.1 < rect.height {
+                    cast |= 1 << lane;
+                } else {
+                    *pixel = (left, top);
+                }
+            }
+            for index in 0..samples {
+                let rays = block.map(|(x, y)| camera_ray(prepared, settings, rect.x + x, rect.y + y, index));
+                let hits = prepared.accelerator.nearest_packet(&rays, cast, f32::INFINITY);
+                for (lane, ((x, y), (ray, hit))) in block.iter().zip(rays.iter().zip(hits)).enumerate() {
+                    if cast & (1 << lane) != 0 {
+                        stats.camera_rays += 1;
+                        sums[(y * rect.width + x) as usize] += shade(prepared, ray, hit, settings.bounces, &mut stats);
+                    }
+                }
+            }
         }
     }
+    let pixels = sums.into_iter().map(|sum| sum / samples as f32).collect();
     Some((pixels, stats))
-}
-
-/// The color of pixel (`x`, `y`): the equal-weight mean of its samples.
-pub fn render_pixel(
-    prepared: &PreparedScene,
-    settings: &RenderSettings,
-    x: u32,
-    y: u32,
-    stats: &mut RenderStats,
-) -> Vec3 {
-    // Samples 0..n summed in index order, then divided: the order the
-    // viewer's `progressive::Accumulator` uses too (same bits when complete).
-    let samples = settings.samples_per_pixel();
-    let mut sum = Vec3::ZERO;
-    for index in 0..samples {
-        sum += render_sample(prepared, settings, x, y, index, stats);
-    }
-    sum / samples as f32
 }
 
 /// Copies a tile's row-major `pixels` into `film` at `rect`.

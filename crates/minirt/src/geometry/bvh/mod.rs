@@ -7,12 +7,14 @@
 //! calls back for each leaf's range; [`super::Accelerator`] does the rest.
 
 mod build;
+mod packet;
 mod wide;
 
 use super::aabb::{safe_inverse, Aabb};
 use super::Ray;
 use build::{build_binary, MEDIAN_DEPTH};
 use glam::{Vec3A, Vec4};
+pub use packet::PACKET_SIZE;
 use wide::{widen, WideNode, WIDTH};
 
 /// Largest number of primitives in a leaf.

@@ -58,7 +58,7 @@ impl WideNode {
     }
 
     /// Number of children (2 to 4).
-    #[cfg(test)]
+    #[inline]
     pub fn lanes(&self) -> usize {
         self.lanes as usize
     }
@@ -88,12 +88,12 @@ impl WideNode {
     }
 
     /// The box of child `lane`.
-    #[cfg(test)]
+    #[inline]
     pub fn child_bounds(&self, lane: usize) -> Aabb {
-        let [min_x, min_y, min_z, max_x, max_y, max_z] = self.bounds.map(|v| v.to_array()[lane]);
+        let [min_x, min_y, min_z, max_x, max_y, max_z] = &self.bounds;
         Aabb {
-            min: glam::Vec3::new(min_x, min_y, min_z),
-            max: glam::Vec3::new(max_x, max_y, max_z),
+            min: glam::Vec3::new(min_x[lane], min_y[lane], min_z[lane]),
+            max: glam::Vec3::new(max_x[lane], max_y[lane], max_z[lane]),
         }
     }
 

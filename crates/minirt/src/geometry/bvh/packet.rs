@@ -1,0 +1,156 @@
+//! Four rays through the tree at once, for coherent rays (the camera rays of
+//! a 2×2 block of pixels): each wide node is fetched and decided on once for
+//! the packet instead of once per ray, and each child box is tested against
+//! the four rays in one SIMD pass.
+//!
+//! Per ray, the box arithmetic is that of [`Aabb::hit_distance`] and a
+//! subtree is skipped only when the ray's own limit says so, so every ray
+//! gets exactly the answer the single-ray traversal gives it (the nearest hit
+//! does not depend on the order in which candidates are tried).
+
+use super::{Bvh, Child, MEDIUM_STACK, SMALL_STACK, STACK_SIZE};
+use crate::geometry::aabb::{safe_inverse, Aabb, ROUNDING_GUARD};
+use crate::geometry::Ray;
+use glam::{BVec4A, Vec3, Vec4};
+
+/// Rays in a packet.
+pub const PACKET_SIZE: usize = 4;
+
+/// The packet's rays lane by lane: one vector per axis of the origins and of
+/// the safe inverse directions.
+struct PacketRays {
+    origin: [Vec4; 3],
+    inverse: [Vec4; 3],
+}
+
+impl PacketRays {
+    fn new(rays: &[Ray; PACKET_SIZE]) -> PacketRays {
+        let by_axis =
+            |vectors: [Vec3; PACKET_SIZE]| [0, 1, 2].map(|axis| Vec4::from_array(vectors.map(|vector| vector[axis])));
+        PacketRays {
+            origin: by_axis(rays.map(|ray| ray.origin)),
+            inverse: by_axis(rays.map(|ray| safe_inverse(ray.direction))),
+        }
+    }
+
+    /// Which rays cross `bounds` within `[0, limits]` (lane `i` for ray `i`),
+    /// and their entry distances. A ray with a negative limit never crosses.
+    #[inline(always)]
+    fn hit(&self, bounds: &Aabb, limits: Vec4) -> (BVec4A, Vec4) {
+        let slab = |axis: usize| {
+            let near = (Vec4::splat(bounds.min[axis]) - self.origin[axis]) * self.inverse[axis];
+            let far = (Vec4::splat(bounds.max[axis]) - self.origin[axis]) * self.inverse[axis];
+            (near.min(far), near.max(far))
+        };
+        let (near_x, far_x) = slab(0);
+        let (near_y, far_y) = slab(1);
+        let (near_z, far_z) = slab(2);
+        let near = near_x.max(near_y).max(near_z).max(Vec4::ZERO);
+        let far = (far_x.min(far_y).min(far_z) * ROUNDING_GUARD).min(limits);
+        (near.cmple(far), near)
+    }
+}
+
+/// A subtree waiting on the stack: the entry distance of each ray that
+/// crosses its box (+∞ for the others), and the nearest of them, which
+/// orders the stack.
+#[derive(Clone, Copy)]
+struct Pending {
+    child: Child,
+    nearest: f32,
+    entry: Vec4,
+}
+
+impl Bvh {
+    /// Visits every leaf whose box one of `rays` crosses within its limit
+    /// (`limits`, lane `i` for ray `i`; a negative limit leaves that ray out),
+    /// roughly nearer first, calling `leaf(first, count, rays)` with the
+    /// mask of rays (bit `i` for ray `i`) that should test the leaf; the
+    /// callback returns the new limits.
+    #[inline]
+    pub fn traverse_packet(
+        &self,
+        rays: &[Ray; PACKET_SIZE],
+        limits: Vec4,
+        leaf: impl FnMut(usize, usize, u32) -> Vec4,
+    ) {
+        if self.stack_need <= SMALL_STACK {
+            self.traverse_packet_with_stack::<SMALL_STACK>(rays, limits, leaf)
+        } else if self.stack_need <= MEDIUM_STACK {
+            self.traverse_packet_with_stack::<MEDIUM_STACK>(rays, limits, leaf)
+        } else {
+            self.traverse_packet_with_stack::<STACK_SIZE>(rays, limits, leaf)
+        }
+    }
+
+    /// [`Bvh::traverse_packet`] with a stack of `N ≥ stack_need` entries.
+    #[inline]
+    fn traverse_packet_with_stack<const N: usize>(
+        &self,
+        rays: &[Ray; PACKET_SIZE],
+        mut limits: Vec4,
+        mut leaf: impl FnMut(usize, usize, u32) -> Vec4,
+    ) {
+        if self.root_bounds.is_empty() {
+            return;
+        }
+        let packet = PacketRays::new(rays);
+        let (crossed, entry) = packet.hit(&self.root_bounds, limits);
+        if !crossed.any() {
+            return;
+        }
+        let pending = |child: Child, crossed: BVec4A, near: Vec4| {
+            let entry = Vec4::select(crossed, near, Vec4::INFINITY);
+            Pending {
+                child,
+                nearest: entry.min_element(),
+                entry,
+            }
+        };
+        let mut stack = [pending(self.root, BVec4A::FALSE, Vec4::ZERO); N];
+        let mut depth = 0;
+        let mut next = Some(pending(self.root, crossed, entry));
+        loop {
+            let Pending { child, entry, .. } = match next.take() {
+                Some(subtree) => subtree,
+                None => loop {
+                    if depth == 0 {
+                        return;
+                    }
+                    depth -= 1;
+                    if stack[depth].entry.cmple(limits).any() {
+                        break stack[depth];
+                    }
+                },
+            };
+            let wanted = entry.cmple(limits);
+            if child.is_leaf() {
+                limits = leaf(child.index as usize, child.count as usize, wanted.bitmask());
+                continue;
+            }
+            // Rays that do not want this subtree get a limit no box passes.
+            let node_limits = Vec4::select(wanted, limits, Vec4::NEG_INFINITY);
+            let node = &self.nodes[child.index as usize];
+            let bottom = depth;
+            for lane in 0..node.lanes() {
+                let (crossed, near) = packet.hit(&node.child_bounds(lane), node_limits);
+                if !crossed.any() {
+                    continue;
+                }
+                // Sorted in, the nearest on top.
+                let subtree = pending(node.child(lane), crossed, near);
+                let mut position = depth;
+                while position > bottom && stack[position - 1].nearest < subtree.nearest {
+                    stack[position] = stack[position - 1];
+                    position -= 1;
+                }
+                stack[position] = subtree;
+                depth += 1;
+            }
+            if depth > bottom {
+                depth -= 1;
+                next = Some(stack[depth]);
+            }
+        }
+    }
+}
