@@ -8,7 +8,7 @@ use crate::geometry::Ray;
 use crate::render::film::Film;
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
-use crate::render::sampler::{sample_offset, strata};
+use crate::render::sampler::SamplePattern;
 use crate::render::settings::RenderSettings;
 use crate::render::shade::trace;
 use crate::render::tiles::RenderStats;
@@ -28,17 +28,31 @@ pub fn render_sample(
     stats.camera_rays += 1;
     trace(
         prepared,
-        &camera_ray(prepared, settings, x, y, index),
+        &camera_ray(
+            prepared,
+            settings,
+            &SamplePattern::new(settings.samples_per_pixel()),
+            x,
+            y,
+            index,
+        ),
         settings.bounces,
         stats,
     )
 }
 
-/// The camera ray of sample `index` of pixel (`x`, `y`).
+/// The camera ray of sample `index` of pixel (`x`, `y`); `pattern` is
+/// `settings`' (`SamplePattern::new(settings.samples_per_pixel())`).
 #[inline]
-pub fn camera_ray(prepared: &PreparedScene, settings: &RenderSettings, x: u32, y: u32, index: u32) -> Ray {
-    let samples = settings.samples_per_pixel();
-    let (offset_x, offset_y) = sample_offset(x, y, index, samples, strata(samples));
+pub fn camera_ray(
+    prepared: &PreparedScene,
+    settings: &RenderSettings,
+    pattern: &SamplePattern,
+    x: u32,
+    y: u32,
+    index: u32,
+) -> Ray {
+    let (offset_x, offset_y) = pattern.offset(x, y, index);
     prepared.camera.ray(
         x as f32 + offset_x,
         y as f32 + offset_y,

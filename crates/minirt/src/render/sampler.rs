@@ -9,6 +9,30 @@
 //! lies in row `i / columns`, column `i % columns`, jittered uniformly inside
 //! its cell. One sample is the pixel center, without jitter.
 
+/// The sample layout shared by every pixel: the sample count and its grid,
+/// worked out once per render rather than once per ray.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SamplePattern {
+    samples: u32,
+    grid: (u32, u32),
+}
+
+impl SamplePattern {
+    /// The pattern of `samples` samples per pixel (grid from [`strata`]).
+    pub fn new(samples: u32) -> SamplePattern {
+        SamplePattern {
+            samples,
+            grid: strata(samples),
+        }
+    }
+
+    /// [`sample_offset`] of sample `index` in pixel (`x`, `y`).
+    #[inline]
+    pub fn offset(&self, x: u32, y: u32, index: u32) -> (f32, f32) {
+        sample_offset(x, y, index, self.samples, self.grid)
+    }
+}
+
 /// The grid used for `samples` samples: (rows, columns), rows ≤ columns.
 pub fn strata(samples: u32) -> (u32, u32) {
     let samples = samples.max(1);

@@ -9,6 +9,7 @@ use crate::render::film::Film;
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
 use crate::render::progressive::camera_ray;
+use crate::render::sampler::SamplePattern;
 use crate::render::settings::RenderSettings;
 use crate::render::shade::shade;
 use glam::Vec3;
@@ -157,6 +158,7 @@ fn render_tile_pixels(
     let mut stats = RenderStats::default();
     let mut sums = vec![Vec3::ZERO; rect.pixel_count() as usize];
     let samples = settings.samples_per_pixel();
+    let pattern = SamplePattern::new(samples);
     for top in (0..rect.height).step_by(2) {
         if progress.is_some_and(|progress| progress.is_cancelled()) {
             return None;
@@ -174,7 +176,7 @@ fn render_tile_pixels(
                 }
             }
             for index in 0..samples {
-                let rays = block.map(|(x, y)| camera_ray(prepared, settings, rect.x + x, rect.y + y, index));
+                let rays = block.map(|(x, y)| camera_ray(prepared, settings, &pattern, rect.x + x, rect.y + y, index));
                 let hits = prepared.accelerator.nearest_packet(&rays, cast, f32::INFINITY);
                 for (lane, ((x, y), (ray, hit))) in block.iter().zip(rays.iter().zip(hits)).enumerate() {
                     if cast & (1 << lane) != 0 {
