@@ -3,9 +3,10 @@
 //! ray through every pixel centre and asks only for the nearest hit — no
 //! shading, no shadow rays, no image.
 //!
-//! `cargo run --release --example camera_rays -- SCENE.rt [WIDTH HEIGHT [PASSES]]`
-//! (default 1920 1080 5). Prints the best pass's Mrays/s on all CPUs
-//! (rows split over rayon's pool) and how many rays hit something.
+//! `cargo run --release --example camera_rays -- SCENE.rt [WIDTH HEIGHT [PASSES [single|packets]]]`
+//! (default 1920 1080 5, both ways). Prints the best pass's Mrays/s on all
+//! CPUs (rows split over rayon's pool) and how many rays hit something, for
+//! single rays and for 2×2 packets (what the renderer casts).
 
 use minirt::render::PreparedScene;
 use rayon::prelude::*;
@@ -14,7 +15,7 @@ use std::time::Instant;
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let Some(path) = args.first() else {
-        eprintln!("usage: camera_rays SCENE.rt [WIDTH HEIGHT [PASSES]]");
+        eprintln!("usage: camera_rays SCENE.rt [WIDTH HEIGHT [PASSES [single|packets]]]");
         std::process::exit(2);
     };
     let number = |index: usize, default: u32| args.get(index).and_then(|a| a.parse().ok()).unwrap_or(default);
@@ -55,10 +56,15 @@ fn main() {
             .sum()
     };
     let rays = f64::from(width) * f64::from(height);
-    for (name, cast) in [
-        ("single rays", &single as &(dyn Fn(u32) -> usize + Sync)),
-        ("2x2 packets", &packets),
-    ] {
+    let ways = [
+        ("single", "single rays", &single as &(dyn Fn(u32) -> usize + Sync)),
+        ("packets", "2x2 packets", &packets),
+    ];
+    let only = args.get(4).map(String::as_str);
+    for (_, name, cast) in ways
+        .into_iter()
+        .filter(|(key, _, _)| only.is_none_or(|only| only == *key))
+    {
         let mut best = f64::INFINITY;
         let mut hits = 0;
         for _ in 0..passes {

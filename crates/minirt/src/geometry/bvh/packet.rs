@@ -8,6 +8,7 @@
 //! gets exactly the answer the single-ray traversal gives it (the nearest hit
 //! does not depend on the order in which candidates are tried).
 
+use super::wide::WideNode;
 use super::{Bvh, Child, MEDIUM_STACK, SMALL_STACK, STACK_SIZE};
 use crate::geometry::aabb::{safe_inverse, Aabb, ROUNDING_GUARD};
 use crate::geometry::Ray;
@@ -21,16 +22,60 @@ pub const PACKET_SIZE: usize = 4;
 struct PacketRays {
     origin: [Vec4; 3],
     inverse: [Vec4; 3],
+    /// When the four directions agree in sign on every axis (as camera rays
+    /// of neighbouring pixels nearly always do): per axis, the node bound
+    /// plane (see [`WideNode::bound`]) each ray enters that slab through.
+    entry_planes: Option<[usize; 3]>,
 }
 
 impl PacketRays {
     fn new(rays: &[Ray; PACKET_SIZE]) -> PacketRays {
         let by_axis =
             |vectors: [Vec3; PACKET_SIZE]| [0, 1, 2].map(|axis| Vec4::from_array(vectors.map(|vector| vector[axis])));
+        let inverse = by_axis(rays.map(|ray| safe_inverse(ray.direction)));
+        let mut entry_planes = Some([0, 1, 2]);
+        for (axis, inverse) in inverse.iter().enumerate() {
+            match inverse.is_negative_bitmask() {
+                0 => {}
+                0b1111 => {
+                    entry_planes = entry_planes.map(|mut planes| {
+                        planes[axis] += 3;
+                        planes
+                    })
+                }
+                _ => entry_planes = None,
+            }
+        }
         PacketRays {
             origin: by_axis(rays.map(|ray| ray.origin)),
-            inverse: by_axis(rays.map(|ray| safe_inverse(ray.direction))),
+            inverse,
+            entry_planes,
         }
+    }
+
+    /// [`PacketRays::hit`] for child `lane` of `node`. With shared signs the
+    /// entry and exit planes are known beforehand, and the min/max that sort
+    /// each slab's two distances are skipped: for a positive inverse
+    /// `(min − o)·inv ≤ (max − o)·inv` holds in floating point too (both
+    /// steps are monotonic), so the distances are the same bits.
+    #[inline(always)]
+    fn hit_child(&self, node: &WideNode, lane: usize, limits: Vec4) -> (BVec4A, Vec4) {
+        let Some(planes) = self.entry_planes else {
+            return self.hit(&node.child_bounds(lane), limits);
+        };
+        let slab = |axis: usize| {
+            let entry_plane = planes[axis];
+            let exit_plane = (entry_plane + 3) % 6;
+            let near = (Vec4::splat(node.bound(entry_plane, lane)) - self.origin[axis]) * self.inverse[axis];
+            let far = (Vec4::splat(node.bound(exit_plane, lane)) - self.origin[axis]) * self.inverse[axis];
+            (near, far)
+        };
+        let (near_x, far_x) = slab(0);
+        let (near_y, far_y) = slab(1);
+        let (near_z, far_z) = slab(2);
+        let near = near_x.max(near_y).max(near_z).max(Vec4::ZERO);
+        let far = (far_x.min(far_y).min(far_z) * ROUNDING_GUARD).min(limits);
+        (near.cmple(far), near)
     }
 
     /// Which rays cross `bounds` within `[0, limits]` (lane `i` for ray `i`),
@@ -133,7 +178,7 @@ impl Bvh {
             let node = &self.nodes[child.index as usize];
             let bottom = depth;
             for lane in 0..node.lanes() {
-                let (crossed, near) = packet.hit(&node.child_bounds(lane), node_limits);
+                let (crossed, near) = packet.hit_child(node, lane, node_limits);
                 if !crossed.any() {
                     continue;
                 }

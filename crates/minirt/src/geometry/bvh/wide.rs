@@ -19,7 +19,7 @@ pub(super) const WIDTH: usize = 4;
 #[derive(Debug, Clone, Copy)]
 #[repr(C, align(64))]
 pub(super) struct WideNode {
-    bounds: [Vec4; 6],
+    bounds: [[f32; WIDTH]; 6],
     index: [u32; WIDTH],
     count: [u8; WIDTH],
     lanes: u8,
@@ -33,7 +33,7 @@ impl WideNode {
             for (value, (_, bounds)) in values.iter_mut().zip(slots) {
                 *value = pick(bounds);
             }
-            Vec4::from_array(values)
+            values
         };
         let mut index = [0; WIDTH];
         let mut count = [0; WIDTH];
@@ -87,6 +87,13 @@ impl WideNode {
         (self.lanes as usize).max(self.lanes as usize - 1 + below)
     }
 
+    /// One bound of child `lane`: `plane` 0, 1, 2 are its min x, y, z and
+    /// 3, 4, 5 its max x, y, z.
+    #[inline(always)]
+    pub fn bound(&self, plane: usize, lane: usize) -> f32 {
+        self.bounds[plane][lane]
+    }
+
     /// The box of child `lane`.
     #[inline]
     pub fn child_bounds(&self, lane: usize) -> Aabb {
@@ -102,7 +109,7 @@ impl WideNode {
     /// arithmetic as [`Aabb::hit_distance`], so the answers are identical.
     #[inline(always)]
     pub fn hit(&self, origin: &[Vec4; 3], inverse: &[Vec4; 3], t_max: f32) -> (u32, Vec4) {
-        let [min_x, min_y, min_z, max_x, max_y, max_z] = self.bounds;
+        let [min_x, min_y, min_z, max_x, max_y, max_z] = self.bounds.map(Vec4::from_array);
         let (near_x, far_x) = ((min_x - origin[0]) * inverse[0], (max_x - origin[0]) * inverse[0]);
         let (near_y, far_y) = ((min_y - origin[1]) * inverse[1], (max_y - origin[1]) * inverse[1]);
         let (near_z, far_z) = ((min_z - origin[2]) * inverse[2], (max_z - origin[2]) * inverse[2]);
