@@ -63,7 +63,7 @@ fn main() {
     let only = args.get(4).map(String::as_str);
     for (_, name, cast) in ways
         .into_iter()
-        .filter(|(key, _, _)| only.is_none_or(|only| only == *key))
+        .filter(|(key, _, _)| only.map_or(true, |only| only == *key))
     {
         let mut best = f64::INFINITY;
         let mut hits = 0;
