@@ -126,7 +126,8 @@ fn compare(shapes: Vec<Shape>, rng: &mut Rng, ray_count: usize, extent: f32, off
 /// Packets of four rays from one origin, every other packet coherent (close
 /// directions, like a 2×2 block of camera rays) and the others in random
 /// directions, with random lanes left out: each cast ray gets its single-ray
-/// answer, each left-out one `None`.
+/// answer (nearest hit, and blocked or not within its own limit), each
+/// left-out one `None` / not blocked.
 fn compare_packets(accelerator: &Accelerator, rng: &mut Rng, packet_count: usize, extent: f32, offset: Vec3) {
     let mut hits = 0;
     for packet_number in 0..packet_count {
@@ -150,6 +151,18 @@ fn compare_packets(accelerator: &Accelerator, rng: &mut Rng, packet_count: usize
         } else {
             f32::INFINITY
         };
+        // Shadow-ray packets: own limit per ray, any hint.
+        let limits: [f32; 4] = std::array::from_fn(|_| rng.range(0.0, extent * 2.0));
+        let mut hint = (rng.next_u64() % (accelerator.shapes().len() as u64 + 2)) as u32;
+        let blocked = accelerator.occluded_packet(&rays, limits, cast, &mut hint);
+        for (lane, (ray, limit)) in rays.iter().zip(limits).enumerate() {
+            let expected = cast & (1 << lane) != 0 && accelerator.occluded(ray, limit);
+            assert_eq!(
+                blocked & (1 << lane) != 0,
+                expected,
+                "occluded packet {packet_number} lane {lane}"
+            );
+        }
         let answers = accelerator.nearest_packet(&rays, cast, t_max);
         for (lane, (ray, answer)) in rays.iter().zip(answers).enumerate() {
             let expected = if cast & (1 << lane) != 0 {

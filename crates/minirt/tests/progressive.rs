@@ -1,11 +1,13 @@
 //! The viewer's progressive accumulation must converge to exactly the batch
-//! render: same sampler, same order of summation, same bits.
+//! render: same sampler, same order of summation, same bits. (The batch
+//! render casts camera and shadow rays in packets of four, the progressive
+//! one ray by ray, so this also checks that packets change nothing.)
 
 use minirt::render::{render, Accumulator, NoProgress, PreparedScene, RenderSettings};
 use minirt::Scene;
 
-const SCENE: &str = "R 37 23\nA 0.2 255,255,255\nC 0,1,6 0,-0.2,-1 70 5 2 2\nL -3,4,4 0.8 255,240,220\n\
-M mirror 230,230,230 0.8\nsp 0,0.5,0 2 200,40,40\nsp 2,0.5,-1 1 40,200,40 mirror\npl 0,-0.5,0 0,1,0 120,120,200\n";
+const SCENE: &str = "R 37 23\nA 0.2 255,255,255\nC 0,1,6 0,-0.2,-1 70 5 2 2\nL -3,4,4 0.8 255,240,220\nL 4,3,2 0.5 180,200,255\n\
+cy -1.5,-0.5,1.5 0,1,0 0.4 2 220,180,40\nM mirror 230,230,230 0.8\nsp 0,0.5,0 2 200,40,40\nsp 2,0.5,-1 1 40,200,40 mirror\npl 0,-0.5,0 0,1,0 120,120,200\n";
 
 fn settings_and_scene() -> (Scene, RenderSettings) {
     let scene = Scene::from_str(SCENE, "progressive.rt").expect("the test scene is valid");
@@ -21,15 +23,17 @@ fn all_passes_equal_the_batch_render_bit_for_bit() {
     let (batch, batch_stats) = render(&prepared, &settings, &NoProgress).expect("not cancelled");
 
     let mut accumulator = Accumulator::new(settings.width, settings.height);
-    let mut camera_rays = 0;
+    let mut stats = minirt::render::RenderStats::default();
     while !accumulator.is_complete(&settings) {
-        camera_rays += accumulator
-            .add_pass(&prepared, &settings, &NoProgress)
-            .expect("not cancelled")
-            .camera_rays;
+        stats.add(
+            &accumulator
+                .add_pass(&prepared, &settings, &NoProgress)
+                .expect("not cancelled"),
+        );
     }
     assert_eq!(accumulator.samples_done(), 5);
-    assert_eq!(camera_rays, batch_stats.camera_rays);
+    assert_eq!(stats, batch_stats);
+    assert!(stats.shadow_rays > 0 && stats.reflection_rays > 0);
     let progressive = accumulator.film();
     assert_eq!(progressive.pixels.len(), batch.pixels.len());
     for (index, (a, b)) in progressive.pixels.iter().zip(&batch.pixels).enumerate() {

@@ -8,7 +8,7 @@
 use super::bvh::{Bvh, Visit, PACKET_SIZE};
 use super::offset::MIN_DISTANCE;
 use super::{Hit, Ray, Shape, TriangleRay};
-use glam::Vec4;
+use glam::{BVec4A, Vec4};
 
 /// Shapes prepared for ray queries. Read-only once built; `Send + Sync`.
 #[derive(Debug, Clone)]
@@ -128,30 +128,92 @@ impl Accelerator {
     pub fn occluded_with_hint(&self, ray: &Ray, t_max: f32, hint: &mut u32) -> bool {
         let frame = TriangleRay::new(ray.direction);
         let blocks = |shape: &Shape| shape.intersect_with(ray, &frame, MIN_DISTANCE, t_max).is_some();
-        if self.shapes.get(*hint as usize).is_some_and(blocks) {
-            return true;
-        }
-        if let Some(&index) = self
-            .unbounded
-            .iter()
-            .find(|&&index| blocks(&self.shapes[index as usize]))
-        {
-            *hint = index;
-            return true;
-        }
-        let mut found = None;
-        self.bvh.traverse(ray, t_max, |first, count, limit| {
-            match self.ordered[first..first + count].iter().position(blocks) {
-                Some(position) => {
-                    found = Some(self.ordered_index[first + position]);
-                    Visit::Stop
+        let mut found = self.blocked_outside_bvh(*hint, blocks);
+        if found.is_none() {
+            self.bvh.traverse(ray, t_max, |first, count, limit| {
+                match self.ordered[first..first + count].iter().position(blocks) {
+                    Some(position) => {
+                        found = Some(self.ordered_index[first + position]);
+                        Visit::Stop
+                    }
+                    None => Visit::Continue(limit),
                 }
-                None => Visit::Continue(limit),
-            }
-        });
+            });
+        }
         // A ray that gets through clears the hint, so runs of lit pixels pay no extra test.
         *hint = found.unwrap_or(NO_HINT);
         found.is_some()
+    }
+
+    /// [`Accelerator::occluded_with_hint`] for up to four coherent rays at
+    /// once (e.g. shadow rays of neighbouring points towards one light): ray
+    /// `i`, tested up to `t_max[i]`, is cast when bit `i` of `cast` is set.
+    /// Returns the mask of cast rays that are blocked, each exactly as
+    /// `occluded` answers it. `hint` is tried first for every ray and is left
+    /// naming the last cast ray's occluder ([`NO_HINT`] when it got through).
+    pub fn occluded_packet(
+        &self,
+        rays: &[Ray; PACKET_SIZE],
+        t_max: [f32; PACKET_SIZE],
+        cast: u32,
+        hint: &mut u32,
+    ) -> u32 {
+        let frames = rays.each_ref().map(|ray| TriangleRay::new(ray.direction));
+        let blocks = |lane: usize, shape: &Shape| {
+            shape
+                .intersect_with(&rays[lane], &frames[lane], MIN_DISTANCE, t_max[lane])
+                .is_some()
+        };
+        let mut found = [None; PACKET_SIZE];
+        for (lane, found) in found.iter_mut().enumerate().filter(|(lane, _)| cast & (1 << lane) != 0) {
+            *found = self.blocked_outside_bvh(*hint, |shape| blocks(lane, shape));
+        }
+        let blocked_mask = |found: &[Option<u32>; PACKET_SIZE]| {
+            (0..PACKET_SIZE)
+                .filter(|&lane| found[lane].is_some())
+                .fold(0, |mask, lane| mask | 1 << lane)
+        };
+        let open = cast & !blocked_mask(&found);
+        if open != 0 {
+            let limits = Vec4::from_array(std::array::from_fn(|lane| {
+                if open & (1 << lane) != 0 {
+                    t_max[lane]
+                } else {
+                    f32::NEG_INFINITY
+                }
+            }));
+            self.bvh.traverse_packet(rays, limits, |first, count, mut wanted| {
+                while wanted != 0 {
+                    let lane = wanted.trailing_zeros() as usize;
+                    wanted &= wanted - 1;
+                    let leaf = &self.ordered[first..first + count];
+                    if let Some(position) = leaf.iter().position(|shape| blocks(lane, shape)) {
+                        found[lane] = Some(self.ordered_index[first + position]);
+                    }
+                }
+                // A blocked ray is done: no box passes a negative limit.
+                let [a, b, c, d] = found.map(|found| found.is_some());
+                Vec4::select(BVec4A::new(a, b, c, d), Vec4::NEG_INFINITY, limits)
+            });
+        }
+        if cast != 0 {
+            *hint = found[31 - cast.leading_zeros() as usize].unwrap_or(NO_HINT);
+        }
+        blocked_mask(&found) & cast
+    }
+
+    /// The first blocker of a shadow ray outside the BVH: shape `hint` (an
+    /// index into [`Accelerator::shapes`]; anything else is ignored), then
+    /// the unbounded shapes; `blocks` tests one shape.
+    #[inline]
+    fn blocked_outside_bvh(&self, hint: u32, blocks: impl Fn(&Shape) -> bool) -> Option<u32> {
+        if self.shapes.get(hint as usize).is_some_and(&blocks) {
+            return Some(hint);
+        }
+        self.unbounded
+            .iter()
+            .copied()
+            .find(|&index| blocks(&self.shapes[index as usize]))
     }
 
     /// [`Accelerator::nearest`] by testing every shape (reference for tests).

@@ -12,6 +12,7 @@ pub mod progressive;
 pub mod sampler;
 pub mod settings;
 pub mod shade;
+pub mod shade_packet;
 pub mod texturing;
 pub mod tiles;
 

@@ -22,7 +22,7 @@
 //!   nothing is black.
 
 use crate::geometry::{offset_origin, Hit, Ray, NO_HINT};
-use crate::render::prepared::{PreparedScene, SurfaceLook};
+use crate::render::prepared::{PreparedLight, PreparedScene, SurfaceLook};
 use crate::render::tiles::RenderStats;
 use glam::Vec3;
 use std::cell::Cell;
@@ -34,7 +34,7 @@ thread_local! {
     /// Per thread and light: the shape that last blocked a shadow ray towards
     /// it. Neighbouring pixels are mostly shadowed by the same shape, so it is
     /// tried first; the answer never depends on it, only the speed.
-    static LAST_OCCLUDERS: Cell<[u32; HINTED_LIGHTS]> = const { Cell::new([NO_HINT; HINTED_LIGHTS]) };
+    pub(super) static LAST_OCCLUDERS: Cell<[u32; HINTED_LIGHTS]> = const { Cell::new([NO_HINT; HINTED_LIGHTS]) };
 }
 
 /// The color seen along `ray`, with `bounces_left` mirror bounces still
@@ -52,78 +52,152 @@ pub fn trace(scene: &PreparedScene, ray: &Ray, bounces_left: u32, stats: &mut Re
 /// The color seen along `ray` whose nearest hit is `hit` (`None`: nothing,
 /// black), as [`trace`] gives it, for rays whose hits were found together.
 pub fn shade(scene: &PreparedScene, ray: &Ray, hit: Option<Hit>, bounces_left: u32, stats: &mut RenderStats) -> Vec3 {
-    let Some(hit) = hit else {
+    let Some(surface) = SurfaceHit::new(scene, ray, hit) else {
         return Vec3::ZERO;
     };
-    let shapes = scene.accelerator.shapes();
-    let (Some(shape), Some(look)) = (shapes.get(hit.shape as usize), scene.looks.get(hit.shape as usize)) else {
-        return Vec3::ZERO;
-    };
-    // (u, v) and tangents are only worked out for textured or bumped surfaces.
-    let (point, outward, surface) = if look.texture.is_none() && look.bump.is_none() {
-        let (point, outward) = shape.point_and_normal(ray, &hit);
-        (point, outward, None)
-    } else {
-        let surface = shape.surface(ray, &hit);
-        (surface.point, surface.normal, Some(surface))
-    };
-    let geometric_normal = face_towards(outward, -ray.direction);
-    let normal = match (look.bump, &surface) {
-        (Some(bump), Some(surface)) => scene.texturing.bump(bump, surface, geometric_normal),
-        _ => geometric_normal,
-    };
-    let base_color = match (look.texture, &surface) {
-        (Some(texture), Some(surface)) => scene.texturing.color(texture, surface),
-        _ => look.color,
-    };
-    let view = -ray.direction;
-
-    // Shadow and mirror rays all leave from the same point, on the viewer's side.
-    let origin = offset_origin(point, geometric_normal);
-    let mut local = base_color * scene.ambient;
+    let mut local = surface.ambient(scene);
     let mut hints = LAST_OCCLUDERS.with(Cell::get);
     for (light_index, light) in scene.lights.iter().enumerate() {
-        let to_light = light.position - point;
-        let distance = to_light.length();
-        if distance <= 0.0 {
+        let Some(shadow) = surface.shadow_ray(light) else {
             continue;
-        }
-        let light_direction = to_light / distance;
-        if geometric_normal.dot(light_direction) <= 0.0 {
-            continue;
-        }
-        let to_light_from_origin = light.position - origin;
-        let shadow_distance = to_light_from_origin.length();
-        let shadow_ray = Ray {
-            origin,
-            direction: to_light_from_origin / shadow_distance,
         };
         stats.shadow_rays += 1;
         let blocked = match hints.get_mut(light_index) {
-            Some(hint) => scene.accelerator.occluded_with_hint(&shadow_ray, shadow_distance, hint),
-            None => scene.accelerator.occluded(&shadow_ray, shadow_distance),
+            Some(hint) => scene.accelerator.occluded_with_hint(&shadow.ray, shadow.distance, hint),
+            None => scene.accelerator.occluded(&shadow.ray, shadow.distance),
         };
-        if blocked {
-            continue;
+        if !blocked {
+            local += surface.lit_by(light, &shadow);
         }
-        local += phong_light(base_color, normal, view, light_direction, light.radiance, look);
     }
     LAST_OCCLUDERS.with(|cell| cell.set(hints));
+    surface.with_reflection(scene, ray, local, bounces_left, stats)
+}
 
-    if look.reflection <= 0.0 {
-        return local;
-    }
-    let reflected = if bounces_left > 0 {
-        let mirror = Ray {
-            origin,
-            direction: reflect(ray.direction, normal).normalize(),
+/// A hit made ready for lighting: where it is, which way it faces (towards
+/// the viewer), its color and how it is shaded.
+pub(super) struct SurfaceHit<'a> {
+    point: Vec3,
+    /// The geometric normal, facing the incoming ray.
+    geometric_normal: Vec3,
+    /// The shading normal (the geometric one, or tilted by a bump map).
+    normal: Vec3,
+    base_color: Vec3,
+    view: Vec3,
+    /// Where shadow and mirror rays leave from, on the viewer's side.
+    origin: Vec3,
+    look: &'a SurfaceLook,
+}
+
+/// A shadow ray towards one light, how far it goes, and the direction to
+/// the light from the surface point itself (for the Phong terms).
+pub(super) struct ShadowRay {
+    pub ray: Ray,
+    pub distance: f32,
+    light_direction: Vec3,
+}
+
+impl<'a> SurfaceHit<'a> {
+    /// The surface seen along `ray` at `hit`; `None` when nothing is hit.
+    pub fn new(scene: &'a PreparedScene, ray: &Ray, hit: Option<Hit>) -> Option<SurfaceHit<'a>> {
+        let hit = hit?;
+        let shape = scene.accelerator.shapes().get(hit.shape as usize)?;
+        let look = scene.looks.get(hit.shape as usize)?;
+        // (u, v) and tangents are only worked out for textured or bumped surfaces.
+        let (point, outward, surface) = if look.texture.is_none() && look.bump.is_none() {
+            let (point, outward) = shape.point_and_normal(ray, &hit);
+            (point, outward, None)
+        } else {
+            let surface = shape.surface(ray, &hit);
+            (surface.point, surface.normal, Some(surface))
         };
-        stats.reflection_rays += 1;
-        trace(scene, &mirror, bounces_left - 1, stats)
-    } else {
-        Vec3::ZERO
-    };
-    (1.0 - look.reflection) * local + look.reflection * reflected
+        let geometric_normal = face_towards(outward, -ray.direction);
+        let normal = match (look.bump, &surface) {
+            (Some(bump), Some(surface)) => scene.texturing.bump(bump, surface, geometric_normal),
+            _ => geometric_normal,
+        };
+        let base_color = match (look.texture, &surface) {
+            (Some(texture), Some(surface)) => scene.texturing.color(texture, surface),
+            _ => look.color,
+        };
+        Some(SurfaceHit {
+            point,
+            geometric_normal,
+            normal,
+            base_color,
+            view: -ray.direction,
+            origin: offset_origin(point, geometric_normal),
+            look,
+        })
+    }
+
+    /// The ambient term, where every light's contribution is added.
+    pub fn ambient(&self, scene: &PreparedScene) -> Vec3 {
+        self.base_color * scene.ambient
+    }
+
+    /// The shadow ray towards `light`, or `None` when the light is on the
+    /// other side of the surface (or at the point itself) and adds nothing.
+    pub fn shadow_ray(&self, light: &PreparedLight) -> Option<ShadowRay> {
+        let to_light = light.position - self.point;
+        let distance = to_light.length();
+        if distance <= 0.0 {
+            return None;
+        }
+        let light_direction = to_light / distance;
+        if self.geometric_normal.dot(light_direction) <= 0.0 {
+            return None;
+        }
+        let to_light_from_origin = light.position - self.origin;
+        let shadow_distance = to_light_from_origin.length();
+        Some(ShadowRay {
+            ray: Ray {
+                origin: self.origin,
+                direction: to_light_from_origin / shadow_distance,
+            },
+            distance: shadow_distance,
+            light_direction,
+        })
+    }
+
+    /// What `light` adds when `shadow` gets through.
+    pub fn lit_by(&self, light: &PreparedLight, shadow: &ShadowRay) -> Vec3 {
+        phong_light(
+            self.base_color,
+            self.normal,
+            self.view,
+            shadow.light_direction,
+            light.radiance,
+            self.look,
+        )
+    }
+
+    /// The final color from the `local` (lit) color: mixed with the mirror
+    /// ray's color for a reflective surface (black once no bounce is left).
+    pub fn with_reflection(
+        &self,
+        scene: &PreparedScene,
+        ray: &Ray,
+        local: Vec3,
+        bounces_left: u32,
+        stats: &mut RenderStats,
+    ) -> Vec3 {
+        let look = self.look;
+        if look.reflection <= 0.0 {
+            return local;
+        }
+        let reflected = if bounces_left > 0 {
+            let mirror = Ray {
+                origin: self.origin,
+                direction: reflect(ray.direction, self.normal).normalize(),
+            };
+            stats.reflection_rays += 1;
+            trace(scene, &mirror, bounces_left - 1, stats)
+        } else {
+            Vec3::ZERO
+        };
+        (1.0 - look.reflection) * local + look.reflection * reflected
+    }
 }
 
 /// One unshadowed light's Phong term

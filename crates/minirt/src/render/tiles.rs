@@ -11,7 +11,7 @@ use crate::render::progress::{Cancelled, Progress};
 use crate::render::progressive::camera_ray;
 use crate::render::sampler::SamplePattern;
 use crate::render::settings::RenderSettings;
-use crate::render::shade::shade;
+use crate::render::shade_packet::shade_packet;
 use glam::Vec3;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -178,10 +178,11 @@ fn render_tile_pixels(
             for index in 0..samples {
                 let rays = block.map(|(x, y)| camera_ray(prepared, settings, &pattern, rect.x + x, rect.y + y, index));
                 let hits = prepared.accelerator.nearest_packet(&rays, cast, f32::INFINITY);
-                for (lane, ((x, y), (ray, hit))) in block.iter().zip(rays.iter().zip(hits)).enumerate() {
+                let colors = shade_packet(prepared, &rays, hits, cast, settings.bounces, &mut stats);
+                for (lane, ((x, y), color)) in block.iter().zip(colors).enumerate() {
                     if cast & (1 << lane) != 0 {
                         stats.camera_rays += 1;
-                        sums[(y * rect.width + x) as usize] += shade(prepared, ray, hit, settings.bounces, &mut stats);
+                        sums[(y * rect.width + x) as usize] += color;
                     }
                 }
             }

@@ -111,7 +111,8 @@ impl Bvh {
     /// (`limits`, lane `i` for ray `i`; a negative limit leaves that ray out),
     /// roughly nearer first, calling `leaf(first, count, rays)` with the
     /// mask of rays (bit `i` for ray `i`) that should test the leaf; the
-    /// callback returns the new limits.
+    /// callback returns the new limits, and the traversal stops once all
+    /// four are negative.
     #[inline]
     pub fn traverse_packet(
         &self,
@@ -171,6 +172,10 @@ impl Bvh {
             let wanted = entry.cmple(limits);
             if child.is_leaf() {
                 limits = leaf(child.index as usize, child.count as usize, wanted.bitmask());
+                if limits.cmplt(Vec4::ZERO).all() {
+                    // Every ray is done (e.g. every shadow ray blocked).
+                    return;
+                }
                 continue;
             }
             // Rays that do not want this subtree get a limit no box passes.

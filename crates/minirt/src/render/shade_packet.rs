@@ -1,0 +1,72 @@
+//! Shading the four hits of a camera-ray packet together, so that their
+//! shadow rays towards each light go through the BVH as one packet too (the
+//! points of a 2×2 block of pixels, towards one light, are coherent rays).
+//!
+//! Each ray's color is exactly what [`shade`](super::shade::shade) gives it:
+//! the same terms, added in the same light order; only the occlusion tests
+//! are batched, and a packet answers each ray as a single ray would. Mirror
+//! rays are traced one by one.
+
+use crate::geometry::{Hit, Ray, PACKET_SIZE};
+use crate::render::prepared::PreparedScene;
+use crate::render::shade::{ShadowRay, SurfaceHit, LAST_OCCLUDERS};
+use crate::render::tiles::RenderStats;
+use glam::Vec3;
+use std::cell::Cell;
+
+/// The colors seen along `rays` whose nearest hits are `hits`, lane by lane
+/// as [`shade`](super::shade::shade) gives them; lanes whose bit in `cast`
+/// is clear are left black and cast nothing.
+pub fn shade_packet(
+    scene: &PreparedScene,
+    rays: &[Ray; PACKET_SIZE],
+    hits: [Option<Hit>; PACKET_SIZE],
+    cast: u32,
+    bounces_left: u32,
+    stats: &mut RenderStats,
+) -> [Vec3; PACKET_SIZE] {
+    let surfaces: [Option<SurfaceHit>; PACKET_SIZE] = std::array::from_fn(|lane| {
+        if cast & (1 << lane) == 0 {
+            return None;
+        }
+        SurfaceHit::new(scene, &rays[lane], hits[lane])
+    });
+    let mut local = surfaces
+        .each_ref()
+        .map(|surface| surface.as_ref().map_or(Vec3::ZERO, |surface| surface.ambient(scene)));
+    let mut hints = LAST_OCCLUDERS.with(Cell::get);
+    for (light_index, light) in scene.lights.iter().enumerate() {
+        let shadows: [Option<ShadowRay>; PACKET_SIZE] = surfaces
+            .each_ref()
+            .map(|surface| surface.as_ref().and_then(|surface| surface.shadow_ray(light)));
+        let Some(any) = shadows.iter().flatten().next() else {
+            continue;
+        };
+        // Lanes without a shadow ray carry a copy of one that has, uncast.
+        let shadow_cast: u32 = (0..PACKET_SIZE)
+            .filter(|&lane| shadows[lane].is_some())
+            .fold(0, |mask, lane| mask | 1 << lane);
+        let shadow_rays = shadows.each_ref().map(|shadow| shadow.as_ref().unwrap_or(any).ray);
+        let distances = shadows
+            .each_ref()
+            .map(|shadow| shadow.as_ref().map_or(0.0, |shadow| shadow.distance));
+        stats.shadow_rays += u64::from(shadow_cast.count_ones());
+        let mut no_hint = crate::geometry::NO_HINT;
+        let hint = hints.get_mut(light_index).unwrap_or(&mut no_hint);
+        let blocked = scene
+            .accelerator
+            .occluded_packet(&shadow_rays, distances, shadow_cast, hint);
+        for (lane, (shadow, surface)) in shadows.iter().zip(&surfaces).enumerate() {
+            if let (Some(shadow), Some(surface)) = (shadow, surface) {
+                if blocked & (1 << lane) == 0 {
+                    local[lane] += surface.lit_by(light, shadow);
+                }
+            }
+        }
+    }
+    LAST_OCCLUDERS.with(|cell| cell.set(hints));
+    std::array::from_fn(|lane| match &surfaces[lane] {
+        Some(surface) => surface.with_reflection(scene, &rays[lane], local[lane], bounces_left, stats),
+        None => Vec3::ZERO,
+    })
+}
