@@ -164,5 +164,119 @@ fn traversal(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, per_shape_intersection, bvh_build, traversal);
+/// Coherent rays, row-major over a `side × side` grid: from a pinhole at
+/// z = −150 through an image plane that covers the soup (camera rays), or
+/// from the points of a plane at z = −120 to one point light (shadow rays).
+fn grid_rays(side: usize, towards_light: bool) -> Vec<(Ray, f32)> {
+    let light = Vec3::new(30.0, 200.0, -60.0);
+    let mut rays = Vec::with_capacity(side * side);
+    for row in 0..side {
+        for column in 0..side {
+            let u = (column as f32 + 0.5) / side as f32 * 2.0 - 1.0;
+            let v = (row as f32 + 0.5) / side as f32 * 2.0 - 1.0;
+            rays.push(if towards_light {
+                let origin = Vec3::new(u * 100.0, v * 100.0, -120.0);
+                let to_light = light - origin;
+                let ray = Ray {
+                    origin,
+                    direction: to_light.normalize(),
+                };
+                (ray, to_light.length())
+            } else {
+                let direction = Vec3::new(u * 0.7, v * 0.7, 1.0).normalize();
+                (
+                    Ray {
+                        origin: Vec3::new(0.0, 0.0, -150.0),
+                        direction,
+                    },
+                    f32::INFINITY,
+                )
+            });
+        }
+    }
+    rays
+}
+
+/// The rays of 2×2 blocks of a `side × side` grid (side even), as packets.
+fn blocks(rays: &[(Ray, f32)], side: usize) -> Vec<([Ray; 4], [f32; 4])> {
+    let mut packets = Vec::with_capacity(rays.len() / 4);
+    for row in (0..side).step_by(2) {
+        for column in (0..side).step_by(2) {
+            let lanes = [
+                (row, column),
+                (row, column + 1),
+                (row + 1, column),
+                (row + 1, column + 1),
+            ];
+            let pick = lanes.map(|(row, column)| rays[row * side + column]);
+            packets.push((pick.map(|(ray, _)| ray), pick.map(|(_, limit)| limit)));
+        }
+    }
+    packets
+}
+
+/// Single rays against packets of four for coherent rays: what the renderer
+/// does with the camera rays and shadow rays of 2×2 pixel blocks.
+fn coherent_traversal(c: &mut Criterion) {
+    const SIDE: usize = 200;
+    let accelerator = Accelerator::new(triangle_soup(200_000, 2));
+    let camera = grid_rays(SIDE, false);
+    let shadow = grid_rays(SIDE, true);
+    let (camera_packets, shadow_packets) = (blocks(&camera, SIDE), blocks(&shadow, SIDE));
+    let mut group = c.benchmark_group("coherent_200k_triangles");
+    group.throughput(Throughput::Elements((SIDE * SIDE) as u64));
+    group.bench_function("camera_single", |b| {
+        b.iter(|| {
+            camera
+                .iter()
+                .filter(|(ray, limit)| accelerator.nearest(ray, *limit).is_some())
+                .count()
+        })
+    });
+    group.bench_function("camera_packets", |b| {
+        b.iter(|| {
+            camera_packets
+                .iter()
+                .map(|(rays, _)| {
+                    accelerator
+                        .nearest_packet(rays, 0b1111, f32::INFINITY)
+                        .iter()
+                        .flatten()
+                        .count()
+                })
+                .sum::<usize>()
+        })
+    });
+    group.bench_function("shadow_single", |b| {
+        b.iter(|| {
+            let mut hint = minirt::geometry::NO_HINT;
+            shadow
+                .iter()
+                .filter(|(ray, limit)| accelerator.occluded_with_hint(ray, *limit, &mut hint))
+                .count()
+        })
+    });
+    group.bench_function("shadow_packets", |b| {
+        b.iter(|| {
+            let mut hint = minirt::geometry::NO_HINT;
+            shadow_packets
+                .iter()
+                .map(|(rays, limits)| {
+                    accelerator
+                        .occluded_packet(rays, *limits, 0b1111, &mut hint)
+                        .count_ones()
+                })
+                .sum::<u32>()
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    per_shape_intersection,
+    bvh_build,
+    traversal,
+    coherent_traversal
+);
 criterion_main!(benches);
