@@ -7,15 +7,18 @@ the median wall time and the ratio minirt / POV-Ray, the same for CPU time
 (user + system, less disturbed by a busy host), minirt's peak memory, and the
 share of CPU time the hypervisor stole during the runs (/proc/stat). With
 `--baseline OLD_BINARY` a second minirt is run alternately too, for an A/B
-of a change. `tiny` times start + read + render + write of a 64x48 scene.
+of a change. `extra` adds three scenes of other kinds (many spheres, many
+cylinders and cones, eight lights) held to the 1-spp target. `tiny` times
+start + read + render + write of a 64x48 scene.
 
-Usage: scripts/bench_vs_povray.py [--runs 5] [--mesh-runs N] [--only typical|typical16|mesh|tiny]
+Usage: scripts/bench_vs_povray.py [--runs 5] [--mesh-runs N] [--only typical|typical16|mesh|extra|tiny]
                                   [--minirt PATH] [--baseline PATH] [--keep DIR]
 """
 
 import argparse
 import math
 import os
+import random
 import statistics
 import subprocess
 import sys
@@ -54,6 +57,34 @@ M mirror 220,220,220 0.8
 TC check 255,255,255 30,30,30 2
 """
     return rt
+
+
+def extra_scenes():
+    """Three scenes beside the issue's, standing in for scenes not in the
+    repository (no target of their own; judged against the 1-spp 0.25):
+    1000 spheres (every tenth a mirror) over a checkered floor; 200 cylinders
+    and 200 cones; the typical scene with eight lights. Seeded, so the same
+    scenes every run."""
+    rng = random.Random(7)
+    head = ("A 0.15 255,255,255\nC 0,6,-22 0,-0.2,1 60 1 4 2\nL -8,10,-6 0.7 255,230,200\n"
+            "L 8,8,-8 0.5 180,200,255\nL 0,12,6 0.4 255,255,255\npl 0,0,0 0,1,0 255,255,255 floor check\n"
+            "M floor 255,255,255 0\nM mirror 220,220,220 0.8\nTC check 255,255,255 30,30,30 2\n")
+
+    def point(low_y, high_y):
+        return f"{rng.uniform(-15, 15):.3f},{rng.uniform(low_y, high_y):.3f},{rng.uniform(-5, 25):.3f}"
+
+    def color():
+        return ",".join(str(rng.randint(30, 250)) for _ in range(3))
+
+    spheres = [head] + [f"sp {point(0.3, 8)} {rng.uniform(0.3, 1.2):.3f} {color()}" + (" mirror" if i % 10 == 0 else "")
+                        + "\n" for i in range(1000)]
+    solids = [head]
+    for _ in range(200):
+        axis = ",".join(f"{rng.uniform(-1, 1):.3f}" for _ in range(3))
+        for kind in ("cy", "co"):
+            solids.append(f"{kind} {point(0.5, 6)} {axis} {rng.uniform(0.3, 1):.3f} {rng.uniform(0.5, 2):.3f} {color()}\n")
+    lights = "".join(f"L {x},9,{z} 0.2 255,255,255\n" for x, z in [(-10, -10), (10, -10), (-10, 10), (10, 10), (0, -12)])
+    return [("spheres1000", "".join(spheres)), ("cy-co400", "".join(solids)), ("lights8", typical_scene(1) + lights)]
 
 
 def rt_to_pov(rt, samples):
@@ -261,7 +292,7 @@ def fixed_cost(runs, minirt, out_dir):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=5)
-    parser.add_argument("--only", help="typical, typical16, mesh or tiny")
+    parser.add_argument("--only", help="typical, typical16, mesh, extra or tiny")
     parser.add_argument("--baseline", help="a second minirt binary, run alternately too (A/B of a change)")
     parser.add_argument("--minirt", default="target/release/minirt")
     parser.add_argument("--keep", help="write scenes and pictures here instead of a temporary folder")
@@ -293,6 +324,11 @@ def main():
         rt = write("mesh.rt", rt_text)
         pov = write("mesh.pov", pov_text)
         compare("mesh-1M", rt, pov, 1, args.mesh_runs or args.runs, args.minirt, out_dir, 0.3, args.baseline)
+    if args.only in (None, "extra"):
+        for name, text in extra_scenes():
+            rt = write(name + ".rt", text)
+            pov = write(name + ".pov", rt_to_pov(text, 1))
+            compare(name, rt, pov, 1, args.runs, args.minirt, out_dir, 0.25, args.baseline)
     if args.only in (None, "tiny"):
         fixed_cost(max(args.runs, 5), args.minirt, out_dir)
 
