@@ -70,12 +70,7 @@ impl PacketRays {
             let far = (Vec4::splat(node.bound(exit_plane, lane)) - self.origin[axis]) * self.inverse[axis];
             (near, far)
         };
-        let (near_x, far_x) = slab(0);
-        let (near_y, far_y) = slab(1);
-        let (near_z, far_z) = slab(2);
-        let near = near_x.max(near_y).max(near_z).max(Vec4::ZERO);
-        let far = (far_x.min(far_y).min(far_z) * ROUNDING_GUARD).min(limits);
-        (near.cmple(far), near)
+        crossing([0, 1, 2].map(slab), limits)
     }
 
     /// Which rays cross `bounds` within `[0, limits]` (lane `i` for ray `i`),
@@ -87,13 +82,19 @@ impl PacketRays {
             let far = (Vec4::splat(bounds.max[axis]) - self.origin[axis]) * self.inverse[axis];
             (near.min(far), near.max(far))
         };
-        let (near_x, far_x) = slab(0);
-        let (near_y, far_y) = slab(1);
-        let (near_z, far_z) = slab(2);
-        let near = near_x.max(near_y).max(near_z).max(Vec4::ZERO);
-        let far = (far_x.min(far_y).min(far_z) * ROUNDING_GUARD).min(limits);
-        (near.cmple(far), near)
+        crossing([0, 1, 2].map(slab), limits)
     }
+}
+
+/// The rays whose latest slab entry comes no later than their earliest slab
+/// exit (enlarged by the rounding guard and capped at `limits`), from each
+/// axis' (entry, exit) distances, and those entries (at least 0).
+#[inline(always)]
+fn crossing(slabs: [(Vec4, Vec4); 3], limits: Vec4) -> (BVec4A, Vec4) {
+    let [(near_x, far_x), (near_y, far_y), (near_z, far_z)] = slabs;
+    let near = near_x.max(near_y).max(near_z).max(Vec4::ZERO);
+    let far = (far_x.min(far_y).min(far_z) * ROUNDING_GUARD).min(limits);
+    (near.cmple(far), near)
 }
 
 /// A subtree waiting on the stack: the entry distance of each ray that
