@@ -8,6 +8,7 @@
 //! CPUs (rows split over rayon's pool) and how many rays hit something, for
 //! single rays and for 2×2 packets (what the renderer casts).
 
+use minirt::geometry::lane_mask;
 use minirt::render::PreparedScene;
 use rayon::prelude::*;
 use std::time::Instant;
@@ -46,9 +47,7 @@ fn main() {
             .step_by(2)
             .map(|x| {
                 let block = [(x, y), (x + 1, y), (x, y + 1), (x + 1, y + 1)];
-                let cast = (0..4)
-                    .filter(|&lane| block[lane].0 < columns && block[lane].1 < y + rows)
-                    .fold(0, |mask, lane| mask | 1 << lane);
+                let cast = lane_mask(block.map(|(column, row)| column < columns && row < y + rows));
                 let rays = block.map(|(x, y)| ray(x.min(columns - 1), y.min(height - 1)));
                 let hits = accelerator.nearest_packet(&rays, cast, f32::INFINITY);
                 hits.iter().flatten().count()

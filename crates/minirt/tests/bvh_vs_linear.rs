@@ -123,9 +123,10 @@ fn compare(shapes: Vec<Shape>, rng: &mut Rng, ray_count: usize, extent: f32, off
     compare_packets(&accelerator, rng, ray_count / 4, extent, offset);
 }
 
-/// Packets of four rays from one origin, every other packet coherent (close
-/// directions, like a 2×2 block of camera rays) and the others in random
-/// directions, with random lanes left out: each cast ray gets its single-ray
+/// Packets of four rays — from one origin or from four, in close directions
+/// (like a 2×2 block of camera rays), in one axis direction with zero
+/// components of either sign, or in random directions — with random lanes
+/// left out: each cast ray gets its single-ray
 /// answer (nearest hit, and blocked or not within its own limit), each
 /// left-out one `None` / not blocked.
 fn compare_packets(accelerator: &Accelerator, rng: &mut Rng, packet_count: usize, extent: f32, offset: Vec3) {
@@ -133,14 +134,33 @@ fn compare_packets(accelerator: &Accelerator, rng: &mut Rng, packet_count: usize
     for packet_number in 0..packet_count {
         let origin = offset + rng.point(extent * 1.2);
         let base = rng.direction();
-        let rays: [Ray; 4] = std::array::from_fn(|_| {
-            let direction = if packet_number % 2 == 0 {
-                (base + rng.point(0.02)).normalize()
+        let mut rays: [Ray; 4] = std::array::from_fn(|lane| {
+            let direction = match packet_number % 4 {
+                0 | 1 => (base + rng.point(0.02)).normalize(),
+                // Axis directions with zero components of either sign, all
+                // lanes the same (packet_number % 8 == 2) or mixed.
+                2 => {
+                    let zero = if packet_number % 8 == 2 || lane % 2 == 0 {
+                        0.0
+                    } else {
+                        -0.0
+                    };
+                    Vec3::new(zero, -zero, if base.z < 0.0 { -1.0 } else { 1.0 })
+                }
+                _ => rng.direction(),
+            };
+            // Every other packet has its own origin per ray (shadow rays).
+            let origin = if packet_number % 2 == 1 {
+                origin + rng.point(extent * 0.05)
             } else {
-                rng.direction()
+                origin
             };
             Ray { origin, direction }
         });
+        if packet_number % 50 == 7 {
+            // A ray from infinitely far: the packet answers it alone.
+            rays[1].origin.x = f32::INFINITY;
+        }
         let cast = if packet_number % 3 == 0 {
             15
         } else {
@@ -154,7 +174,7 @@ fn compare_packets(accelerator: &Accelerator, rng: &mut Rng, packet_count: usize
         // Shadow-ray packets: own limit per ray, any hint.
         let limits: [f32; 4] = std::array::from_fn(|_| rng.range(0.0, extent * 2.0));
         let mut hint = (rng.next_u64() % (accelerator.shapes().len() as u64 + 2)) as u32;
-        let blocked = accelerator.occluded_packet(&rays, limits, cast, &mut hint);
+        let blocked = accelerator.occluded_packet(&rays, limits, cast | 0x30, &mut hint);
         for (lane, (ray, limit)) in rays.iter().zip(limits).enumerate() {
             let expected = cast & (1 << lane) != 0 && accelerator.occluded(ray, limit);
             assert_eq!(
@@ -164,6 +184,8 @@ fn compare_packets(accelerator: &Accelerator, rng: &mut Rng, packet_count: usize
             );
         }
         let answers = accelerator.nearest_packet(&rays, cast, t_max);
+        // Bits above the four lanes are ignored.
+        assert_eq!(accelerator.nearest_packet(&rays, cast | 0xF0, t_max), answers);
         for (lane, (ray, answer)) in rays.iter().zip(answers).enumerate() {
             let expected = if cast & (1 << lane) != 0 {
                 accelerator.nearest(ray, t_max)

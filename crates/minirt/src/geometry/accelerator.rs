@@ -86,7 +86,15 @@ impl Accelerator {
     /// `cast` is set, and its answer is exactly what `nearest` gives it; the
     /// others get `None`.
     pub fn nearest_packet(&self, rays: &[Ray; PACKET_SIZE], cast: u32, t_max: f32) -> [Option<Hit>; PACKET_SIZE] {
-        let mut nearest = [0, 1, 2, 3].map(|lane| {
+        let cast = cast & ALL_LANES;
+        if !packet_safe(rays, cast) {
+            return std::array::from_fn(|lane| {
+                (cast & (1 << lane) != 0)
+                    .then(|| self.nearest(&rays[lane], t_max))
+                    .flatten()
+            });
+        }
+        let mut nearest: [Nearest; PACKET_SIZE] = std::array::from_fn(|lane| {
             let limit = if cast & (1 << lane) != 0 {
                 t_max
             } else {
@@ -95,18 +103,16 @@ impl Accelerator {
             Nearest::new(&rays[lane], limit)
         });
         for &index in &self.unbounded {
-            for ray in nearest.iter_mut().filter(|ray| ray.t_max >= 0.0) {
-                ray.consider(&self.shapes[index as usize], index);
+            for lane in lanes(cast) {
+                nearest[lane].consider(&self.shapes[index as usize], index);
             }
         }
         let limits = |nearest: &[Nearest; PACKET_SIZE]| Vec4::from_array(nearest.each_ref().map(Nearest::search_limit));
         self.bvh
-            .traverse_packet(rays, limits(&nearest), |first, count, mut wanted| {
-                while wanted != 0 {
-                    let ray = &mut nearest[wanted.trailing_zeros() as usize];
-                    wanted &= wanted - 1;
+            .traverse_packet(rays, limits(&nearest), |first, count, wanted| {
+                for lane in lanes(wanted) {
                     for position in first..first + count {
-                        ray.consider(&self.ordered[position], self.ordered_index[position]);
+                        nearest[lane].consider(&self.ordered[position], self.ordered_index[position]);
                     }
                 }
                 limits(&nearest)
@@ -158,6 +164,16 @@ impl Accelerator {
         cast: u32,
         hint: &mut u32,
     ) -> u32 {
+        let cast = cast & ALL_LANES;
+        if !packet_safe(rays, cast) {
+            let mut blocked = 0;
+            for lane in lanes(cast) {
+                if self.occluded_with_hint(&rays[lane], t_max[lane], hint) {
+                    blocked |= 1 << lane;
+                }
+            }
+            return blocked;
+        }
         let frames = rays.each_ref().map(|ray| TriangleRay::new(ray.direction));
         let blocks = |lane: usize, shape: &Shape| {
             shape
@@ -165,14 +181,10 @@ impl Accelerator {
                 .is_some()
         };
         let mut found = [None; PACKET_SIZE];
-        for (lane, found) in found.iter_mut().enumerate().filter(|(lane, _)| cast & (1 << lane) != 0) {
-            *found = self.blocked_outside_bvh(*hint, |shape| blocks(lane, shape));
+        for lane in lanes(cast) {
+            found[lane] = self.blocked_outside_bvh(*hint, |shape| blocks(lane, shape));
         }
-        let blocked_mask = |found: &[Option<u32>; PACKET_SIZE]| {
-            (0..PACKET_SIZE)
-                .filter(|&lane| found[lane].is_some())
-                .fold(0, |mask, lane| mask | 1 << lane)
-        };
+        let blocked_mask = |found: &[Option<u32>; PACKET_SIZE]| lane_mask(found.each_ref().map(Option::is_some));
         let open = cast & !blocked_mask(&found);
         if open != 0 {
             let limits = Vec4::from_array(std::array::from_fn(|lane| {
@@ -182,10 +194,8 @@ impl Accelerator {
                     f32::NEG_INFINITY
                 }
             }));
-            self.bvh.traverse_packet(rays, limits, |first, count, mut wanted| {
-                while wanted != 0 {
-                    let lane = wanted.trailing_zeros() as usize;
-                    wanted &= wanted - 1;
+            self.bvh.traverse_packet(rays, limits, |first, count, wanted| {
+                for lane in lanes(wanted) {
                     let leaf = &self.ordered[first..first + count];
                     if let Some(position) = leaf.iter().position(|shape| blocks(lane, shape)) {
                         found[lane] = Some(self.ordered_index[first + position]);
@@ -235,6 +245,27 @@ impl Accelerator {
 
 /// A hint that names no shape.
 pub const NO_HINT: u32 = u32::MAX;
+
+/// The lane mask with every lane of a packet cast.
+const ALL_LANES: u32 = (1 << PACKET_SIZE) - 1;
+
+/// The lane mask (bit `i` for lane `i`) of the lanes that are `true`.
+pub fn lane_mask(lanes: [bool; PACKET_SIZE]) -> u32 {
+    (0..PACKET_SIZE)
+        .filter(|&lane| lanes[lane])
+        .fold(0, |mask, lane| mask | 1 << lane)
+}
+
+/// The lanes set in `mask`, in increasing order.
+fn lanes(mask: u32) -> impl Iterator<Item = usize> {
+    (0..PACKET_SIZE).filter(move |&lane| mask & (1 << lane) != 0)
+}
+
+/// True when the packet traversal gives the cast rays their single-ray
+/// answers: their origins are finite, so that no slab distance is NaN.
+fn packet_safe(rays: &[Ray; PACKET_SIZE], cast: u32) -> bool {
+    lanes(cast).all(|lane| rays[lane].origin.is_finite())
+}
 
 /// The nearest hit of one ray so far, with the lower-index rule for ties.
 struct Nearest<'a> {

@@ -25,7 +25,7 @@ mod testing;
 mod triangle;
 
 pub use aabb::{safe_inverse, Aabb};
-pub use accelerator::{Accelerator, NO_HINT};
+pub use accelerator::{lane_mask, Accelerator, NO_HINT};
 pub use bvh::PACKET_SIZE;
 pub use cone::Cone;
 pub use cylinder::Cylinder;

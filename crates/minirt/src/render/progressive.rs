@@ -25,20 +25,22 @@ pub fn render_sample(
     index: u32,
     stats: &mut RenderStats,
 ) -> Vec3 {
+    let pattern = SamplePattern::new(settings.samples_per_pixel());
+    sample_with(prepared, settings, &pattern, (x, y), index, stats)
+}
+
+/// [`render_sample`] with `settings`' sample pattern worked out beforehand.
+fn sample_with(
+    prepared: &PreparedScene,
+    settings: &RenderSettings,
+    pattern: &SamplePattern,
+    (x, y): (u32, u32),
+    index: u32,
+    stats: &mut RenderStats,
+) -> Vec3 {
     stats.camera_rays += 1;
-    trace(
-        prepared,
-        &camera_ray(
-            prepared,
-            settings,
-            &SamplePattern::new(settings.samples_per_pixel()),
-            x,
-            y,
-            index,
-        ),
-        settings.bounces,
-        stats,
-    )
+    let ray = camera_ray(prepared, settings, pattern, x, y, index);
+    trace(prepared, &ray, settings.bounces, stats)
 }
 
 /// The camera ray of sample `index` of pixel (`x`, `y`); `pattern` is
@@ -106,6 +108,7 @@ impl Accumulator {
         }
         let index = self.samples_done;
         let width = self.width.max(1) as usize;
+        let pattern = SamplePattern::new(settings.samples_per_pixel());
         let rows: Vec<Option<(Vec<Vec3>, RenderStats)>> = (0..self.height)
             .into_par_iter()
             .map(|y| {
@@ -114,7 +117,7 @@ impl Accumulator {
                 }
                 let mut stats = RenderStats::default();
                 let row = (0..self.width)
-                    .map(|x| render_sample(prepared, settings, x, y, index, &mut stats))
+                    .map(|x| sample_with(prepared, settings, &pattern, (x, y), index, &mut stats))
                     .collect();
                 Some((row, stats))
             })

@@ -7,7 +7,7 @@
 //! are batched, and a packet answers each ray as a single ray would. Mirror
 //! rays are traced one by one.
 
-use crate::geometry::{Hit, Ray, PACKET_SIZE};
+use crate::geometry::{lane_mask, Hit, Ray, NO_HINT, PACKET_SIZE};
 use crate::render::prepared::PreparedScene;
 use crate::render::shade::{ShadowRay, SurfaceHit, LAST_OCCLUDERS};
 use crate::render::tiles::RenderStats;
@@ -43,15 +43,13 @@ pub fn shade_packet(
             continue;
         };
         // Lanes without a shadow ray carry a copy of one that has, uncast.
-        let shadow_cast: u32 = (0..PACKET_SIZE)
-            .filter(|&lane| shadows[lane].is_some())
-            .fold(0, |mask, lane| mask | 1 << lane);
+        let shadow_cast = lane_mask(shadows.each_ref().map(Option::is_some));
         let shadow_rays = shadows.each_ref().map(|shadow| shadow.as_ref().unwrap_or(any).ray);
         let distances = shadows
             .each_ref()
             .map(|shadow| shadow.as_ref().map_or(0.0, |shadow| shadow.distance));
         stats.shadow_rays += u64::from(shadow_cast.count_ones());
-        let mut no_hint = crate::geometry::NO_HINT;
+        let mut no_hint = NO_HINT;
         let hint = hints.get_mut(light_index).unwrap_or(&mut no_hint);
         let blocked = scene
             .accelerator

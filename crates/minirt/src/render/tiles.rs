@@ -2,9 +2,12 @@
 //! tiles are handed out dynamically to a rayon thread pool of
 //! `settings.threads` threads, and every pixel is a pure function of
 //! (scene, settings, x, y) — so the image is bit-identical for any thread
-//! count and any tile order. Cancellation is polled before each tile and
-//! before each row inside a tile; progress is reported after each tile.
+//! count and any tile order. Inside a tile, pixels go in 2×2 blocks whose
+//! rays are cast as packets. Cancellation is polled before each tile and
+//! before each row of blocks inside a tile; progress is reported after each
+//! tile.
 
+use crate::geometry::lane_mask;
 use crate::render::film::Film;
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
@@ -166,15 +169,10 @@ fn render_tile_pixels(
         for left in (0..rect.width).step_by(2) {
             // The block's pixels in the tile, lane by lane; lanes past the
             // tile's edge repeat the first pixel and are not cast.
-            let mut block = [(left, top), (left + 1, top), (left, top + 1), (left + 1, top + 1)];
-            let mut cast = 0;
-            for (lane, pixel) in block.iter_mut().enumerate() {
-                if pixel.0 < rect.width && pixel.1 < rect.height {
-                    cast |= 1 << lane;
-                } else {
-                    *pixel = (left, top);
-                }
-            }
+            let block = [(left, top), (left + 1, top), (left, top + 1), (left + 1, top + 1)];
+            let inside = block.map(|(x, y)| x < rect.width && y < rect.height);
+            let cast = lane_mask(inside);
+            let block = std::array::from_fn::<_, 4, _>(|lane| if inside[lane] { block[lane] } else { (left, top) });
             for index in 0..samples {
                 let rays = block.map(|(x, y)| camera_ray(prepared, settings, &pattern, rect.x + x, rect.y + y, index));
                 let hits = prepared.accelerator.nearest_packet(&rays, cast, f32::INFINITY);

@@ -1,7 +1,8 @@
 //! Bounding volume hierarchy over primitive boxes: a binary tree built with
 //! binned SAH ([`build`]), collapsed into four-wide nodes ([`wide`]) whose
 //! four child boxes one SIMD pass tests, traversed iteratively with a small
-//! stack, nearer children first.
+//! stack, nearer children first — one ray at a time, or four coherent rays
+//! together ([`packet`]).
 //!
 //! The BVH knows nothing about shapes: it orders primitive indices and
 //! calls back for each leaf's range; [`super::Accelerator`] does the rest.

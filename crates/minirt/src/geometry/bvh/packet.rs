@@ -3,10 +3,13 @@
 //! the packet instead of once per ray, and each child box is tested against
 //! the four rays in one SIMD pass.
 //!
-//! Per ray, the box arithmetic is that of [`Aabb::hit_distance`] and a
-//! subtree is skipped only when the ray's own limit says so, so every ray
-//! gets exactly the answer the single-ray traversal gives it (the nearest hit
-//! does not depend on the order in which candidates are tried).
+//! Per ray, the box tests give the values of the single-ray traversal's
+//! ([`Aabb::hit_distance`] for the root, `WideNode::hit` below it) for rays
+//! with finite origins (callers send other rays alone), a ray tests only the
+//! leaves whose boxes it crosses itself, and a subtree is skipped only when
+//! the ray's own limit says so; so every ray gets exactly the answer the
+//! single-ray traversal gives it (the nearest hit does not depend on the
+//! order in which candidates are tried).
 
 use super::wide::WideNode;
 use super::{Bvh, Child, MEDIUM_STACK, SMALL_STACK, STACK_SIZE};
@@ -57,7 +60,9 @@ impl PacketRays {
     /// entry and exit planes are known beforehand, and the min/max that sort
     /// each slab's two distances are skipped: for a positive inverse
     /// `(min − o)·inv ≤ (max − o)·inv` holds in floating point too (both
-    /// steps are monotonic), so the distances are the same bits.
+    /// steps are monotonic), so the distances have the same values (the sign
+    /// of a zero may differ; entries are only compared). This needs NaN-free
+    /// slabs: finite origins (`safe_inverse` is never 0 or infinite).
     #[inline(always)]
     fn hit_child(&self, node: &WideNode, lane: usize, limits: Vec4) -> (BVec4A, Vec4) {
         let Some(planes) = self.entry_planes else {
@@ -98,8 +103,8 @@ fn crossing(slabs: [(Vec4, Vec4); 3], limits: Vec4) -> (BVec4A, Vec4) {
 }
 
 /// A subtree waiting on the stack: the entry distance of each ray that
-/// crosses its box (+∞ for the others), and the nearest of them, which
-/// orders the stack.
+/// crosses its box, NaN for the others (no limit, not even +∞, admits a
+/// NaN entry), and the nearest entry, which orders the stack.
 #[derive(Clone, Copy)]
 struct Pending {
     child: Child,
@@ -146,13 +151,10 @@ impl Bvh {
         if !crossed.any() {
             return;
         }
-        let pending = |child: Child, crossed: BVec4A, near: Vec4| {
-            let entry = Vec4::select(crossed, near, Vec4::INFINITY);
-            Pending {
-                child,
-                nearest: entry.min_element(),
-                entry,
-            }
+        let pending = |child: Child, crossed: BVec4A, near: Vec4| Pending {
+            child,
+            nearest: Vec4::select(crossed, near, Vec4::INFINITY).min_element(),
+            entry: Vec4::select(crossed, near, Vec4::NAN),
         };
         let mut stack = [pending(self.root, BVec4A::FALSE, Vec4::ZERO); N];
         let mut depth = 0;
@@ -203,5 +205,47 @@ impl Bvh {
                 next = Some(stack[depth]);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec3;
+
+    #[test]
+    fn a_ray_is_sent_only_to_leaves_it_crosses() {
+        let boxes: Vec<Aabb> = (0..64)
+            .map(|i| {
+                Aabb::from_corners(
+                    Vec3::new(i as f32 * 2.0, 0.0, 0.0),
+                    Vec3::new(i as f32 * 2.0 + 1.0, 1.0, 1.0),
+                )
+            })
+            .collect();
+        let (bvh, _) = Bvh::build(&boxes);
+        let along = |y: f32| Ray {
+            origin: Vec3::new(-5.0, y, 0.5),
+            direction: Vec3::X,
+        };
+        // Ray 1 passes above every box; its limit, like a camera ray's, is +∞.
+        let rays = [along(0.5), along(3.0), along(0.25), along(0.75)];
+        let mut visits = [0; PACKET_SIZE];
+        bvh.traverse_packet(&rays, Vec4::INFINITY, |_, count, wanted| {
+            for (lane, visit) in visits.iter_mut().enumerate() {
+                if wanted & (1 << lane) != 0 {
+                    *visit += count;
+                }
+            }
+            Vec4::INFINITY
+        });
+        assert_eq!(visits, [64, 0, 64, 64]);
+        // Once every limit is negative the traversal stops.
+        let mut calls = 0;
+        bvh.traverse_packet(&rays, Vec4::INFINITY, |_, _, _| {
+            calls += 1;
+            Vec4::splat(-1.0)
+        });
+        assert_eq!(calls, 1);
     }
 }

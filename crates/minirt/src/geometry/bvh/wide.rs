@@ -1,7 +1,8 @@
 //! The four-wide nodes the traversal walks: each binary node is merged with
 //! its children (the largest-area one first) until it has four, and the four
-//! children's boxes are stored one SIMD vector per bound and axis, so one
-//! pass of 4-wide instructions tests them all. The tree is half as deep as the
+//! children's boxes are stored lane by lane, one 4-float row per bound and
+//! axis, so one pass of 4-wide instructions tests them all (and a packet
+//! reads one child's bounds as plain floats). The tree is half as deep as the
 //! binary one and a ray visits fewer, fuller nodes.
 
 use super::build::BinaryNode;
