@@ -13,18 +13,30 @@ use minirt::render::PreparedScene;
 use rayon::prelude::*;
 use std::time::Instant;
 
+const USAGE: &str = "usage: camera_rays SCENE.rt [WIDTH HEIGHT [PASSES [single|packets]]] (numbers at least 1)";
+
+/// Stops with the usage line.
+fn usage() -> ! {
+    eprintln!("{USAGE}");
+    std::process::exit(2);
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let Some(path) = args.first() else {
-        eprintln!("usage: camera_rays SCENE.rt [WIDTH HEIGHT [PASSES [single|packets]]]");
-        std::process::exit(2);
+    let Some(path) = args.first() else { usage() };
+    let number = |index: usize, default: u32| match args.get(index) {
+        None => default,
+        Some(text) => text.parse().ok().filter(|&n| n >= 1).unwrap_or_else(|| usage()),
     };
-    let number = |index: usize, default: u32| args.get(index).and_then(|a| a.parse().ok()).unwrap_or(default);
-    let (width, height, passes) = (number(1, 1920), number(2, 1080), number(3, 5).max(1));
+    let (width, height, passes) = (number(1, 1920), number(2, 1080), number(3, 5));
+    let only = args.get(4).map(String::as_str);
+    if only.is_some_and(|only| only != "single" && only != "packets") || args.len() > 5 {
+        usage();
+    }
     let scene = match minirt::Scene::from_file(path) {
         Ok(scene) => scene,
         Err(error) => {
-            eprintln!("{path}: {error:?}");
+            eprintln!("{error}");
             std::process::exit(1);
         }
     };
@@ -59,7 +71,6 @@ fn main() {
         ("single", "single rays", &single as &(dyn Fn(u32) -> usize + Sync)),
         ("packets", "2x2 packets", &packets),
     ];
-    let only = args.get(4).map(String::as_str);
     for (_, name, cast) in ways
         .into_iter()
         .filter(|(key, _, _)| only.map_or(true, |only| only == *key))
