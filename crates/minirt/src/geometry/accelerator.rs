@@ -23,6 +23,8 @@ pub struct Accelerator {
     unbounded: Vec<u32>,
     /// Hierarchy over `ordered`.
     bvh: Bvh,
+    /// Whether any shape is a triangle: only then do rays need a [`TriangleRay`].
+    has_triangles: bool,
 }
 
 impl Accelerator {
@@ -47,7 +49,9 @@ impl Accelerator {
         drop(order);
         drop(bounded_index);
         let ordered = ordered_index.iter().map(|&index| shapes[index as usize]).collect();
+        let has_triangles = shapes.iter().any(|shape| matches!(shape, Shape::Triangle(_)));
         Accelerator {
+            has_triangles,
             shapes,
             ordered,
             ordered_index,
@@ -61,6 +65,17 @@ impl Accelerator {
         &self.shapes
     }
 
+    /// The triangle frame of `ray`, worked out only when there are triangles
+    /// (no other shape reads it).
+    #[inline]
+    fn frame(&self, ray: &Ray) -> TriangleRay {
+        if self.has_triangles {
+            TriangleRay::new(ray.direction)
+        } else {
+            TriangleRay::UNUSED
+        }
+    }
+
     /// Number of BVH nodes (statistics for benchmarks and logs).
     pub fn bvh_node_count(&self) -> usize {
         self.bvh.node_count()
@@ -68,7 +83,7 @@ impl Accelerator {
 
     /// The nearest hit with `0 < t < t_max`.
     pub fn nearest(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        let mut nearest = Nearest::new(ray, t_max);
+        let mut nearest = Nearest::new(ray, self.frame(ray), t_max);
         for &index in &self.unbounded {
             nearest.consider(&self.shapes[index as usize], index);
         }
@@ -100,7 +115,7 @@ impl Accelerator {
             } else {
                 f32::NEG_INFINITY
             };
-            Nearest::new(&rays[lane], limit)
+            Nearest::new(&rays[lane], self.frame(&rays[lane]), limit)
         });
         for &index in &self.unbounded {
             for lane in lanes(cast) {
@@ -132,7 +147,7 @@ impl Accelerator {
     /// found, or [`NO_HINT`] when nothing blocks the ray. The answer is the
     /// same for any hint; only the speed changes.
     pub fn occluded_with_hint(&self, ray: &Ray, t_max: f32, hint: &mut u32) -> bool {
-        let frame = TriangleRay::new(ray.direction);
+        let frame = self.frame(ray);
         let blocks = |shape: &Shape| shape.intersect_with(ray, &frame, MIN_DISTANCE, t_max).is_some();
         let mut found = self.blocked_outside_bvh(*hint, blocks);
         if found.is_none() {
@@ -174,7 +189,7 @@ impl Accelerator {
             }
             return blocked;
         }
-        let frames = rays.each_ref().map(|ray| TriangleRay::new(ray.direction));
+        let frames = rays.each_ref().map(|ray| self.frame(ray));
         let blocks = |lane: usize, shape: &Shape| {
             shape
                 .intersect_with(&rays[lane], &frames[lane], MIN_DISTANCE, t_max[lane])
@@ -228,7 +243,7 @@ impl Accelerator {
 
     /// [`Accelerator::nearest`] by testing every shape (reference for tests).
     pub fn nearest_linear(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        let mut nearest = Nearest::new(ray, t_max);
+        let mut nearest = Nearest::new(ray, TriangleRay::new(ray.direction), t_max);
         for (index, shape) in self.shapes.iter().enumerate() {
             nearest.consider(shape, index as u32);
         }
@@ -276,10 +291,11 @@ struct Nearest<'a> {
 }
 
 impl<'a> Nearest<'a> {
-    fn new(ray: &'a Ray, t_max: f32) -> Nearest<'a> {
+    /// No hit yet for `ray` (whose triangle frame is `frame`) below `t_max`.
+    fn new(ray: &'a Ray, frame: TriangleRay, t_max: f32) -> Nearest<'a> {
         Nearest {
             ray,
-            frame: TriangleRay::new(ray.direction),
+            frame,
             t_max,
             hit: None,
         }

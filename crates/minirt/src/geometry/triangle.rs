@@ -27,6 +27,17 @@ pub struct TriangleRay {
 }
 
 impl TriangleRay {
+    /// A frame for rays that meet no triangle (shapes other than triangles
+    /// ignore the frame).
+    pub const UNUSED: TriangleRay = TriangleRay {
+        x: 0,
+        y: 1,
+        z: 2,
+        shear_x: 0.0,
+        shear_y: 0.0,
+        shear_z: 1.0,
+    };
+
     /// The frame for a ray with unit `direction`: z along the largest
     /// direction component, x and y swapped when it is negative to keep the winding.
     #[inline]
