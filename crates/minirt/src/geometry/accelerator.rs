@@ -102,7 +102,7 @@ impl Accelerator {
     /// others get `None`.
     pub fn nearest_packet(&self, rays: &[Ray; PACKET_SIZE], cast: u32, t_max: f32) -> [Option<Hit>; PACKET_SIZE] {
         let cast = cast & ALL_LANES;
-        if !packet_safe(rays, cast) {
+        if !packet_safe(rays) {
             return std::array::from_fn(|lane| {
                 (cast & (1 << lane) != 0)
                     .then(|| self.nearest(&rays[lane], t_max))
@@ -180,7 +180,7 @@ impl Accelerator {
         hint: &mut u32,
     ) -> u32 {
         let cast = cast & ALL_LANES;
-        if !packet_safe(rays, cast) {
+        if !packet_safe(rays) {
             let mut blocked = 0;
             for lane in lanes(cast) {
                 if self.occluded_with_hint(&rays[lane], t_max[lane], hint) {
@@ -276,10 +276,16 @@ fn lanes(mask: u32) -> impl Iterator<Item = usize> {
     (0..PACKET_SIZE).filter(move |&lane| mask & (1 << lane) != 0)
 }
 
-/// True when the packet traversal gives the cast rays their single-ray
-/// answers: their origins are finite, so that no slab distance is NaN.
-fn packet_safe(rays: &[Ray; PACKET_SIZE], cast: u32) -> bool {
-    lanes(cast).all(|lane| rays[lane].origin.is_finite())
+/// True when the packet traversal surely gives the rays their single-ray
+/// answers: the sum of every origin coordinate is finite, so each one is
+/// and no slab distance is NaN (an overflowing sum of huge but finite
+/// coordinates only sends the rays one by one).
+#[inline]
+fn packet_safe(rays: &[Ray; PACKET_SIZE]) -> bool {
+    rays.iter()
+        .map(|ray| ray.origin.x + ray.origin.y + ray.origin.z)
+        .sum::<f32>()
+        .is_finite()
 }
 
 /// The nearest hit of one ray so far, with the lower-index rule for ties.

@@ -163,7 +163,7 @@ impl Shape {
     /// [`Shape::intersect`] with the ray's triangle frame computed once
     /// beforehand (`frame` must be `TriangleRay::new(ray.direction)` when
     /// `self` is a triangle; other shapes ignore it).
-    #[inline]
+    #[inline(always)]
     pub fn intersect_with(&self, ray: &Ray, frame: &TriangleRay, t_min: f32, t_max: f32) -> Option<(f32, u8, Vec2)> {
         match self {
             Shape::Sphere(sphere) => sphere.intersect(ray, t_min, t_max).map(|t| (t, 0, Vec2::ZERO)),
