@@ -92,7 +92,7 @@ impl Cone {
 
     /// Surface information at `hit`; the point is projected back onto the part hit.
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
-        let raw = ray.origin + ray.direction * hit.t;
+        let raw = ray.at(hit.t);
         if hit.part == BASE {
             return planar_surface(raw, self.apex + self.axis * self.height, self.axis);
         }
@@ -110,7 +110,7 @@ impl Cone {
     /// The point and outward normal of [`Cone::surface`], without the rest.
     #[inline]
     pub fn point_and_normal(&self, ray: &Ray, hit: &Hit) -> (Vec3, Vec3) {
-        let raw = ray.origin + ray.direction * hit.t;
+        let raw = ray.at(hit.t);
         if hit.part == BASE {
             return (
                 project_onto_plane(raw, self.apex + self.axis * self.height, self.axis),

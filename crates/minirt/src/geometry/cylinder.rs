@@ -88,7 +88,7 @@ impl Cylinder {
 
     /// Surface information at `hit`; the point is projected back onto the part hit.
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
-        let raw = ray.origin + ray.direction * hit.t;
+        let raw = ray.at(hit.t);
         if hit.part == SIDE {
             let (point, normal, along) = self.side_point(raw);
             SurfacePoint {
@@ -111,7 +111,7 @@ impl Cylinder {
     /// The point and outward normal of [`Cylinder::surface`], without the rest.
     #[inline]
     pub fn point_and_normal(&self, ray: &Ray, hit: &Hit) -> (Vec3, Vec3) {
-        let raw = ray.origin + ray.direction * hit.t;
+        let raw = ray.at(hit.t);
         if hit.part == SIDE {
             let (point, normal, _) = self.side_point(raw);
             (point, normal)

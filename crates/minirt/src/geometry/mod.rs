@@ -48,6 +48,14 @@ pub struct Ray {
     pub direction: Vec3,
 }
 
+impl Ray {
+    /// The point at distance `t` along the ray.
+    #[inline]
+    pub fn at(&self, t: f32) -> Vec3 {
+        self.origin + self.direction * t
+    }
+}
+
 /// The nearest hit found by [`Accelerator::nearest`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hit {

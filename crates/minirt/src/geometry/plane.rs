@@ -32,13 +32,13 @@ impl Plane {
 
     /// Surface information at `hit`; the point is projected back onto the plane.
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
-        planar_surface(ray.origin + ray.direction * hit.t, self.point, self.normal)
+        planar_surface(ray.at(hit.t), self.point, self.normal)
     }
 
     /// The point and normal of [`Plane::surface`], without the rest.
     #[inline]
     pub fn point_and_normal(&self, ray: &Ray, hit: &Hit) -> (Vec3, Vec3) {
-        (planar_point(ray, hit, self.point, self.normal), self.normal)
+        (project_onto_plane(ray.at(hit.t), self.point, self.normal), self.normal)
     }
 }
 
@@ -70,12 +70,6 @@ pub(crate) fn planar_surface(raw: Vec3, origin: Vec3, normal: Vec3) -> SurfacePo
         bitangent,
         mapping: UvMapping::Planar,
     }
-}
-
-/// The hit point of [`planar_surface`] alone.
-#[inline]
-pub(crate) fn planar_point(ray: &Ray, hit: &Hit, origin: Vec3, normal: Vec3) -> Vec3 {
-    project_onto_plane(ray.origin + ray.direction * hit.t, origin, normal)
 }
 
 /// `position` moved along `normal` onto the plane through `point`.

@@ -60,7 +60,7 @@ impl Sphere {
     /// The point and outward normal of [`Sphere::surface`], without the rest.
     #[inline]
     pub fn point_and_normal(&self, ray: &Ray, hit: &Hit) -> (Vec3, Vec3) {
-        let raw = ray.origin + ray.direction * hit.t;
+        let raw = ray.at(hit.t);
         let normal = (raw - self.center).try_normalize().unwrap_or(Vec3::Y);
         (self.center + normal * self.radius, normal)
     }

@@ -6,7 +6,7 @@
 //! `v = (P − center)·bitangent`, world units in `[−side/2, side/2]`.
 
 use super::frame::tangent_frame;
-use super::plane::{planar_point, planar_surface, plane_distance};
+use super::plane::{planar_surface, plane_distance, project_onto_plane};
 use super::{Aabb, Hit, Ray, SurfacePoint};
 use glam::Vec3;
 
@@ -34,7 +34,7 @@ impl Square {
     /// Hit distance in `(t_min, t_max)`.
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<f32> {
         let t = plane_distance(self.center, self.normal, ray).filter(|&t| t > t_min && t < t_max)?;
-        let local = ray.origin + ray.direction * t - self.center;
+        let local = ray.at(t) - self.center;
         let (tangent, bitangent) = tangent_frame(self.normal);
         let inside = local.dot(tangent).abs() <= self.half_side && local.dot(bitangent).abs() <= self.half_side;
         inside.then_some(t)
@@ -42,13 +42,13 @@ impl Square {
 
     /// Surface information at `hit`.
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
-        planar_surface(ray.origin + ray.direction * hit.t, self.center, self.normal)
+        planar_surface(ray.at(hit.t), self.center, self.normal)
     }
 
     /// The point and normal of [`Square::surface`], without the rest.
     #[inline]
     pub fn point_and_normal(&self, ray: &Ray, hit: &Hit) -> (Vec3, Vec3) {
-        (planar_point(ray, hit, self.center, self.normal), self.normal)
+        (project_onto_plane(ray.at(hit.t), self.center, self.normal), self.normal)
     }
 
     /// Bounding box.
