@@ -4,10 +4,13 @@
 //!
 //! Parts: [`SIDE`] and [`BASE`] (normal `+axis`, pointing away from the apex).
 //!
-//! Mapping: the side is [`UvMapping::Unit`]: `u` = the angle around the axis
-//! as a fraction of a turn ([`turn_fraction`]: 0 along the tangent of
-//! `tangent_frame(axis)`), `v` = 0 at the base, 1 at the apex; tangent =
-//! `axis × radial` (increasing u), bitangent = along the side towards the
+//! Mapping: the side is [`UvMapping::Unit`], laid as on a cylinder whose
+//! top is the apex (the cone's "up" is `−axis`, since the axis points from
+//! the apex down to the base): `u` = the angle around `−axis` as a fraction
+//! of a turn ([`turn_fraction`]: 0 along the tangent of
+//! `tangent_frame(−axis)`), `v` = 0 at the apex, 1 at the base, so an image
+//! reads upright and unmirrored on a standing cone; tangent =
+//! `−axis × radial` (increasing u), bitangent = along the side away from the
 //! apex (increasing v). The base is [`UvMapping::Planar`]: world-unit
 //! coordinates centered on the base center in its [`tangent_frame`].
 
@@ -100,9 +103,9 @@ impl Cone {
         SurfacePoint {
             point,
             normal,
-            uv: Vec2::new(turn_fraction(self.axis, radial), 1.0 - projected_along / self.height),
-            tangent: self.axis.cross(radial).normalize(),
-            bitangent: -(self.axis + radial * self.slope).normalize(),
+            uv: Vec2::new(turn_fraction(-self.axis, radial), projected_along / self.height),
+            tangent: (-self.axis).cross(radial).normalize(),
+            bitangent: (self.axis + radial * self.slope).normalize(),
             mapping: UvMapping::Unit,
         }
     }
@@ -190,7 +193,7 @@ mod tests {
         assert_near(s.normal, Vec3::new(-1.0, 0.5, 0.0).normalize(), 1e-5);
         assert_unit_frame(&s);
         assert!(cone.bounds().contains(s.point));
-        assert!(s.bitangent.y > 0.0, "bitangent must point towards the apex");
+        assert!(s.bitangent.y < 0.0, "bitangent must point away from the apex");
         assert_close(s.uv.y, 0.5, 1e-5);
     }
 
@@ -219,7 +222,7 @@ mod tests {
         let (part, s) = surface(&cone, [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
         assert_eq!(part, SIDE);
         assert_near(s.point, Vec3::new(0.0, 2.0, 0.0), 1e-3);
-        assert_close(s.uv.y, 1.0, 1e-3);
+        assert_close(s.uv.y, 0.0, 1e-3);
     }
 
     #[test]
@@ -246,14 +249,19 @@ mod tests {
 
     #[test]
     fn side_uv_angle_and_tangent() {
-        let cone = Cone::new(Vec3::ZERO, Vec3::Y, 1.0, 1.0);
-        // Axis +Y: angle 0 along +X, a quarter turn along −Z.
-        let (_, east) = surface(&cone, [5.0, 0.5, 0.0], [-1.0, 0.0, 0.0]);
+        // Standing (apex up, axis −Y): laid like an upright cylinder, angle 0
+        // along +X, a quarter turn along −Z, u growing to the right seen from outside.
+        let cone = standing();
+        let (_, east) = surface(&cone, [5.0, 1.0, 0.0], [-1.0, 0.0, 0.0]);
         assert_close(east.uv.x, 0.0, 1e-6);
         assert_near(east.tangent, Vec3::NEG_Z, 1e-6);
-        let (_, north) = surface(&cone, [0.0, 0.5, -5.0], [0.0, 0.0, 1.0]);
+        let (_, north) = surface(&cone, [0.0, 1.0, -5.0], [0.0, 0.0, 1.0]);
         assert_close(north.uv.x, 0.25, 1e-6);
         assert_close(north.uv.y, 0.5, 1e-5);
+        // Upside down (axis +Y, apex at the bottom): v still 0 at the apex.
+        let inverted = Cone::new(Vec3::ZERO, Vec3::Y, 1.0, 1.0);
+        let (_, low) = surface(&inverted, [5.0, 0.25, 0.0], [-1.0, 0.0, 0.0]);
+        assert_close(low.uv.y, 0.25, 1e-5);
     }
 
     #[test]

@@ -6,8 +6,10 @@
 //!
 //! Mapping: the side is [`UvMapping::Unit`]: `u` = the angle around the axis
 //! as a fraction of a turn ([`turn_fraction`]: 0 along the tangent of
-//! `tangent_frame(axis)`), `v` = 0 at the bottom cap's end, 1 at the top's;
-//! tangent = `axis × normal` (increasing u), bitangent = `axis`. Caps are
+//! `tangent_frame(axis)`), `v` = 0 at the top cap's end (the end the axis
+//! points to), 1 at the bottom's, so image row 0 is at the top of an
+//! upright cylinder; tangent = `axis × normal` (increasing u), bitangent =
+//! `−axis` (increasing v). Caps are
 //! [`UvMapping::Planar`]: world-unit coordinates centered on the cap center
 //! in the cap's own [`tangent_frame`] (of its outward normal).
 
@@ -96,10 +98,10 @@ impl Cylinder {
                 normal,
                 uv: Vec2::new(
                     turn_fraction(self.axis, normal),
-                    (along + self.half_height) / (2.0 * self.half_height),
+                    (self.half_height - along) / (2.0 * self.half_height),
                 ),
                 tangent: self.axis.cross(normal).normalize(),
-                bitangent: self.axis,
+                bitangent: -self.axis,
                 mapping: UvMapping::Unit,
             }
         } else {
@@ -256,17 +258,18 @@ mod tests {
     fn side_uv_and_frame() {
         let c = upright();
         let (_, east) = surface(&c, [5.0, -1.0 + 1e-4, 0.0], [-1.0, 0.0, 0.0]);
+        // Near the bottom end: v close to 1 (image row 0 is at the top).
         assert_close(east.uv.x, 0.0, 1e-6);
-        assert_close(east.uv.y, 0.0, 1e-3);
+        assert_close(east.uv.y, 1.0, 1e-3);
         assert_near(east.tangent, Vec3::NEG_Z, 1e-6);
-        assert_near(east.bitangent, Vec3::Y, 1e-6);
+        assert_near(east.bitangent, Vec3::NEG_Y, 1e-6);
         let (_, north) = surface(&c, [0.0, 0.5, -5.0], [0.0, 0.0, 1.0]);
         assert_close(north.uv.x, 0.25, 1e-6);
-        assert_close(north.uv.y, 0.75, 1e-6);
+        assert_close(north.uv.y, 0.25, 1e-6);
         // Flipping the axis swaps which end has v = 0.
         let flipped = Cylinder::new(Vec3::ZERO, Vec3::NEG_Y, 1.0, 2.0);
         let (_, s) = surface(&flipped, [0.0, 0.5, -5.0], [0.0, 0.0, 1.0]);
-        assert_close(s.uv.y, 0.25, 1e-6);
+        assert_close(s.uv.y, 0.75, 1e-6);
     }
 
     #[test]

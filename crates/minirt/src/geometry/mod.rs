@@ -30,7 +30,7 @@ pub use bvh::PACKET_SIZE;
 pub use cone::Cone;
 pub use cylinder::Cylinder;
 pub use frame::{tangent_frame, turn_fraction};
-pub use offset::{offset_distance, offset_origin, ABSOLUTE_OFFSET, MIN_DISTANCE, RELATIVE_OFFSET};
+pub use offset::{offset_distance, offset_origin, shadow_ray_limit, ABSOLUTE_OFFSET, MIN_DISTANCE, RELATIVE_OFFSET};
 pub use plane::Plane;
 pub use sphere::Sphere;
 pub use square::Square;

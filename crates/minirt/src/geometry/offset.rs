@@ -25,6 +25,17 @@ pub fn offset_distance(point: Vec3) -> f32 {
     ABSOLUTE_OFFSET + RELATIVE_OFFSET * point.abs().max_element()
 }
 
+/// How far a shadow ray from a surface towards a point light at `light`,
+/// `distance` away, looks for occluders: it stops short of the light by the
+/// offset a surface point there would get ([`offset_distance`] of the light),
+/// the same care at the light's end as [`offset_origin`] takes at the
+/// surface's. Only occluders strictly between the point and the light count,
+/// so a light lying exactly on a plane, a sphere, a cap or a triangle does
+/// not shadow through the surface it sits on. Never negative.
+pub fn shadow_ray_limit(distance: f32, light: Vec3) -> f32 {
+    (distance - offset_distance(light)).max(0.0)
+}
+
 /// Start point for a secondary ray leaving `point` (on a surface) on the side
 /// of `normal`: the unit geometric normal, already flipped to the side the new
 /// ray goes to. The ray then neither re-hits its own surface at t ≈ 0 ("acne")
@@ -65,6 +76,14 @@ mod tests {
         assert_eq!(moved.x, 1.0);
         assert!((moved.y - (ABSOLUTE_OFFSET + RELATIVE_OFFSET)).abs() < 1e-9);
         assert_eq!(moved.z, 0.0);
+    }
+
+    #[test]
+    fn shadow_rays_stop_short_of_the_light_by_its_offset() {
+        let light = Vec3::new(-40.0, 0.0, 30.0);
+        let limit = shadow_ray_limit(10.0, light);
+        assert!((10.0 - limit - offset_distance(light)).abs() < 1e-6, "{limit}");
+        assert_eq!(shadow_ray_limit(1e-6, light), 0.0);
     }
 
     #[test]

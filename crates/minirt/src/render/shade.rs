@@ -15,13 +15,13 @@
 //!   from the light (N·Ld ≤ 0) the diffuse term is 0 and the specular term is
 //!   skipped too, so no highlight appears on the unlit side.
 //! - Shadow rays start at `offset_origin(P, Ng)` (Ng facing the light's side)
-//!   and stop at the light (t_max = the distance to it): objects behind the
-//!   light do not shadow.
+//!   and stop just short of the light (`shadow_ray_limit`): objects behind
+//!   the light, and a surface the light lies on, do not shadow.
 //! - A reflective surface (r > 0) whose mirror ray has no bounce left gets
 //!   black as the reflected color: color = (1 − r) · local. A ray that hits
 //!   nothing is black.
 
-use crate::geometry::{offset_origin, Hit, Ray, NO_HINT};
+use crate::geometry::{offset_origin, shadow_ray_limit, Hit, Ray, NO_HINT};
 use crate::render::prepared::{PreparedLight, PreparedScene, SurfaceLook};
 use crate::render::tiles::RenderStats;
 use glam::Vec3;
@@ -155,7 +155,7 @@ impl<'a> SurfaceHit<'a> {
                 origin: self.origin,
                 direction: to_light_from_origin / shadow_distance,
             },
-            distance: shadow_distance,
+            distance: shadow_ray_limit(shadow_distance, light.position),
             light_direction,
         })
     }

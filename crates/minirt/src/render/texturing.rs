@@ -4,7 +4,9 @@
 //!
 //! How each kind uses a [`SurfacePoint`] (FORMAT.md §4; `docs/textures.md`):
 //! - `TC`: solid checker of the world point nudged along the outward normal.
-//! - `TUC`: (u, v) checker on spheres ([`UvMapping::Sphere`]), `TC` elsewhere.
+//! - `TUC`: (u, v) checker wherever (u, v) lie in [0, 1] ([`UvMapping::Sphere`]
+//!   and [`UvMapping::Unit`]: spheres, cylinder and cone sides, triangles);
+//!   `TC` on world-unit coordinates ([`UvMapping::Planar`]: planes, squares, caps).
 //! - `TF`: bilinear image lookup. [`UvMapping::Sphere`] and [`UvMapping::Unit`]
 //!   use (u, v) ∈ [0, 1], wrapping u and clamping v;
 //!   [`UvMapping::Planar`] (world units) tiles the image every `scale` units,
@@ -130,8 +132,8 @@ impl Texturing {
             }
             PreparedTexture::UvChecker { even, odd, scale } => {
                 let odd_cell = match surface.mapping {
-                    UvMapping::Sphere => checker::uv_is_odd(surface.uv, scale),
-                    UvMapping::Unit | UvMapping::Planar => checker::solid_is_odd(surface.point, surface.normal, scale),
+                    UvMapping::Sphere | UvMapping::Unit => checker::uv_is_odd(surface.uv, scale),
+                    UvMapping::Planar => checker::solid_is_odd(surface.point, surface.normal, scale),
                 };
                 pick(odd_cell, even, odd)
             }

@@ -1,4 +1,4 @@
-//! Checkerboards: the solid (3-D) checker of `TC` and the sphere (u, v)
+//! Checkerboards: the solid (3-D) checker of `TC` and the (u, v)
 //! checker of `TUC` (FORMAT.md §4). Both only decide a cell's parity; the
 //! caller picks the even or odd color.
 

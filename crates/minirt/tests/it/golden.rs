@@ -9,7 +9,7 @@
 //!
 //! On failure the rendered image and an amplified difference image are
 //! written to `target/golden-diff/NAME-{actual,diff}.png`.
-//! `UPDATE_GOLDEN=1 cargo test --test golden` rewrites the references
+//! `UPDATE_GOLDEN=1 cargo test -p minirt --test it golden` rewrites the references
 //! (look at every one before committing it).
 
 use minirt::render::{render, NoProgress, PreparedScene, RenderSettings};
@@ -154,4 +154,14 @@ fn camera_along_plus_z_has_plus_x_on_the_left() {
 #[test]
 fn camera_along_minus_y_uses_plus_z_as_up() {
     check("camera_minus_y");
+}
+
+#[test]
+fn subject_scene_with_its_light_on_the_plane() {
+    check("subject_light_on_plane");
+}
+
+#[test]
+fn lights_lying_on_a_sphere_a_cylinder_cap_and_a_triangle() {
+    check("lights_on_surfaces");
 }

@@ -7,9 +7,9 @@
 use glam::Vec3;
 use minirt::geometry::{Accelerator, Cone, Cylinder, Plane, Ray, Shape, Sphere, Square, Triangle, NO_HINT};
 
-mod common;
 
-use common::Rng;
+
+use crate::common::Rng;
 
 impl Rng {
     /// A unit direction; one time in eight an axis direction (zero components).

@@ -312,6 +312,7 @@ fn parsed_scenes_map_textures_as_the_formulas_say() {
     check_cylinder_mapping(Pipeline::Parsed);
     check_plane_mapping(Pipeline::Parsed);
     check_uv_checker_on_sphere(Pipeline::Parsed);
+    check_uv_checker_on_cylinder(Pipeline::Parsed);
     check_solid_checker_on_boundary_plane(Pipeline::Parsed);
 }
 
@@ -418,38 +419,50 @@ fn rendered_image_on_a_triangle_follows_barycentric_weights() {
     check_triangle_mapping(Pipeline::Rendered);
 }
 
+/// The vertical unit cylinder of the cylinder cases (axis +Y, y in [−1, 1]).
+fn unit_cylinder() -> model::Shape {
+    model::Shape::Cylinder {
+        center: DVec3::ZERO,
+        axis: DVec3::Y,
+        radius: 1.0,
+        height: 2.0,
+    }
+}
+
+/// Where `ray` from `eye` first meets the side of [`unit_cylinder`], and its
+/// (u, v) by FORMAT.md: u = atan2(−z, x) / 2π in [0, 1) (angle 0 is the
+/// tangent of the plane frame of the axis, +X for +Y, a quarter turn its
+/// bitangent −Z), v = 0 at the top (the end the axis points to), 1 at the
+/// bottom. `None` near the caps and the outline.
+fn unit_cylinder_side_uv(eye: DVec3, ray: DVec3) -> Option<(f64, f64)> {
+    let a = ray.x * ray.x + ray.z * ray.z;
+    let b = eye.x * ray.x + eye.z * ray.z;
+    let c = eye.x * eye.x + eye.z * eye.z - 1.0;
+    let discriminant = b * b - a * c;
+    if discriminant <= 0.0 {
+        return None;
+    }
+    let point = eye + ray * ((-b - discriminant.sqrt()) / a);
+    if point.y.abs() > 0.97 || DVec3::new(point.x, 0.0, point.z).dot(-ray) < 0.25 {
+        return None; // caps, outline
+    }
+    Some((fraction((-point.z).atan2(point.x) / (2.0 * PI)), (1.0 - point.y) / 2.0))
+}
+
 fn check_cylinder_mapping(pipeline: Pipeline) {
-    // Vertical cylinder, radius 1, axis +Y from y = −1 (v = 0) to y = 1 (v = 1).
-    // Angle 0 is the tangent of the plane frame of the axis (+X for +Y), a
-    // quarter turn its bitangent (−Z): u = atan2(−z, x) / 2π in [0, 1).
+    // Image row 0 at the top of the upright cylinder, as on the sphere.
     let eye = DVec3::new(0.0, 0.4, 4.0);
     let case = Case {
         eye,
         direction: DVec3::new(0.0, -0.1, -1.0).normalize(),
         texture_line: "TF coords coords.png",
         object_line: "cy 0,0,0 0,1,0 2 2",
-        shape: model::Shape::Cylinder {
-            center: DVec3::ZERO,
-            axis: DVec3::Y,
-            radius: 1.0,
-            height: 2.0,
-        },
+        shape: unit_cylinder(),
         texture: COORDS,
     };
     let checked = assert_red_green(&case, pipeline, |ray| {
-        let a = ray.x * ray.x + ray.z * ray.z;
-        let b = eye.x * ray.x + eye.z * ray.z;
-        let c = eye.x * eye.x + eye.z * eye.z - 1.0;
-        let discriminant = b * b - a * c;
-        if discriminant <= 0.0 {
-            return None;
-        }
-        let point = eye + ray * ((-b - discriminant.sqrt()) / a);
-        if point.y.abs() > 0.97 || DVec3::new(point.x, 0.0, point.z).dot(-ray) < 0.25 {
-            return None; // caps, outline
-        }
-        let u = fraction((-point.z).atan2(point.x) / (2.0 * PI));
-        off_seam(u).then(|| coordinate_texel(u, (point.y + 1.0) / 2.0))
+        let (u, v) = unit_cylinder_side_uv(eye, ray)?;
+        off_seam(u).then(|| coordinate_texel(u, v))
     });
     assert!(checked > 30, "only {checked} pixels on the cylinder side");
 }
@@ -530,14 +543,56 @@ fn check_uv_checker_on_sphere(pipeline: Pipeline) {
     let checked = assert_red_green(&case, pipeline, |ray| {
         let normal = unit_sphere_normal(eye, ray)?;
         let (u, v) = sphere_uv(normal);
-        let near_edge = |value: f64| (fraction(value * cells) - 0.5).abs() > 0.45;
-        if near_edge(u) || near_edge(v) || normal.dot(-ray) < 0.15 {
+        if normal.dot(-ray) < 0.15 {
             return None;
         }
-        let odd = ((u * cells).floor() + (v * cells).floor()) as i64 % 2 == 1;
-        Some(if odd { (0.0, 255.0) } else { (255.0, 0.0) })
+        uv_checker_expected(u, v, cells)
     });
     assert!(checked > 30);
+}
+
+/// The even/odd color of a `TUC` with `cells` cells at (u, v), or `None`
+/// near a cell edge (where filtering and rounding may pick either).
+fn uv_checker_expected(u: f64, v: f64, cells: f64) -> Option<(f64, f64)> {
+    let near_edge = |value: f64| (fraction(value * cells) - 0.5).abs() > 0.45;
+    if near_edge(u) || near_edge(v) {
+        return None;
+    }
+    let odd = ((u * cells).floor() + (v * cells).floor()) as i64 % 2 == 1;
+    Some(if odd { (0.0, 255.0) } else { (255.0, 0.0) })
+}
+
+fn check_uv_checker_on_cylinder(pipeline: Pipeline) {
+    // TUC on a cylinder side is a checker in its (u, v), not the solid one.
+    let eye = DVec3::new(0.0, 0.4, 4.0);
+    let cells = 4.0;
+    let case = Case {
+        eye,
+        direction: DVec3::new(0.0, -0.1, -1.0).normalize(),
+        texture_line: "TUC cells 255,0,0 0,255,0 4",
+        object_line: "cy 0,0,0 0,1,0 2 2",
+        shape: unit_cylinder(),
+        texture: TextureKind::UvChecker {
+            even: RED,
+            odd: GREEN,
+            scale: cells,
+        },
+    };
+    let checked = assert_red_green(&case, pipeline, |ray| {
+        let (u, v) = unit_cylinder_side_uv(eye, ray)?;
+        uv_checker_expected(u, v, cells)
+    });
+    assert!(checked > 30, "only {checked} pixels on the cylinder side");
+}
+
+#[test]
+fn uv_checker_on_a_cylinder_follows_its_uv() {
+    check_uv_checker_on_cylinder(Pipeline::SurfaceOnly);
+}
+
+#[test]
+fn rendered_uv_checker_on_a_cylinder_follows_its_uv() {
+    check_uv_checker_on_cylinder(Pipeline::Rendered);
 }
 
 #[test]

@@ -9,9 +9,9 @@
 use glam::Vec3;
 use minirt::geometry::{offset_origin, Cone, Cylinder, Hit, Plane, Ray, Shape, Sphere, Square, Triangle};
 
-mod common;
 
-use common::Rng;
+
+use crate::common::Rng;
 
 impl Rng {
     /// A size spread over four decades, 0.05 to 500.

@@ -3,6 +3,10 @@
 //! absent), every deliberately broken scene is refused, and the plain- and
 //! old-subject scenes listed below are accepted. `UPDATE_COMPATIBILITY=1`
 //! rewrites the verdict table of `docs/compatibility.md`.
+//!
+//! The peer scenes live outside the repository. On a fresh clone without
+//! them each test prints one line saying it was skipped and passes; with
+//! `MINIRT_REQUIRE_PEER_SCENES=1` (set by `.ci/run`) their absence fails.
 
 use minirt::scene::{AssetLoader, FileLoader, LoadOptions, LoadedAsset};
 use minirt::{DiagnosticKind, Scene, SceneError};
@@ -24,14 +28,30 @@ const SUBJECT_SCENES: &[&str] = &[
     "u413-284-si__miniRT/scenes/basic_spheres.rt",
 ];
 
-fn peer_root() -> PathBuf {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/peer-scenes");
+/// Where the peer scenes are expected: the shared folder beside the repository.
+fn expected_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/peer-scenes")
+}
+
+/// The peer-scene folder, or `None` (after printing why the test is skipped)
+/// when it is absent and not required. Panics when absent but required.
+fn peer_root() -> Option<PathBuf> {
+    let root = expected_root();
+    if root.is_dir() {
+        return Some(root);
+    }
+    let required = std::env::var_os("MINIRT_REQUIRE_PEER_SCENES").is_some_and(|v| !v.is_empty() && v != "0");
     assert!(
-        root.is_dir(),
-        "the peer scenes are missing: expected them at {} (the shared folder beside the repository)",
+        !required,
+        "the peer scenes are missing: expected them at {} (MINIRT_REQUIRE_PEER_SCENES is set)",
         root.display()
     );
-    root
+    eprintln!(
+        "skipped: the peer scenes are not at {} (the shared folder beside the repository); \
+         set MINIRT_REQUIRE_PEER_SCENES=1 to make this a failure",
+        root.display()
+    );
+    None
 }
 
 /// Looks a path up against the scene's folder, the working directory, then
@@ -91,16 +111,17 @@ fn scenes_under(dir: &Path, found: &mut Vec<PathBuf>) {
     }
 }
 
-/// Every peer scene's verdict, computed once for all the tests.
-fn all_verdicts() -> &'static [Verdict] {
+/// Every peer scene's verdict, computed once for all the tests; `None` when
+/// the peer scenes are absent (and not required).
+fn all_verdicts() -> Option<&'static [Verdict]> {
     static VERDICTS: OnceLock<Vec<Verdict>> = OnceLock::new();
-    VERDICTS.get_or_init(|| {
-        let root = peer_root();
+    let root = peer_root()?;
+    Some(VERDICTS.get_or_init(|| {
         let mut scenes = Vec::new();
         scenes_under(&root, &mut scenes);
         assert!(scenes.len() > 100, "only {} peer scenes found", scenes.len());
         scenes.iter().map(|scene| read(&root, scene)).collect()
-    })
+    }))
 }
 
 fn is_broken(name: &str) -> bool {
@@ -112,7 +133,7 @@ fn is_broken(name: &str) -> bool {
 
 #[test]
 fn flomero_scenes_are_all_accepted_except_earth() {
-    let verdicts = all_verdicts();
+    let Some(verdicts) = all_verdicts() else { return };
     let flomero: Vec<&Verdict> = verdicts
         .iter()
         .filter(|v| v.name.starts_with("flomero__miniRT"))
@@ -135,7 +156,7 @@ fn flomero_scenes_are_all_accepted_except_earth() {
 
 #[test]
 fn broken_scenes_are_refused() {
-    let verdicts = all_verdicts();
+    let Some(verdicts) = all_verdicts() else { return };
     let broken: Vec<&Verdict> = verdicts.iter().filter(|v| is_broken(&v.name)).collect();
     assert!(broken.len() >= 15, "only {} broken scenes", broken.len());
     for verdict in broken {
@@ -152,7 +173,7 @@ fn broken_scenes_are_refused() {
 
 #[test]
 fn subject_scenes_are_accepted() {
-    let root = peer_root();
+    let Some(root) = peer_root() else { return };
     for name in SUBJECT_SCENES {
         let verdict = read(&root, &root.join(name));
         if let Err(error) = verdict.outcome {
@@ -163,7 +184,8 @@ fn subject_scenes_are_accepted() {
 
 #[test]
 fn refusals_name_what_is_wrong() {
-    for verdict in all_verdicts().iter() {
+    let Some(verdicts) = all_verdicts() else { return };
+    for verdict in verdicts {
         if let Err(error) = &verdict.outcome {
             for d in error.errors() {
                 assert!(!d.message.is_empty(), "{}", verdict.name);
@@ -191,7 +213,7 @@ fn cell(error: &SceneError) -> String {
     } else {
         text
     };
-    let text = text.replace(&peer_root().display().to_string(), "peer-scenes");
+    let text = text.replace(&expected_root().display().to_string(), "peer-scenes");
     let text = match text.char_indices().nth(160) {
         Some((cut, _)) => format!("{}…", &text[..cut]),
         None => text,
@@ -201,7 +223,7 @@ fn cell(error: &SceneError) -> String {
 
 #[test]
 fn compatibility_table() {
-    let verdicts = all_verdicts();
+    let Some(verdicts) = all_verdicts() else { return };
     let mut rows = String::new();
     let mut folders: Vec<(String, usize, usize)> = Vec::new();
     for verdict in verdicts {

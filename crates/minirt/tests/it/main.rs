@@ -1,0 +1,16 @@
+//! The library's integration tests, in one test binary (one link instead of
+//! ten): each module is one subject, named after what it checks.
+
+mod common;
+
+mod bvh_vs_linear;
+mod determinism;
+mod example_scenes;
+mod golden;
+mod lights_on_surfaces;
+mod parse_errors;
+mod peer_scenes;
+mod progressive;
+mod reintersection;
+mod robustness;
+mod textures;
