@@ -5,15 +5,22 @@
 use crate::args::SceneArgs;
 use crate::exit::{Failure, SCENE_ERRORS};
 use crate::report;
-use minirt::scene::{FileLoader, LoadOptions};
+use minirt::scene::{FileLoader, LoadOptions, SizeOverride};
 use minirt::Scene;
 
 /// Reads and resolves the scene of `args`, printing warnings to stderr.
 pub fn load_scene(args: &SceneArgs) -> Result<Scene, Failure> {
+    load_scene_sized(args, SizeOverride::default())
+}
+
+/// Like [`load_scene`], for a render at `size` instead of the scene's `R`
+/// (so an `R` above the size limit is no error).
+pub fn load_scene_sized(args: &SceneArgs, size: SizeOverride) -> Result<Scene, Failure> {
     let loader = FileLoader::for_scene_file(&args.scene);
     let options = LoadOptions {
         camera: args.camera.map(|n| n as usize - 1),
         loader: &loader,
+        size_override: size,
     };
     let scene = Scene::from_file_with(&args.scene, options)
         .map_err(|error| Failure::new(SCENE_ERRORS, report::format_failure(&error)))?;

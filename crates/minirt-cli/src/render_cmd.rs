@@ -3,11 +3,12 @@
 
 use crate::args::{RenderArgs, TraceArgs};
 use crate::exit::{Failure, INTERRUPTED, OUTPUT_ERROR, USAGE};
-use crate::load::load_scene;
+use crate::load::load_scene_sized;
 use crate::output::PendingOutput;
 use crate::progress_bar::{interrupt_flag, TerminalProgress};
 use minirt::io::ImageFormat;
 use minirt::render::{render, PreparedScene, RenderSettings, RenderStats};
+use minirt::scene::SizeOverride;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -28,7 +29,7 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
             ),
         )
     })?;
-    let scene = load_scene(&args.scene)?;
+    let scene = load_scene_sized(&args.scene, size_override(args))?;
     let read_time = started.elapsed();
 
     let settings = settings_for(&scene, args);
@@ -82,15 +83,17 @@ fn default_output(scene: &Path) -> PathBuf {
     PathBuf::from(format!("{stem}.png"))
 }
 
+/// `--width` and `--height`: either replaces `R`'s side, one alone keeps `R`'s aspect ratio.
+fn size_override(args: &RenderArgs) -> SizeOverride {
+    SizeOverride {
+        width: args.width,
+        height: args.height,
+    }
+}
+
 /// The scene's settings with the command line's overrides.
 fn settings_for(scene: &minirt::Scene, args: &RenderArgs) -> RenderSettings {
-    let mut settings = RenderSettings::from_scene(scene);
-    if let Some(width) = args.width {
-        settings.width = width;
-    }
-    if let Some(height) = args.height {
-        settings.height = height;
-    }
+    let mut settings = RenderSettings::from_scene_sized(scene, size_override(args));
     apply_overrides(&mut settings, &args.trace);
     settings
 }

@@ -351,3 +351,40 @@ fn a_bare_scene_without_a_display_renders_and_says_so() {
     assert!(stderr(&out).contains("no display"), "{}", stderr(&out));
     assert!(dir.path().join("plain.png").exists());
 }
+
+#[test]
+fn width_and_height_override_an_r_above_the_limit() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "huge.rt", &format!("{SMALL_SCENE}R 50000 50000\n"));
+    let out = minirt(
+        &["render", "huge.rt", "-o", "out.png", "--width", "48", "--height", "32", "-q"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(png_size(&dir.path().join("out.png")), (48, 32));
+    // One side alone is enough; the other follows R's aspect ratio (1:1 here).
+    let out = minirt(&["render", "huge.rt", "-o", "one.png", "--width", "30", "-q"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(png_size(&dir.path().join("one.png")), (30, 30));
+    // Without an override R is still range-checked, and R 0 always is.
+    let out = minirt(&["check", "huge.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    write_scene(dir.path(), "zero.rt", &format!("{SMALL_SCENE}R 0 50\n"));
+    let out = minirt(&["render", "zero.rt", "--width", "30", "-q"], dir.path());
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+}
+
+#[test]
+fn one_of_width_and_height_keeps_the_scene_aspect_ratio() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    // No R: the 1200×800 default.
+    write_scene(dir.path(), "plain.rt", SMALL_SCENE);
+    let out = minirt(&["render", "plain.rt", "-o", "w.png", "--width", "48", "-q"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(png_size(&dir.path().join("w.png")), (48, 32));
+    write_scene(dir.path(), "tall.rt", &format!("{SMALL_SCENE}R 20 40\n"));
+    let out = minirt(&["render", "tall.rt", "-o", "h.png", "--height", "25", "-q"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    // 25 · 20 / 40 = 12.5, rounded to 13.
+    assert_eq!(png_size(&dir.path().join("h.png")), (13, 25));
+}

@@ -332,6 +332,7 @@ fn bump_and_color_texture_in_either_order() {
     let options = LoadOptions {
         camera: None,
         loader: &loader,
+        ..Default::default()
     };
     let scene = Scene::from_str_with(&text, "t.rt", options).unwrap();
     assert_eq!(scene.objects[0].bump, scene.objects[1].bump);
@@ -353,6 +354,7 @@ fn undecodable_image_is_an_asset_error() {
     let options = LoadOptions {
         camera: None,
         loader: &loader,
+        ..Default::default()
     };
     let error = Scene::from_str_with(&text, "t.rt", options).unwrap_err();
     assert_eq!(error.diagnostics.len(), 1);
@@ -367,6 +369,7 @@ fn each_image_is_decoded_once() {
     let options = LoadOptions {
         camera: None,
         loader: &loader,
+        ..Default::default()
     };
     let scene = Scene::from_str_with(&text, "t.rt", options).unwrap();
     assert_eq!(scene.images.len(), 1);
@@ -384,6 +387,7 @@ fn no_such_camera() {
             LoadOptions {
                 camera: Some(n),
                 loader: &NoAssets,
+                ..Default::default()
             },
         )
     };
@@ -435,6 +439,7 @@ fn flat_bump_map_is_ineffective() {
     let options = LoadOptions {
         camera: None,
         loader: &loader,
+        ..Default::default()
     };
     let scene = Scene::from_str_with(&text, "t.rt", options).unwrap();
     assert_eq!(scene.warnings.len(), 1);

@@ -71,6 +71,7 @@ fn read(root: &Path, scene: &Path) -> Verdict {
     let options = LoadOptions {
         camera: None,
         loader: &loader,
+        ..Default::default()
     };
     Verdict {
         name: relative.display().to_string(),

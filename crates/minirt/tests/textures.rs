@@ -84,6 +84,7 @@ fn load(text: &str) -> Result<Scene, minirt::SceneError> {
         LoadOptions {
             camera: None,
             loader: &loader,
+            ..Default::default()
         },
     )
 }

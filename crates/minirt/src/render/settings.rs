@@ -1,8 +1,9 @@
 //! Render settings: image size, samples per pixel, reflection bounces and
 //! thread count, taken from the scene (`R` and the camera line) and then
-//! overridable by the caller (the CLI's flags).
+//! overridable by the caller (the CLI's flags). A size given on one side
+//! only keeps the scene's aspect ratio.
 
-use crate::scene::Scene;
+use crate::scene::{Scene, SizeOverride, MAX_RESOLUTION};
 
 /// Width used when the scene has no `R` line.
 pub const DEFAULT_WIDTH: u32 = 1200;
@@ -33,11 +34,22 @@ impl RenderSettings {
     /// From the scene: `R` or 1200×800; camera samples or 100; bounces or 3;
     /// threads or all CPUs.
     pub fn from_scene(scene: &Scene) -> RenderSettings {
+        RenderSettings::from_scene_sized(scene, SizeOverride::default())
+    }
+
+    /// Like [`RenderSettings::from_scene`], at the caller's size: the sides
+    /// `size` gives replace the scene's, and a missing side follows the
+    /// scene's aspect ratio (see [`sized`]), so the framing never changes.
+    /// Load the scene with the same [`SizeOverride`] in its
+    /// [`LoadOptions`](crate::scene::LoadOptions), so that an `R` above the
+    /// size limit is accepted.
+    pub fn from_scene_sized(scene: &Scene, size: SizeOverride) -> RenderSettings {
         let camera = scene.camera();
-        let (width, height) = match scene.resolution {
+        let scene_size = match scene.resolution {
             Some(resolution) => (resolution.width, resolution.height),
             None => (DEFAULT_WIDTH, DEFAULT_HEIGHT),
         };
+        let (width, height) = sized(scene_size, size);
         RenderSettings {
             width,
             height,
@@ -58,7 +70,65 @@ impl RenderSettings {
     }
 }
 
+/// The picture size for a scene of `scene_size` (width, height) when the
+/// caller asks for `size`: both sides given are used as they are; one side
+/// given sets the other by the scene's aspect ratio, rounded to the nearest
+/// pixel and kept in 1..=[`MAX_RESOLUTION`]; none keeps `scene_size`.
+/// A 1200×800 scene at width 480 is 480×320.
+pub fn sized(scene_size: (u32, u32), size: SizeOverride) -> (u32, u32) {
+    let (scene_width, scene_height) = (scene_size.0.max(1), scene_size.1.max(1));
+    match (size.width, size.height) {
+        (Some(width), Some(height)) => (width, height),
+        (Some(width), None) => (width, follow_aspect(width, scene_height, scene_width)),
+        (None, Some(height)) => (follow_aspect(height, scene_width, scene_height), height),
+        (None, None) => scene_size,
+    }
+}
+
+/// `given · numerator / denominator`, rounded to the nearest integer (halves
+/// up), in 1..=[`MAX_RESOLUTION`].
+fn follow_aspect(given: u32, numerator: u32, denominator: u32) -> u32 {
+    let (given, numerator, denominator) = (u64::from(given), u64::from(numerator), u64::from(denominator));
+    let rounded = (2 * given * numerator + denominator) / (2 * denominator);
+    let max = u64::try_from(MAX_RESOLUTION).unwrap_or(u64::MAX);
+    u32::try_from(rounded.clamp(1, max)).unwrap_or(u32::MAX)
+}
+
 /// The number of CPUs the OS lets this process use (1 if unknown).
 pub fn available_cpus() -> usize {
     std::thread::available_parallelism().map_or(1, |count| count.get())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn size(width: Option<u32>, height: Option<u32>) -> SizeOverride {
+        SizeOverride { width, height }
+    }
+
+    #[test]
+    fn one_side_given_keeps_the_aspect_ratio() {
+        assert_eq!(sized((1200, 800), size(Some(480), None)), (480, 320));
+        assert_eq!(sized((1200, 800), size(None, Some(320))), (480, 320));
+        assert_eq!(sized((50000, 50000), size(Some(480), None)), (480, 480));
+        // 100 · 800 / 1200 = 66.67 → 67; 101 · 800 / 1200 = 67.33 → 67.
+        assert_eq!(sized((1200, 800), size(Some(100), None)), (100, 67));
+        assert_eq!(sized((1200, 800), size(Some(101), None)), (101, 67));
+        // Halves round up: 3 · 1 / 2 = 1.5 → 2.
+        assert_eq!(sized((2, 1), size(Some(3), None)), (3, 2));
+    }
+
+    #[test]
+    fn a_followed_side_stays_in_range() {
+        assert_eq!(sized((16384, 1), size(Some(1), None)), (1, 1));
+        assert_eq!(sized((1, 16384), size(Some(2), None)), (2, 16384));
+        assert_eq!(sized((1, 16384), size(None, Some(1))), (1, 1));
+    }
+
+    #[test]
+    fn both_or_neither_side_given() {
+        assert_eq!(sized((1200, 800), size(Some(50), Some(70))), (50, 70));
+        assert_eq!(sized((1200, 800), size(None, None)), (1200, 800));
+    }
 }

@@ -26,13 +26,48 @@ pub use scene_wide::{MAX_RENDERED_FOV, MAX_RESOLUTION, MAX_THREADS};
 use crate::diagnostic::SceneError;
 use std::path::Path;
 
-/// Choices the caller makes when reading a scene.
+/// Choices the caller makes when reading a scene. The default takes the
+/// first camera, loads no images ([`NoAssets`]) and overrides no size.
 #[derive(Clone, Copy)]
 pub struct LoadOptions<'a> {
     /// Which camera to use (0-based index into the scene's cameras), `None` for the first.
     pub camera: Option<usize>,
     /// Where images come from.
     pub loader: &'a dyn AssetLoader,
+    /// The picture size the caller will render at instead of `R` (a
+    /// command line's `--width`/`--height`). With any side given, `R` only
+    /// sets the aspect ratio, so its upper limit
+    /// ([`MAX_RESOLUTION`]) is not checked; it must still be well-formed
+    /// and at least 1 on both sides.
+    pub size_override: SizeOverride,
+}
+
+impl Default for LoadOptions<'_> {
+    fn default() -> Self {
+        LoadOptions {
+            camera: None,
+            loader: &NoAssets,
+            size_override: SizeOverride::default(),
+        }
+    }
+}
+
+/// A picture size chosen by the caller, replacing `R`: either side, both or
+/// neither. A missing side follows the scene's aspect ratio (see
+/// [`RenderSettings::from_scene_sized`](crate::render::RenderSettings::from_scene_sized)).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct SizeOverride {
+    /// Width in pixels, 1..=[`MAX_RESOLUTION`], or `None` to keep the scene's.
+    pub width: Option<u32>,
+    /// Height in pixels, 1..=[`MAX_RESOLUTION`], or `None` to keep the scene's.
+    pub height: Option<u32>,
+}
+
+impl SizeOverride {
+    /// True when neither side is given (the scene's `R` decides).
+    pub fn is_none(&self) -> bool {
+        self.width.is_none() && self.height.is_none()
+    }
 }
 
 impl Scene {
@@ -44,8 +79,8 @@ impl Scene {
         Scene::from_file_with(
             path,
             LoadOptions {
-                camera: None,
                 loader: &loader,
+                ..LoadOptions::default()
             },
         )
     }
@@ -62,14 +97,7 @@ impl Scene {
     /// cannot be loaded (use [`Scene::from_str_with`] with a loader).
     #[allow(clippy::should_implement_trait)]
     pub fn from_str(text: &str, name: &str) -> Result<Scene, SceneError> {
-        Scene::from_str_with(
-            text,
-            name,
-            LoadOptions {
-                camera: None,
-                loader: &NoAssets,
-            },
-        )
+        Scene::from_str_with(text, name, LoadOptions::default())
     }
 
     /// Parses and resolves scene `text` with the caller's options. On

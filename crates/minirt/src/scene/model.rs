@@ -97,9 +97,9 @@ pub struct Light {
 /// `R width height`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Resolution {
-    /// Width in pixels, 1..=16384.
+    /// Width in pixels, 1..=16384 (any width ≥ 1 when the caller overrides the size).
     pub width: u32,
-    /// Height in pixels, 1..=16384.
+    /// Height in pixels, 1..=16384 (any height ≥ 1 when the caller overrides the size).
     pub height: u32,
 }
 

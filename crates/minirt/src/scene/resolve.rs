@@ -21,7 +21,7 @@ pub fn resolve(
     let ambient = scene_wide::ambient(desc, diagnostics);
     let cameras = scene_wide::cameras(desc, options.camera, diagnostics);
     let lights = scene_wide::lights(desc, diagnostics);
-    let resolution = scene_wide::resolution(desc, diagnostics);
+    let resolution = scene_wide::resolution(desc, options.size_override, diagnostics);
     let mut images = ImageCache::new(options.loader);
     let names = Names::resolve(desc, &mut images, diagnostics);
     let objects = objects(desc, &names, diagnostics);

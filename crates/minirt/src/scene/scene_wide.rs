@@ -4,6 +4,7 @@
 
 use super::checks::{self, Rule};
 use super::model::{Ambient, Camera, Light, Resolution, Rgb};
+use super::SizeOverride;
 use crate::diagnostic::{Diagnostic, DiagnosticKind, Span};
 use crate::format::desc::{AmbientDesc, CameraDesc, LightDesc, ResolutionDesc, SceneDesc};
 
@@ -209,8 +210,14 @@ pub fn lights(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Vec<Li
     lights
 }
 
-/// The `R` line, if any (at most one).
-pub fn resolution(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Option<Resolution> {
+/// The `R` line, if any (at most one). Each side must be an integer in
+/// 1..=[`MAX_RESOLUTION`]; when the caller overrides the size (`size`), `R`
+/// only gives the aspect ratio, so the upper limit is not checked.
+pub fn resolution(
+    desc: &SceneDesc<'_>,
+    size: SizeOverride,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Option<Resolution> {
     let first: &ResolutionDesc = desc.resolutions.first()?;
     for extra in &desc.resolutions[1..] {
         diagnostics.push(duplicate(
@@ -220,17 +227,42 @@ pub fn resolution(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Op
             "a scene has at most one",
         ));
     }
-    let width = checks::integer(diagnostics, "resolution", "width", first.width, 1, Some(MAX_RESOLUTION));
-    let height = checks::integer(
-        diagnostics,
-        "resolution",
-        "height",
-        first.height,
-        1,
-        Some(MAX_RESOLUTION),
-    );
+    let max = size.is_none().then_some(MAX_RESOLUTION);
+    let width = checks::integer(diagnostics, "resolution", "width", first.width, 1, max);
+    let height = checks::integer(diagnostics, "resolution", "height", first.height, 1, max);
     Some(Resolution {
         width: width?,
         height: height?,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::format;
+
+    fn resolution_of(text: &str, size: SizeOverride) -> (Option<Resolution>, Vec<Diagnostic>) {
+        let mut diagnostics = Vec::new();
+        let desc = format::parse(text, &mut diagnostics);
+        let resolution = resolution(&desc, size, &mut diagnostics);
+        (resolution, diagnostics)
+    }
+
+    #[test]
+    fn an_overridden_size_lifts_only_the_upper_limit_of_r() {
+        let huge = "R 50000 40000\n";
+        let (found, diagnostics) = resolution_of(huge, SizeOverride::default());
+        assert_eq!((found, diagnostics.len()), (None, 2));
+        for size in [
+            SizeOverride { width: Some(480), height: Some(320) },
+            SizeOverride { width: Some(480), height: None },
+            SizeOverride { width: None, height: Some(320) },
+        ] {
+            let (found, diagnostics) = resolution_of(huge, size);
+            assert!(diagnostics.is_empty(), "{size:?}: {diagnostics:?}");
+            assert_eq!(found, Some(Resolution { width: 50000, height: 40000 }));
+            let (found, diagnostics) = resolution_of("R 0 400\n", size);
+            assert_eq!((found, diagnostics.len()), (None, 1), "{size:?}: R 0 is still refused");
+        }
+    }
 }
