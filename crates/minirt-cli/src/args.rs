@@ -3,8 +3,9 @@
 //! any scene is read.
 
 use clap::{Args, Parser, Subcommand};
+use minirt::format::identifiers::edit_distance;
 use std::ffi::OsString;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Exact CPU ray tracer for .rt (miniRT) scene files.
 #[derive(Debug, Parser)]
@@ -20,6 +21,37 @@ pub struct Cli {
 
 /// The names that start a subcommand (or ask clap for help or the version).
 const COMMAND_WORDS: &[&str] = &["check", "render", "view", "help", "-h", "--help", "-V", "--version"];
+
+/// The subcommands a misspelt first word is compared with.
+const COMMAND_NAMES: &[&str] = &["check", "render", "view", "help"];
+
+/// A first word this far (in edits) from a command name is taken for a misspelling of it.
+const MAX_MISSPELLING: usize = 2;
+
+/// The command a first argument that is no command seems to misspell: one
+/// that is not a flag, not an existing path, has no `.rt` extension and no
+/// path separator, and is within two edits of `check`, `render`, `view` or
+/// `help` (`rendr` → `render`). Anything else is left to be read as a scene.
+pub fn misspelt_command(args: &[OsString]) -> Option<(String, &'static str)> {
+    let first = args.get(1)?.to_str()?;
+    let path = Path::new(first);
+    let looks_like_a_path = first.starts_with('-')
+        || COMMAND_WORDS.contains(&first)
+        || first.contains('/')
+        || first.contains(std::path::MAIN_SEPARATOR)
+        || path.extension().is_some_and(|e| e.eq_ignore_ascii_case("rt"))
+        || path.exists();
+    if looks_like_a_path {
+        return None;
+    }
+    let typed = first.to_ascii_lowercase();
+    COMMAND_NAMES
+        .iter()
+        .map(|&name| (edit_distance(&typed, name), name))
+        .filter(|&(distance, _)| distance <= MAX_MISSPELLING)
+        .min_by_key(|&(distance, _)| distance)
+        .map(|(_, name)| (first.to_string(), name))
+}
 
 /// Flags only `render` knows: with one of them, a bare scene is always rendered to a file.
 const RENDER_ONLY_FLAGS: &[&str] = &["-o", "--output", "--width", "--height", "-q", "--quiet", "--stats"];
@@ -185,5 +217,27 @@ mod tests {
             with_default_command(words(&["minirt"]), true).1,
             DefaultCommand::Explicit
         );
+    }
+
+    #[test]
+    fn a_word_close_to_a_command_is_a_misspelling_unless_it_names_a_file() {
+        let misspelt = |first: &str| misspelt_command(&words(&["minirt", first, "x.rt"])).map(|(_, name)| name);
+        assert_eq!(misspelt("rendr"), Some("render"));
+        assert_eq!(misspelt("chek"), Some("check"));
+        assert_eq!(misspelt("veiw"), Some("view"));
+        assert_eq!(misspelt("Hepl"), Some("help"));
+        assert_eq!(misspelt("render"), None, "a command is no misspelling");
+        assert_eq!(misspelt("frobnicate"), None, "too far from every command");
+        assert_eq!(misspelt("rendr.rt"), None, "a scene name");
+        assert_eq!(misspelt("scenes/rendr"), None, "a path");
+        assert_eq!(misspelt("--rendr"), None, "a flag is clap's business");
+        assert_eq!(misspelt_command(&words(&["minirt"])), None);
+        let dir = std::env::temp_dir().join(format!("minirt-args-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        let file = dir.join("chekc");
+        std::fs::write(&file, "").expect("file written");
+        let existing = file.to_string_lossy().into_owned();
+        assert_eq!(misspelt(&existing), None, "an existing file is a scene");
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

@@ -388,3 +388,38 @@ fn one_of_width_and_height_keeps_the_scene_aspect_ratio() {
     // 25 · 20 / 40 = 12.5, rounded to 13.
     assert_eq!(png_size(&dir.path().join("h.png")), (13, 25));
 }
+
+#[test]
+fn a_misspelt_command_gets_a_suggestion() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "x.rt", SMALL_SCENE);
+    let out = minirt(&["rendr", "x.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert_eq!(
+        stderr(&out),
+        "error: unknown command 'rendr'; did you mean 'render'?\n"
+    );
+    assert!(outputs_in(dir.path()).is_empty(), "{:?}", outputs_in(dir.path()));
+    let out = minirt(&["chek", "x.rt"], dir.path());
+    assert!(stderr(&out).contains("did you mean 'check'?"), "{}", stderr(&out));
+}
+
+#[test]
+fn a_word_that_is_neither_command_nor_file_is_a_missing_scene_without_the_display_note() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = minirt(&["frobnicate"], dir.path());
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let text = stderr(&out);
+    assert!(text.contains("cannot read `frobnicate`: no such file"), "{text}");
+    assert!(!text.contains("no display"), "{text}");
+    assert!(!text.contains("did you mean"), "{text}");
+}
+
+#[test]
+fn a_file_named_like_a_misspelt_command_is_read_as_a_scene() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "rendr", SMALL_SCENE);
+    let out = minirt(&["rendr", "--width", "8", "--height", "8", "-q"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(png_size(&dir.path().join("rendr.png")), (8, 8));
+}
