@@ -7,12 +7,25 @@ use minirt::format::identifiers::edit_distance;
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 
+/// The exit statuses, for the help of `minirt` and `minirt render`.
+macro_rules! exit_status {
+    () => {
+        "Exit status: 0 success, 1 the scene has errors (or warnings, with --strict),\n\
+         2 bad command line, 3 the output could not be written, 130 interrupted."
+    };
+}
+
 /// Exact CPU ray tracer for .rt (miniRT) scene files.
 #[derive(Debug, Parser)]
-#[command(name = "minirt", version, about)]
-#[command(after_help = "Exit status: 0 success, 1 the scene has errors, 2 bad command line, \
-3 the output could not be written, 130 interrupted.\n\n`minirt SCENE.rt` is `minirt view SCENE.rt` when a display is available (and no render-only flag \
-is given), else `minirt render SCENE.rt`.")]
+#[command(name = "minirt", version)]
+#[command(override_usage = "minirt check|render|view [FLAGS] SCENE.rt\n       \
+minirt SCENE.rt [FLAGS]\n       minirt help [COMMAND]")]
+#[command(after_help = concat!(
+    "Run `minirt help COMMAND` or `minirt COMMAND --help` to see a command's flags.\n\n",
+    "`minirt SCENE.rt` is `minirt view SCENE.rt` when a display is available\n",
+    "(and no render-only flag is given), else `minirt render SCENE.rt`.\n\n",
+    exit_status!(),
+))]
 pub struct Cli {
     /// What to do.
     #[command(subcommand)]
@@ -102,6 +115,7 @@ pub enum Command {
     /// Validate a scene: print its errors and warnings and a one-line summary.
     Check(CheckArgs),
     /// Render a scene to a PNG, PPM or EXR file.
+    #[command(after_help = exit_status!())]
     Render(RenderArgs),
     /// Open a live window on a scene: progressive render, fly the camera, reload on save.
     #[command(after_help = VIEW_KEYS)]
@@ -128,28 +142,56 @@ pub struct ViewArgs {
 /// The samples, bounces and threads flags of `render` and `view`.
 #[derive(Debug, Args, Clone, Copy)]
 pub struct TraceArgs {
-    /// Rays per pixel (overrides the camera's; default 100).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=4096))]
+    /// Rays per pixel, 1-4096 (replaces the camera's; default 100)
+    ///
+    /// Replaces the samples field of the camera line; without either,
+    /// 100. More samples smooth edges and textures; 1 shoots one ray
+    /// through the centre of each pixel.
+    #[arg(long, value_name = "N", verbatim_doc_comment)]
+    #[arg(value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: Option<u32>,
-    /// Mirror-reflection bounces (overrides the camera's; default 3).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(0..=64))]
+    /// Mirror reflections followed, 0-64 (replaces the camera's; default 3)
+    ///
+    /// Replaces the bounces field of the camera line; without either, 3.
+    /// 0 turns reflections off (mirrors show only their own color).
+    #[arg(long, value_name = "N", verbatim_doc_comment)]
+    #[arg(value_parser = clap::value_parser!(u32).range(0..=64))]
     pub bounces: Option<u32>,
-    /// Render threads (overrides the camera's; default all CPUs; above 32 is clamped to 32).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    /// Render threads, 1-32 (default: the camera's, at most one per CPU)
+    ///
+    /// Used as given, up to 32 (more is reduced to 32 with a warning).
+    /// Without this flag the camera line's threads field is used, but no
+    /// more threads than the machine has CPUs; without either, one per
+    /// CPU. The thread count never changes the picture.
+    #[arg(long, value_name = "N", verbatim_doc_comment)]
+    #[arg(value_parser = clap::value_parser!(u32).range(1..))]
     pub threads: Option<u32>,
 }
 
 /// Flags shared by every command that reads a scene.
 #[derive(Debug, Args, Clone)]
 pub struct SceneArgs {
-    /// The scene file (.rt).
-    #[arg(value_name = "SCENE.rt")]
+    /// The scene file to read
+    ///
+    /// Texture, bump map and mesh paths in it are looked up beside it,
+    /// then in the current directory. A name not ending in .rt is read
+    /// anyway, with a warning.
+    #[arg(value_name = "SCENE.rt", verbatim_doc_comment)]
     pub scene: PathBuf,
-    /// Use the N-th camera of the scene (1 is the first; for scenes with several `c` lines).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    /// Use the N-th camera of the scene (default: the first)
+    ///
+    /// For scenes with several old-style `c` lines, numbered from 1 in
+    /// file order; N above the number of cameras is an error.
+    #[arg(long, value_name = "N", verbatim_doc_comment)]
+    #[arg(value_parser = clap::value_parser!(u32).range(1..))]
     pub camera: Option<u32>,
-    /// Treat warnings as errors.
-    #[arg(long)]
+    /// Treat warnings as errors: report them and stop (exit status 1)
+    ///
+    /// Warnings are things the renderer works around: FOV 180, threads
+    /// above 32, rounded color components, a file name not ending in
+    /// .rt, a texture that cannot show. Without --strict they are
+    /// printed and the command goes on.
+    #[arg(long, verbatim_doc_comment)]
     pub strict: bool,
 }
 
@@ -165,23 +207,50 @@ pub struct CheckArgs {
 pub struct RenderArgs {
     #[command(flatten)]
     pub scene: SceneArgs,
-    /// Output file; its extension picks the format: .png (default), .ppm (binary P6), .exr (linear float).
-    /// Default: the scene's name with .png, in the current directory.
-    #[arg(short, long, value_name = "OUT")]
+    /// Output file: .png, .ppm or .exr (default: SCENE.png here)
+    ///
+    /// The extension picks the format: .png (8-bit sRGB), .ppm (binary
+    /// P6) or .exr (linear 32-bit float). Default: the scene file's name
+    /// with .png, in the current directory. The picture is written under
+    /// a temporary name beside OUT and renamed when complete, so a failed
+    /// or interrupted render leaves no file; an unwritable OUT is
+    /// reported before the scene is read (exit status 3).
+    #[arg(short, long, value_name = "OUT", verbatim_doc_comment)]
     pub output: Option<PathBuf>,
-    /// Image width in pixels (overrides `R`; default 1200).
-    #[arg(long, value_name = "W", value_parser = clap::value_parser!(u32).range(1..=16384))]
+    /// Picture width in pixels, 1-16384 (replaces R's; default 1200)
+    ///
+    /// Replaces the width of the scene's `R` line (1200 without one).
+    /// Without --height, the height follows R's aspect ratio (1200x800
+    /// without R), so the framing stays the same: --width 480 on a
+    /// 1200x800 scene gives 480x320. With --width or --height, an `R`
+    /// larger than 16384 is accepted. The camera's FOV is horizontal:
+    /// giving both flags with another aspect ratio than R's shows more
+    /// or less above and below.
+    #[arg(long, value_name = "W", verbatim_doc_comment)]
+    #[arg(value_parser = clap::value_parser!(u32).range(1..=16384))]
     pub width: Option<u32>,
-    /// Image height in pixels (overrides `R`; default 800).
-    #[arg(long, value_name = "H", value_parser = clap::value_parser!(u32).range(1..=16384))]
+    /// Picture height in pixels, 1-16384 (replaces R's; default 800)
+    ///
+    /// Replaces the height of the scene's `R` line (800 without one).
+    /// Without --width, the width follows R's aspect ratio (1200x800
+    /// without R): --height 320 on a 1200x800 scene gives 480x320.
+    #[arg(long, value_name = "H", verbatim_doc_comment)]
+    #[arg(value_parser = clap::value_parser!(u32).range(1..=16384))]
     pub height: Option<u32>,
     #[command(flatten)]
     pub trace: TraceArgs,
-    /// Print nothing but errors and warnings.
-    #[arg(short, long)]
+    /// Print nothing but errors and warnings
+    ///
+    /// No progress bar and no final line. (The bar is only drawn when
+    /// stderr is a terminal.)
+    #[arg(short, long, verbatim_doc_comment)]
     pub quiet: bool,
-    /// Print time per stage and rays by kind.
-    #[arg(long)]
+    /// Also print time per stage, rays by kind and threads
+    ///
+    /// After the final line: the time to read, prepare, render and write,
+    /// the camera, shadow and mirror rays traced, rays per second, and
+    /// the threads used (and why, when the scene asked for more).
+    #[arg(long, verbatim_doc_comment)]
     pub stats: bool,
 }
 

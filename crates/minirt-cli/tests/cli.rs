@@ -423,3 +423,50 @@ fn a_file_named_like_a_misspelt_command_is_read_as_a_scene() {
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert_eq!(png_size(&dir.path().join("rendr.png")), (8, 8));
 }
+
+#[test]
+fn help_lists_the_commands_and_says_how_to_see_their_flags() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = minirt(&["--help"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    for command in ["check ", "render ", "view ", "help "] {
+        assert!(
+            text.lines().any(|line| line.trim_start().starts_with(command)),
+            "no line for {command}: {text}"
+        );
+    }
+    assert!(
+        text.contains("minirt help COMMAND") && text.contains("minirt COMMAND --help"),
+        "{text}"
+    );
+    assert!(text.contains("Exit status"), "{text}");
+}
+
+#[test]
+fn render_help_explains_every_flag() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = minirt(&["render", "--help"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    for flag in [
+        "--output", "--width", "--height", "--samples", "--bounces", "--threads", "--camera", "--strict",
+        "--quiet", "--stats",
+    ] {
+        assert!(text.contains(flag), "{flag} missing: {text}");
+    }
+    // The long help says how each flag meets the scene's own fields.
+    for explanation in [
+        "aspect ratio",
+        "480x320",
+        "`R`",
+        "samples field of the camera line",
+        "bounces field of the camera line",
+        "than the machine has CPUs",
+        ".exr (linear 32-bit float)",
+        "numbered from 1",
+    ] {
+        assert!(text.contains(explanation), "{explanation:?} missing: {text}");
+    }
+    assert_eq!(stdout(&minirt(&["help", "render"], dir.path())), text);
+}
