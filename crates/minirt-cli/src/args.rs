@@ -164,7 +164,7 @@ pub struct TraceArgs {
     /// more threads than the machine has CPUs; without either, one per
     /// CPU. The thread count never changes the picture.
     #[arg(long, value_name = "N", verbatim_doc_comment)]
-    #[arg(value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(value_parser = at_least_one)]
     pub threads: Option<u32>,
 }
 
@@ -183,7 +183,7 @@ pub struct SceneArgs {
     /// For scenes with several old-style `c` lines, numbered from 1 in
     /// file order; N above the number of cameras is an error.
     #[arg(long, value_name = "N", verbatim_doc_comment)]
-    #[arg(value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(value_parser = at_least_one)]
     pub camera: Option<u32>,
     /// Treat warnings as errors: report them and stop (exit status 1)
     ///
@@ -193,6 +193,17 @@ pub struct SceneArgs {
     /// printed and the command goes on.
     #[arg(long, verbatim_doc_comment)]
     pub strict: bool,
+}
+
+/// Parses a count that starts at 1 (`--threads`, `--camera`), saying so
+/// when it is 0 (clap prints `invalid value '0' for '--threads <N>': …`).
+fn at_least_one(text: &str) -> Result<u32, String> {
+    match text.parse::<u32>() {
+        Ok(0) => Err("must be at least 1".into()),
+        Ok(count) => Ok(count),
+        Err(error) if *error.kind() == std::num::IntErrorKind::PosOverflow => Err("is far too large".into()),
+        Err(_) => Err("must be a whole number, at least 1".into()),
+    }
 }
 
 /// `minirt check`.
@@ -286,6 +297,16 @@ mod tests {
             with_default_command(words(&["minirt"]), true).1,
             DefaultCommand::Explicit
         );
+    }
+
+    #[test]
+    fn counts_start_at_one() {
+        assert_eq!(at_least_one("0"), Err("must be at least 1".into()));
+        assert_eq!(at_least_one("1"), Ok(1));
+        assert_eq!(at_least_one("36"), Ok(36));
+        assert!(at_least_one("two").is_err());
+        assert!(at_least_one("-1").is_err());
+        assert!(at_least_one("99999999999").is_err());
     }
 
     #[test]

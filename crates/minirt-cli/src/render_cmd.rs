@@ -20,6 +20,12 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
     let started = Instant::now();
     let output_path = args.output.clone().unwrap_or_else(|| default_output(&args.scene.scene));
     // Check the output name before the (possibly long) read and render.
+    if names_a_directory(&output_path) {
+        return Err(Failure::new(
+            OUTPUT_ERROR,
+            format!("error: cannot write {}: is a directory", output_path.display()),
+        ));
+    }
     let format = ImageFormat::from_path(&output_path).ok_or_else(|| {
         Failure::new(
             USAGE,
@@ -72,6 +78,13 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
         println!("{}", stats_report(&stages, &stats, render_time));
     }
     Ok(())
+}
+
+/// True for an existing directory, or a name ending in a path separator
+/// (`renders/`, which can only mean a directory, existing or not).
+fn names_a_directory(path: &Path) -> bool {
+    let text = path.as_os_str().to_string_lossy();
+    path.is_dir() || text.ends_with('/') || text.ends_with(std::path::MAIN_SEPARATOR)
 }
 
 /// `scenes/room.rt` → `room.png` in the current directory.

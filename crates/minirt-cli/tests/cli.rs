@@ -470,3 +470,35 @@ fn render_help_explains_every_flag() {
     }
     assert_eq!(stdout(&minirt(&["help", "render"], dir.path())), text);
 }
+
+#[test]
+fn threads_and_camera_zero_say_they_must_be_at_least_1() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "ok.rt", SMALL_SCENE);
+    for args in [
+        &["render", "ok.rt", "--threads", "0"][..],
+        &["render", "ok.rt", "--camera", "0"],
+        &["check", "ok.rt", "--camera", "0"],
+    ] {
+        let out = minirt(args, dir.path());
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        let text = stderr(&out);
+        assert!(text.contains(&format!("invalid value '0' for '{} <N>': must be at least 1", args[2])), "{text}");
+    }
+    assert!(outputs_in(dir.path()).is_empty(), "{:?}", outputs_in(dir.path()));
+}
+
+#[test]
+fn an_output_that_is_a_directory_is_refused_before_the_scene_is_read() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    std::fs::create_dir(dir.path().join("renders")).expect("mkdir");
+    // A scene with errors: refusing the output first means they are never printed.
+    write_scene(dir.path(), "bad.rt", "sph 0,0,0\n");
+    for (output, shown) in [("renders/", "renders/"), ("renders", "renders"), ("new/", "new/")] {
+        let out = minirt(&["render", "bad.rt", "-o", output], dir.path());
+        assert_eq!(out.status.code(), Some(3), "{output}: {}", stderr(&out));
+        assert_eq!(stderr(&out), format!("error: cannot write {shown}: is a directory\n"));
+    }
+    assert!(!dir.path().join("new").exists());
+    assert_eq!(std::fs::read_dir(dir.path().join("renders")).expect("dir").count(), 0);
+}
