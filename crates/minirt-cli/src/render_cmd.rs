@@ -7,13 +7,11 @@ use crate::load::load_scene_sized;
 use crate::output::PendingOutput;
 use crate::progress_bar::{interrupt_flag, TerminalProgress};
 use minirt::io::ImageFormat;
+use minirt::render::settings::ThreadChoice;
 use minirt::render::{render, PreparedScene, RenderSettings, RenderStats};
-use minirt::scene::SizeOverride;
+use minirt::scene::{SizeOverride, MAX_THREADS};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
-
-/// The most threads a render uses (FORMAT.md clamps the camera's field the same way).
-const MAX_THREADS: u32 = 32;
 
 /// Runs `minirt render`.
 pub fn run(args: &RenderArgs) -> Result<(), Failure> {
@@ -39,6 +37,7 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
     let read_time = started.elapsed();
 
     let settings = settings_for(&scene, args);
+    let threads = ThreadsUsed::new(&settings, ThreadChoice::for_scene(&scene), args.trace.threads.is_some());
     let output = PendingOutput::create(&output_path).map_err(|m| Failure::new(OUTPUT_ERROR, format!("error: {m}")))?;
 
     let prepare_started = Instant::now();
@@ -66,7 +65,7 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
     }
 
     if !args.quiet {
-        println!("{}", final_line(&written_path, &settings, &stats, render_time));
+        println!("{}", final_line(&written_path, &settings, &threads, &stats, render_time));
     }
     if args.stats {
         let stages = [
@@ -75,7 +74,7 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
             ("render", render_time),
             ("write", write_time),
         ];
-        println!("{}", stats_report(&stages, &stats, render_time));
+        println!("{}", stats_report(&stages, &threads, &stats, render_time));
     }
     Ok(())
 }
@@ -131,10 +130,40 @@ fn rays_per_second(rays: u64, time: Duration) -> f64 {
     rays as f64 / time.as_secs_f64().max(1e-9)
 }
 
+/// The threads a render runs and, when the camera asked for more than the
+/// CPUs and was cut to them, why: `(2, " (scene asked for 32, capped at 2 CPUs)")`.
+/// `--threads` is obeyed, so it never gets a note.
+struct ThreadsUsed {
+    count: usize,
+    note: String,
+}
+
+impl ThreadsUsed {
+    fn new(settings: &RenderSettings, scene_choice: ThreadChoice, from_command_line: bool) -> ThreadsUsed {
+        let note = match scene_choice.asked {
+            Some(asked) if !from_command_line && scene_choice.is_capped() => {
+                let cpus = scene_choice.cpus;
+                format!(" (scene asked for {asked}, capped at {cpus} CPU{})", plural(cpus as u32))
+            }
+            _ => String::new(),
+        };
+        ThreadsUsed {
+            count: settings.worker_threads(),
+            note,
+        }
+    }
+}
+
 /// `room.png: 1200×800, 100 samples, 3 bounces, 2 threads, 12.34 s, 4.56 Mrays/s`.
-fn final_line(path: &Path, settings: &RenderSettings, stats: &RenderStats, render_time: Duration) -> String {
+fn final_line(
+    path: &Path,
+    settings: &RenderSettings,
+    threads: &ThreadsUsed,
+    stats: &RenderStats,
+    render_time: Duration,
+) -> String {
     format!(
-        "{}: {}×{}, {} sample{}, {} bounce{}, {} thread{}, {:.2} s, {:.2} Mrays/s",
+        "{}: {}×{}, {} sample{}, {} bounce{}, {} thread{}{}, {:.2} s, {:.2} Mrays/s",
         path.display(),
         settings.width,
         settings.height,
@@ -142,8 +171,9 @@ fn final_line(path: &Path, settings: &RenderSettings, stats: &RenderStats, rende
         plural(settings.samples),
         settings.bounces,
         plural(settings.bounces),
-        settings.threads,
-        plural(settings.threads as u32),
+        threads.count,
+        plural(threads.count as u32),
+        threads.note,
         render_time.as_secs_f64(),
         rays_per_second(stats.total_rays(), render_time) / 1e6,
     )
@@ -157,8 +187,8 @@ fn plural(n: u32) -> &'static str {
     }
 }
 
-/// The `--stats` table: time per stage, rays by kind, throughput.
-fn stats_report(stages: &[(&str, Duration)], stats: &RenderStats, render_time: Duration) -> String {
+/// The `--stats` table: time per stage, rays by kind, throughput, threads.
+fn stats_report(stages: &[(&str, Duration)], threads: &ThreadsUsed, stats: &RenderStats, render_time: Duration) -> String {
     let mut lines = Vec::new();
     for (name, time) in stages {
         lines.push(format!("{name:<12}{:>10.3} s", time.as_secs_f64()));
@@ -177,5 +207,6 @@ fn stats_report(stages: &[(&str, Duration)], stats: &RenderStats, render_time: D
         "rays/s",
         rays_per_second(stats.total_rays(), render_time) / 1e6
     ));
+    lines.push(format!("{:<12}{:>12}{}", "threads", threads.count, threads.note));
     lines.join("\n")
 }

@@ -502,3 +502,65 @@ fn an_output_that_is_a_directory_is_refused_before_the_scene_is_read() {
     assert!(!dir.path().join("new").exists());
     assert_eq!(std::fs::read_dir(dir.path().join("renders")).expect("dir").count(), 0);
 }
+
+/// The CPUs the binary will see (the tests run it on the same machine).
+fn cpus() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+#[test]
+fn a_scene_asking_for_more_threads_than_cpus_runs_one_per_cpu_and_says_so() {
+    let cpus = cpus();
+    if cpus >= 32 {
+        return; // 32 is the most a scene may ask for: nothing to cap on this machine.
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "many.rt", &SMALL_SCENE.replace(" 60 1 1", " 60 1 1 36"));
+    let out = minirt(
+        &["render", "many.rt", "--width", "8", "--height", "8", "--stats"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    let cpu_word = if cpus == 1 { "CPU" } else { "CPUs" };
+    let used = format!(
+        "{cpus} thread{} (scene asked for 32, capped at {cpus} {cpu_word})",
+        if cpus == 1 { "" } else { "s" }
+    );
+    let final_line = text.lines().next().unwrap_or_default();
+    assert!(final_line.contains(&format!(", {used}, ")), "{text}");
+    let stats_line = text.lines().find(|l| l.starts_with("threads")).unwrap_or_default();
+    assert!(
+        stats_line.ends_with(&format!("{cpus} (scene asked for 32, capped at {cpus} {cpu_word})")),
+        "{text}"
+    );
+    // The command line is obeyed as given, with no note.
+    let out = minirt(
+        &["render", "many.rt", "--width", "8", "--height", "8", "--threads", "3"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(stdout(&out).contains(", 3 threads, "), "{}", stdout(&out));
+    // Above 32 it is cut to 32, with a warning.
+    let out = minirt(
+        &["render", "many.rt", "--width", "8", "--height", "8", "--threads", "40"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(stdout(&out).contains(", 32 threads, "), "{}", stdout(&out));
+    assert!(stderr(&out).contains("warning: --threads 40 is above 32"), "{}", stderr(&out));
+}
+
+#[test]
+fn the_threads_warning_is_true_when_strict_makes_it_an_error() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "many.rt", &SMALL_SCENE.replace(" 60 1 1", " 60 1 1 36"));
+    let out = minirt(&["check", "--strict", "many.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let text = stderr(&out);
+    assert!(
+        text.contains("many.rt:2:23: error: camera threads 36 is more than the 32 allowed\n"),
+        "{text}"
+    );
+    assert!(!text.contains("using 32"), "nothing is rendered under --strict: {text}");
+}

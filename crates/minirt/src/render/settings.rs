@@ -1,7 +1,8 @@
 //! Render settings: image size, samples per pixel, reflection bounces and
 //! thread count, taken from the scene (`R` and the camera line) and then
 //! overridable by the caller (the CLI's flags). A size given on one side
-//! only keeps the scene's aspect ratio.
+//! only keeps the scene's aspect ratio; the camera's thread count is capped
+//! at the CPUs available ([`ThreadChoice`]).
 
 use crate::scene::{Scene, SizeOverride, MAX_RESOLUTION};
 
@@ -32,7 +33,8 @@ pub struct RenderSettings {
 
 impl RenderSettings {
     /// From the scene: `R` or 1200×800; camera samples or 100; bounces or 3;
-    /// threads or all CPUs.
+    /// threads as [`ThreadChoice::for_scene`] says (the camera's, at most the
+    /// CPUs available; all CPUs when the camera gives none).
     pub fn from_scene(scene: &Scene) -> RenderSettings {
         RenderSettings::from_scene_sized(scene, SizeOverride::default())
     }
@@ -55,7 +57,7 @@ impl RenderSettings {
             height,
             samples: camera.samples.unwrap_or(DEFAULT_SAMPLES),
             bounces: camera.bounces.unwrap_or(DEFAULT_BOUNCES),
-            threads: camera.threads.map_or_else(available_cpus, |threads| threads as usize),
+            threads: ThreadChoice::for_scene(scene).threads(),
         }
     }
 
@@ -94,6 +96,41 @@ fn follow_aspect(given: u32, numerator: u32, denominator: u32) -> u32 {
     u32::try_from(rounded.clamp(1, max)).unwrap_or(u32::MAX)
 }
 
+/// How many threads a scene's render runs, and why: the camera's count is a
+/// wish, granted up to the CPUs the machine has (more threads than CPUs only
+/// compete for them). A count given by the caller (a command line's
+/// `--threads`) is not capped: set [`RenderSettings::threads`] directly.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ThreadChoice {
+    /// The camera's thread count (already at most
+    /// [`MAX_THREADS`](crate::scene::MAX_THREADS)), `None` when it gives none.
+    pub asked: Option<u32>,
+    /// The CPUs this process may use ([`available_cpus`]).
+    pub cpus: usize,
+}
+
+impl ThreadChoice {
+    /// The scene's camera wish on this machine.
+    pub fn for_scene(scene: &Scene) -> ThreadChoice {
+        ThreadChoice {
+            asked: scene.camera().threads,
+            cpus: available_cpus(),
+        }
+    }
+
+    /// The threads to run: the camera's count, at most `cpus`; `cpus` when
+    /// the camera gives none. At least 1.
+    pub fn threads(&self) -> usize {
+        let cpus = self.cpus.max(1);
+        self.asked.map_or(cpus, |asked| (asked as usize).clamp(1, cpus))
+    }
+
+    /// True when the camera asked for more threads than there are CPUs.
+    pub fn is_capped(&self) -> bool {
+        self.asked.is_some_and(|asked| asked as usize > self.cpus.max(1))
+    }
+}
+
 /// The number of CPUs the OS lets this process use (1 if unknown).
 pub fn available_cpus() -> usize {
     std::thread::available_parallelism().map_or(1, |count| count.get())
@@ -130,5 +167,18 @@ mod tests {
     fn both_or_neither_side_given() {
         assert_eq!(sized((1200, 800), size(Some(50), Some(70))), (50, 70));
         assert_eq!(sized((1200, 800), size(None, None)), (1200, 800));
+    }
+
+    #[test]
+    fn the_scene_thread_count_is_capped_at_the_cpus() {
+        let choice = |asked, cpus| ThreadChoice { asked, cpus };
+        assert_eq!(choice(Some(32), 2).threads(), 2);
+        assert!(choice(Some(32), 2).is_capped());
+        assert_eq!(choice(Some(2), 8).threads(), 2);
+        assert!(!choice(Some(2), 8).is_capped());
+        assert_eq!(choice(Some(2), 2).threads(), 2);
+        assert!(!choice(Some(2), 2).is_capped());
+        assert_eq!(choice(None, 6).threads(), 6);
+        assert!(!choice(None, 6).is_capped());
     }
 }

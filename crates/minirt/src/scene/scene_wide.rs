@@ -10,7 +10,7 @@ use crate::format::desc::{AmbientDesc, CameraDesc, LightDesc, ResolutionDesc, Sc
 
 /// The widest field of view rendered; 180 is clamped to it.
 pub const MAX_RENDERED_FOV: f64 = 179.9;
-/// Threads above this are clamped to it.
+/// The most threads a camera line may ask for; more is read as this, with a warning.
 pub const MAX_THREADS: u32 = 32;
 /// The largest width or height `R` accepts.
 pub const MAX_RESOLUTION: i64 = 16384;
@@ -165,11 +165,14 @@ fn resolve_camera(camera: &CameraDesc, diagnostics: &mut Vec<Diagnostic>) -> Opt
                     DiagnosticKind::ThreadsClamped,
                     Some(requested.span),
                     format!(
-                        "camera threads {} is more than {MAX_THREADS}; using {MAX_THREADS}",
+                        "camera threads {} is more than the {MAX_THREADS} allowed",
                         requested.value
                     ),
                 )
-                .with_help(format!("ask for at most {MAX_THREADS} threads")),
+                .with_help(format!(
+                    "ask for at most {MAX_THREADS} threads; without --strict, {} is read as {MAX_THREADS}",
+                    requested.value
+                )),
             );
             Some(MAX_THREADS)
         }
@@ -264,5 +267,23 @@ mod tests {
             let (found, diagnostics) = resolution_of("R 0 400\n", size);
             assert_eq!((found, diagnostics.len()), (None, 1), "{size:?}: R 0 is still refused");
         }
+    }
+
+    #[test]
+    fn the_threads_warning_reads_true_as_an_error_too() {
+        let mut diagnostics = Vec::new();
+        let desc = format::parse("C 0,0,0 0,0,1 70 1 1 36\n", &mut diagnostics);
+        let _ = cameras(&desc, None, &mut diagnostics);
+        let [warning] = &diagnostics[..] else {
+            panic!("one warning expected: {diagnostics:?}");
+        };
+        assert_eq!(warning.kind, DiagnosticKind::ThreadsClamped);
+        // Under --strict this is printed as an error and nothing renders, so
+        // it must not claim that 32 threads are used.
+        assert_eq!(warning.message, "camera threads 36 is more than the 32 allowed");
+        assert_eq!(
+            warning.help.as_deref(),
+            Some("ask for at most 32 threads; without --strict, 36 is read as 32")
+        );
     }
 }
