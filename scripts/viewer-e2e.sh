@@ -29,7 +29,9 @@ if ((${#need_packages[@]})); then
 fi
 
 cargo build -q -p minirt-cli
-minirt="$repo/target/debug/minirt"
+target_dir=${CARGO_TARGET_DIR:-target}
+[[ "$target_dir" == /* ]] || target_dir="$repo/$target_dir"
+minirt="$target_dir/debug/minirt"
 [[ -x "$minirt" ]] || fail "no binary at $minirt"
 
 work=$(mktemp -d)
@@ -92,8 +94,8 @@ wait_for_line() { # pattern seconds what
 }
 
 wait_for_line "^converged:" 120 "convergence"
-window=$(timeout 20 xdotool search --sync --name "e2e.rt" | head -n 1) || fail "no window titled e2e.rt"
-[[ -n "$window" ]] || fail "no window titled e2e.rt"
+window=$(timeout 20 xdotool search --sync --name "^minirt - e2e\.rt - " | head -n 1) || fail "no window titled 'minirt - e2e.rt - ...'"
+[[ -n "$window" ]] || fail "no window titled 'minirt - e2e.rt - ...'"
 xdotool windowfocus --sync "$window" 2>/dev/null || xdotool windowfocus "$window" || true
 sleep 0.3
 xdotool key --clearmodifiers ctrl+s

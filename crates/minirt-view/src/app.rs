@@ -162,21 +162,11 @@ impl App {
 
     fn update_title(&self) {
         let Some(window) = &self.window else { return };
-        let mut title = self.scene_name();
         let frame = self.frame.lock().unwrap_or_else(PoisonError::into_inner);
-        match frame.as_ref() {
-            Some(frame) => title.push_str(&format!(
-                " — {}/{} samples — {:.1} s",
-                frame.samples_done,
-                frame.samples_total,
-                frame.elapsed.as_secs_f64()
-            )),
-            None => title.push_str(" — starting"),
-        }
-        if self.has_errors {
-            title.push_str(" — scene has errors");
-        }
-        window.set_title(&title);
+        let progress = frame
+            .as_ref()
+            .map(|frame| (frame.samples_done, frame.samples_total, frame.elapsed));
+        window.set_title(&window_title(&self.scene_name(), progress, self.has_errors));
     }
 
     fn on_frame(&mut self) {
@@ -359,7 +349,7 @@ impl ApplicationHandler<FrameReady> for App {
             .map(|m| (m.size().width, m.size().height));
         let (width, height) = fit_window((self.settings.width, self.settings.height), screen);
         let attributes = Window::default_attributes()
-            .with_title(self.scene_name())
+            .with_title(window_title(&self.scene_name(), None, false))
             .with_inner_size(PhysicalSize::new(width, height));
         let window = match event_loop.create_window(attributes) {
             Ok(window) => Rc::new(window),
@@ -467,4 +457,40 @@ fn same_view(a: &Camera, b: &Camera) -> bool {
 /// The first move step: a twentieth of the camera's distance from the origin, at least 0.1.
 fn initial_step(camera: &Camera) -> f64 {
     (camera.position.length() / 20.0).max(0.1)
+}
+
+/// The window's title: `minirt - showcase.rt - 12/100 samples - 3.4 s`, or
+/// `... - starting` before the first frame, with ` - scene has errors` after
+/// a broken reload. It starts with `minirt` and uses ASCII separators only,
+/// so `xdotool search --name minirt` and similar tools find it.
+fn window_title(scene_name: &str, progress: Option<(u32, u32, Duration)>, has_errors: bool) -> String {
+    let mut title = format!("minirt - {scene_name}");
+    match progress {
+        Some((done, total, elapsed)) => {
+            title.push_str(&format!(" - {done}/{total} samples - {:.1} s", elapsed.as_secs_f64()));
+        }
+        None => title.push_str(" - starting"),
+    }
+    if has_errors {
+        title.push_str(" - scene has errors");
+    }
+    title
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_title_starts_with_minirt_and_is_ascii() {
+        let progress = Some((12, 100, Duration::from_millis(3400)));
+        assert_eq!(
+            window_title("showcase.rt", progress, false),
+            "minirt - showcase.rt - 12/100 samples - 3.4 s"
+        );
+        assert_eq!(window_title("showcase.rt", None, false), "minirt - showcase.rt - starting");
+        let broken = window_title("showcase.rt", progress, true);
+        assert_eq!(broken, "minirt - showcase.rt - 12/100 samples - 3.4 s - scene has errors");
+        assert!(broken.is_ascii());
+    }
 }
