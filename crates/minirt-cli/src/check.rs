@@ -1,15 +1,30 @@
-//! `minirt check`: validate a scene and print a one-line summary of what it holds.
+//! `minirt check`: validate a scene and end with a one-line summary: what it
+//! holds (`FILE: ok: 1 camera, …`) or, after its diagnostics, how many
+//! problems it has (`FILE: 2 errors, 1 warning`).
 
 use crate::args::CheckArgs;
-use crate::exit::Failure;
-use crate::load::load_scene;
-use minirt::scene::{Scene, Shape};
+use crate::exit::{Failure, SCENE_ERRORS};
+use crate::load::read_scene;
+use minirt::scene::{Scene, Shape, SizeOverride};
 
 /// Runs `minirt check`.
 pub fn run(args: &CheckArgs) -> Result<(), Failure> {
-    let scene = load_scene(&args.scene)?;
-    println!("{}: ok: {}", args.scene.scene.display(), summary(&scene));
+    let file = args.scene.scene.display();
+    let scene = read_scene(&args.scene, SizeOverride::default()).map_err(|problems| {
+        let counts = problem_counts(problems.errors, problems.warnings);
+        Failure::new(SCENE_ERRORS, format!("{}{file}: {counts}", problems.report))
+    })?;
+    println!("{file}: ok: {}", summary(&scene));
     Ok(())
+}
+
+/// "1 error, 0 warnings", "3 errors, 1 warning".
+fn problem_counts(errors: usize, warnings: usize) -> String {
+    format!(
+        "{}, {}",
+        count(errors, "error", "errors"),
+        count(warnings, "warning", "warnings")
+    )
 }
 
 /// "1 camera, 2 lights, 5 objects (3 spheres, 1 plane, 1 cylinder), 2 materials, 1 texture, 0 bump maps".
@@ -57,4 +72,15 @@ pub fn summary(scene: &Scene) -> String {
 
 fn count(n: usize, one: &str, many: &str) -> String {
     format!("{n} {}", if n == 1 { one } else { many })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn problem_counts_are_singular_or_plural() {
+        assert_eq!(problem_counts(1, 0), "1 error, 0 warnings");
+        assert_eq!(problem_counts(2, 1), "2 errors, 1 warning");
+    }
 }

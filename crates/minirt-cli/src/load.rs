@@ -6,7 +6,20 @@ use crate::args::SceneArgs;
 use crate::exit::{Failure, SCENE_ERRORS};
 use crate::report;
 use minirt::scene::{FileLoader, LoadOptions, SizeOverride};
-use minirt::Scene;
+use minirt::{Scene, Severity};
+
+/// Why a scene cannot be used: the report to print (`Error`, then every
+/// problem) and how many errors and warnings it lists (with `--strict`,
+/// warnings are counted as errors, as they are printed).
+#[derive(Debug)]
+pub struct SceneProblems {
+    /// `Error` on its own line, then every diagnostic, each ending in a newline.
+    pub report: String,
+    /// Problems printed as errors.
+    pub errors: usize,
+    /// Problems printed as warnings.
+    pub warnings: usize,
+}
 
 /// Reads and resolves the scene of `args`, printing warnings to stderr.
 pub fn load_scene(args: &SceneArgs) -> Result<Scene, Failure> {
@@ -16,22 +29,49 @@ pub fn load_scene(args: &SceneArgs) -> Result<Scene, Failure> {
 /// Like [`load_scene`], for a render at `size` instead of the scene's `R`
 /// (so an `R` above the size limit is no error).
 pub fn load_scene_sized(args: &SceneArgs, size: SizeOverride) -> Result<Scene, Failure> {
+    read_scene(args, size).map_err(|problems| Failure::new(SCENE_ERRORS, problems.report))
+}
+
+/// Like [`load_scene_sized`], keeping the counts of a failure.
+pub fn read_scene(args: &SceneArgs, size: SizeOverride) -> Result<Scene, SceneProblems> {
     let loader = FileLoader::for_scene_file(&args.scene);
     let options = LoadOptions {
         camera: args.camera.map(|n| n as usize - 1),
         loader: &loader,
         size_override: size,
     };
-    let scene = Scene::from_file_with(&args.scene, options)
-        .map_err(|error| Failure::new(SCENE_ERRORS, report::format_failure(&error)))?;
+    let scene = Scene::from_file_with(&args.scene, options).map_err(|error| {
+        let (errors, warnings) = count(error.diagnostics.iter().map(|d| d.severity), args.strict);
+        SceneProblems {
+            report: report::format_failure(&error, args.strict),
+            errors,
+            warnings,
+        }
+    })?;
     if !scene.warnings.is_empty() {
         let file = args.scene.display().to_string();
         let source = std::fs::read_to_string(&args.scene).unwrap_or_default();
         let text = report::format_diagnostics(&file, &source, &scene.warnings, args.strict);
         if args.strict {
-            return Err(Failure::new(SCENE_ERRORS, format!("Error\n{text}")));
+            return Err(SceneProblems {
+                report: format!("Error\n{text}"),
+                errors: scene.warnings.len(),
+                warnings: 0,
+            });
         }
         eprint!("{text}");
     }
     Ok(scene)
+}
+
+/// (errors, warnings) among `severities`; `strict` counts warnings as errors.
+fn count(severities: impl Iterator<Item = Severity>, strict: bool) -> (usize, usize) {
+    let (mut errors, mut warnings) = (0, 0);
+    for severity in severities {
+        match severity {
+            Severity::Warning if !strict => warnings += 1,
+            _ => errors += 1,
+        }
+    }
+    (errors, warnings)
 }

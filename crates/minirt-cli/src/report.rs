@@ -15,14 +15,15 @@ pub fn format_diagnostics(file: &str, source: &str, diagnostics: &[Diagnostic], 
     out
 }
 
-/// The whole report for a scene that failed: `Error` on its own line, then every problem.
-pub fn format_failure(error: &SceneError) -> String {
+/// The whole report for a scene that failed: `Error` on its own line, then
+/// every problem; `as_errors` prints its warnings as errors (for `--strict`).
+pub fn format_failure(error: &SceneError, as_errors: bool) -> String {
     let mut out = String::from("Error\n");
     out.push_str(&format_diagnostics(
         &error.file,
         &error.source,
         &error.diagnostics,
-        false,
+        as_errors,
     ));
     out
 }

@@ -564,3 +564,34 @@ fn the_threads_warning_is_true_when_strict_makes_it_an_error() {
     );
     assert!(!text.contains("using 32"), "nothing is rendered under --strict: {text}");
 }
+
+#[test]
+fn check_ends_with_a_count_of_errors_and_warnings_when_the_scene_fails() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    // One error (the typo), one warning (FOV 180).
+    let scene = SMALL_SCENE.replace("sp 0,0,0", "sph 0,0,0").replace(" 60 1 1", " 180 1 1");
+    write_scene(dir.path(), "typo.rt", &scene);
+    let out = minirt(&["check", "typo.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+    let text = stderr(&out);
+    assert_eq!(text.lines().last(), Some("typo.rt: 1 error, 1 warning"), "{text}");
+    assert!(stdout(&out).is_empty(), "{}", stdout(&out));
+    // Under --strict the warning is printed, and counted, as an error.
+    let out = minirt(&["check", "--strict", "typo.rt"], dir.path());
+    let text = stderr(&out);
+    assert_eq!(text.lines().last(), Some("typo.rt: 2 errors, 0 warnings"), "{text}");
+    assert!(!text.contains("warning:"), "{text}");
+
+    write_scene(dir.path(), "wide.rt", &SMALL_SCENE.replace(" 60 1 1", " 180 1 1"));
+    let out = minirt(&["check", "--strict", "wide.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(stderr(&out).lines().last(), Some("wide.rt: 1 error, 0 warnings"), "{}", stderr(&out));
+
+    let out = minirt(&["check", "missing.rt"], dir.path());
+    assert_eq!(stderr(&out).lines().last(), Some("missing.rt: 1 error, 0 warnings"), "{}", stderr(&out));
+
+    let scene = SMALL_SCENE.replace("255,0,0", "256,0,0").replace("0.8 255", "1.8 255");
+    write_scene(dir.path(), "two.rt", &scene);
+    let out = minirt(&["check", "two.rt"], dir.path());
+    assert_eq!(stderr(&out).lines().last(), Some("two.rt: 2 errors, 0 warnings"), "{}", stderr(&out));
+}
