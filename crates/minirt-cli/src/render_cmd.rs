@@ -65,7 +65,10 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
     }
 
     if !args.quiet {
-        println!("{}", final_line(&written_path, &settings, &threads, &stats, render_time));
+        println!(
+            "{}",
+            final_line(&written_path, &settings, &threads, &stats, render_time)
+        );
     }
     if args.stats {
         let stages = [
@@ -143,7 +146,10 @@ impl ThreadsUsed {
         let note = match scene_choice.asked {
             Some(asked) if !from_command_line && scene_choice.is_capped() => {
                 let cpus = scene_choice.cpus;
-                format!(" (scene asked for {asked}, capped at {cpus} CPU{})", plural(cpus as u32))
+                format!(
+                    " (scene asked for {asked}, capped at {cpus} CPU{})",
+                    plural(cpus as u32)
+                )
             }
             _ => String::new(),
         };
@@ -188,7 +194,12 @@ fn plural(n: u32) -> &'static str {
 }
 
 /// The `--stats` table: time per stage, rays by kind, throughput, threads.
-fn stats_report(stages: &[(&str, Duration)], threads: &ThreadsUsed, stats: &RenderStats, render_time: Duration) -> String {
+fn stats_report(
+    stages: &[(&str, Duration)],
+    threads: &ThreadsUsed,
+    stats: &RenderStats,
+    render_time: Duration,
+) -> String {
     let mut lines = Vec::new();
     for (name, time) in stages {
         lines.push(format!("{name:<12}{:>10.3} s", time.as_secs_f64()));

@@ -357,13 +357,18 @@ fn width_and_height_override_an_r_above_the_limit() {
     let dir = tempfile::tempdir().expect("tempdir");
     write_scene(dir.path(), "huge.rt", &format!("{SMALL_SCENE}R 50000 50000\n"));
     let out = minirt(
-        &["render", "huge.rt", "-o", "out.png", "--width", "48", "--height", "32", "-q"],
+        &[
+            "render", "huge.rt", "-o", "out.png", "--width", "48", "--height", "32", "-q",
+        ],
         dir.path(),
     );
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert_eq!(png_size(&dir.path().join("out.png")), (48, 32));
     // One side alone is enough; the other follows R's aspect ratio (1:1 here).
-    let out = minirt(&["render", "huge.rt", "-o", "one.png", "--width", "30", "-q"], dir.path());
+    let out = minirt(
+        &["render", "huge.rt", "-o", "one.png", "--width", "30", "-q"],
+        dir.path(),
+    );
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert_eq!(png_size(&dir.path().join("one.png")), (30, 30));
     // Without an override R is still range-checked, and R 0 always is.
@@ -379,11 +384,17 @@ fn one_of_width_and_height_keeps_the_scene_aspect_ratio() {
     let dir = tempfile::tempdir().expect("tempdir");
     // No R: the 1200×800 default.
     write_scene(dir.path(), "plain.rt", SMALL_SCENE);
-    let out = minirt(&["render", "plain.rt", "-o", "w.png", "--width", "48", "-q"], dir.path());
+    let out = minirt(
+        &["render", "plain.rt", "-o", "w.png", "--width", "48", "-q"],
+        dir.path(),
+    );
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert_eq!(png_size(&dir.path().join("w.png")), (48, 32));
     write_scene(dir.path(), "tall.rt", &format!("{SMALL_SCENE}R 20 40\n"));
-    let out = minirt(&["render", "tall.rt", "-o", "h.png", "--height", "25", "-q"], dir.path());
+    let out = minirt(
+        &["render", "tall.rt", "-o", "h.png", "--height", "25", "-q"],
+        dir.path(),
+    );
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     // 25 · 20 / 40 = 12.5, rounded to 13.
     assert_eq!(png_size(&dir.path().join("h.png")), (13, 25));
@@ -395,10 +406,7 @@ fn a_misspelt_command_gets_a_suggestion() {
     write_scene(dir.path(), "x.rt", SMALL_SCENE);
     let out = minirt(&["rendr", "x.rt"], dir.path());
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    assert_eq!(
-        stderr(&out),
-        "error: unknown command 'rendr'; did you mean 'render'?\n"
-    );
+    assert_eq!(stderr(&out), "error: unknown command 'rendr'; did you mean 'render'?\n");
     assert!(outputs_in(dir.path()).is_empty(), "{:?}", outputs_in(dir.path()));
     let out = minirt(&["chek", "x.rt"], dir.path());
     assert!(stderr(&out).contains("did you mean 'check'?"), "{}", stderr(&out));
@@ -450,8 +458,16 @@ fn render_help_explains_every_flag() {
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let text = stdout(&out);
     for flag in [
-        "--output", "--width", "--height", "--samples", "--bounces", "--threads", "--camera", "--strict",
-        "--quiet", "--stats",
+        "--output",
+        "--width",
+        "--height",
+        "--samples",
+        "--bounces",
+        "--threads",
+        "--camera",
+        "--strict",
+        "--quiet",
+        "--stats",
     ] {
         assert!(text.contains(flag), "{flag} missing: {text}");
     }
@@ -483,7 +499,10 @@ fn threads_and_camera_zero_say_they_must_be_at_least_1() {
         let out = minirt(args, dir.path());
         assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
         let text = stderr(&out);
-        assert!(text.contains(&format!("invalid value '0' for '{} <N>': must be at least 1", args[2])), "{text}");
+        assert!(
+            text.contains(&format!("invalid value '0' for '{} <N>': must be at least 1", args[2])),
+            "{text}"
+        );
     }
     assert!(outputs_in(dir.path()).is_empty(), "{:?}", outputs_in(dir.path()));
 }
@@ -548,7 +567,11 @@ fn a_scene_asking_for_more_threads_than_cpus_runs_one_per_cpu_and_says_so() {
     );
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(stdout(&out).contains(", 32 threads, "), "{}", stdout(&out));
-    assert!(stderr(&out).contains("warning: --threads 40 is above 32"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("warning: --threads 40 is above 32"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]
@@ -569,7 +592,9 @@ fn the_threads_warning_is_true_when_strict_makes_it_an_error() {
 fn check_ends_with_a_count_of_errors_and_warnings_when_the_scene_fails() {
     let dir = tempfile::tempdir().expect("tempdir");
     // One error (the typo), one warning (FOV 180).
-    let scene = SMALL_SCENE.replace("sp 0,0,0", "sph 0,0,0").replace(" 60 1 1", " 180 1 1");
+    let scene = SMALL_SCENE
+        .replace("sp 0,0,0", "sph 0,0,0")
+        .replace(" 60 1 1", " 180 1 1");
     write_scene(dir.path(), "typo.rt", &scene);
     let out = minirt(&["check", "typo.rt"], dir.path());
     assert_eq!(out.status.code(), Some(1));
@@ -585,13 +610,28 @@ fn check_ends_with_a_count_of_errors_and_warnings_when_the_scene_fails() {
     write_scene(dir.path(), "wide.rt", &SMALL_SCENE.replace(" 60 1 1", " 180 1 1"));
     let out = minirt(&["check", "--strict", "wide.rt"], dir.path());
     assert_eq!(out.status.code(), Some(1));
-    assert_eq!(stderr(&out).lines().last(), Some("wide.rt: 1 error, 0 warnings"), "{}", stderr(&out));
+    assert_eq!(
+        stderr(&out).lines().last(),
+        Some("wide.rt: 1 error, 0 warnings"),
+        "{}",
+        stderr(&out)
+    );
 
     let out = minirt(&["check", "missing.rt"], dir.path());
-    assert_eq!(stderr(&out).lines().last(), Some("missing.rt: 1 error, 0 warnings"), "{}", stderr(&out));
+    assert_eq!(
+        stderr(&out).lines().last(),
+        Some("missing.rt: 1 error, 0 warnings"),
+        "{}",
+        stderr(&out)
+    );
 
     let scene = SMALL_SCENE.replace("255,0,0", "256,0,0").replace("0.8 255", "1.8 255");
     write_scene(dir.path(), "two.rt", &scene);
     let out = minirt(&["check", "two.rt"], dir.path());
-    assert_eq!(stderr(&out).lines().last(), Some("two.rt: 2 errors, 0 warnings"), "{}", stderr(&out));
+    assert_eq!(
+        stderr(&out).lines().last(),
+        Some("two.rt: 2 errors, 0 warnings"),
+        "{}",
+        stderr(&out)
+    );
 }

@@ -488,9 +488,15 @@ mod tests {
             window_title("showcase.rt", progress, false),
             "minirt - showcase.rt - 12/100 samples - 3.4 s"
         );
-        assert_eq!(window_title("showcase.rt", None, false), "minirt - showcase.rt - starting");
+        assert_eq!(
+            window_title("showcase.rt", None, false),
+            "minirt - showcase.rt - starting"
+        );
         let broken = window_title("showcase.rt", progress, true);
-        assert_eq!(broken, "minirt - showcase.rt - 12/100 samples - 3.4 s - scene has errors");
+        assert_eq!(
+            broken,
+            "minirt - showcase.rt - 12/100 samples - 3.4 s - scene has errors"
+        );
         assert!(broken.is_ascii());
     }
 }

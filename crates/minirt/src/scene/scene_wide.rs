@@ -216,11 +216,7 @@ pub fn lights(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Vec<Li
 /// The `R` line, if any (at most one). Each side must be an integer in
 /// 1..=[`MAX_RESOLUTION`]; when the caller overrides the size (`size`), `R`
 /// only gives the aspect ratio, so the upper limit is not checked.
-pub fn resolution(
-    desc: &SceneDesc<'_>,
-    size: SizeOverride,
-    diagnostics: &mut Vec<Diagnostic>,
-) -> Option<Resolution> {
+pub fn resolution(desc: &SceneDesc<'_>, size: SizeOverride, diagnostics: &mut Vec<Diagnostic>) -> Option<Resolution> {
     let first: &ResolutionDesc = desc.resolutions.first()?;
     for extra in &desc.resolutions[1..] {
         diagnostics.push(duplicate(
@@ -257,13 +253,28 @@ mod tests {
         let (found, diagnostics) = resolution_of(huge, SizeOverride::default());
         assert_eq!((found, diagnostics.len()), (None, 2));
         for size in [
-            SizeOverride { width: Some(480), height: Some(320) },
-            SizeOverride { width: Some(480), height: None },
-            SizeOverride { width: None, height: Some(320) },
+            SizeOverride {
+                width: Some(480),
+                height: Some(320),
+            },
+            SizeOverride {
+                width: Some(480),
+                height: None,
+            },
+            SizeOverride {
+                width: None,
+                height: Some(320),
+            },
         ] {
             let (found, diagnostics) = resolution_of(huge, size);
             assert!(diagnostics.is_empty(), "{size:?}: {diagnostics:?}");
-            assert_eq!(found, Some(Resolution { width: 50000, height: 40000 }));
+            assert_eq!(
+                found,
+                Some(Resolution {
+                    width: 50000,
+                    height: 40000
+                })
+            );
             let (found, diagnostics) = resolution_of("R 0 400\n", size);
             assert_eq!((found, diagnostics.len()), (None, 1), "{size:?}: R 0 is still refused");
         }
