@@ -3,22 +3,27 @@
 
 use crate::args::{RenderArgs, TraceArgs};
 use crate::exit::{Failure, INTERRUPTED, OUTPUT_ERROR, USAGE};
-use crate::load::load_scene;
+use crate::load::load_scene_sized;
 use crate::output::PendingOutput;
 use crate::progress_bar::{interrupt_flag, TerminalProgress};
 use minirt::io::ImageFormat;
+use minirt::render::settings::ThreadChoice;
 use minirt::render::{render, PreparedScene, RenderSettings, RenderStats};
+use minirt::scene::{SizeOverride, MAX_THREADS};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
-
-/// The most threads a render uses (FORMAT.md clamps the camera's field the same way).
-const MAX_THREADS: u32 = 32;
 
 /// Runs `minirt render`.
 pub fn run(args: &RenderArgs) -> Result<(), Failure> {
     let started = Instant::now();
     let output_path = args.output.clone().unwrap_or_else(|| default_output(&args.scene.scene));
     // Check the output name before the (possibly long) read and render.
+    if names_a_directory(&output_path) {
+        return Err(Failure::new(
+            OUTPUT_ERROR,
+            format!("error: cannot write {}: is a directory", output_path.display()),
+        ));
+    }
     let format = ImageFormat::from_path(&output_path).ok_or_else(|| {
         Failure::new(
             USAGE,
@@ -28,10 +33,11 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
             ),
         )
     })?;
-    let scene = load_scene(&args.scene)?;
+    let scene = load_scene_sized(&args.scene, size_override(args))?;
     let read_time = started.elapsed();
 
     let settings = settings_for(&scene, args);
+    let threads = ThreadsUsed::new(&settings, ThreadChoice::for_scene(&scene), args.trace.threads.is_some());
     let output = PendingOutput::create(&output_path).map_err(|m| Failure::new(OUTPUT_ERROR, format!("error: {m}")))?;
 
     let prepare_started = Instant::now();
@@ -59,7 +65,10 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
     }
 
     if !args.quiet {
-        println!("{}", final_line(&written_path, &settings, &stats, render_time));
+        println!(
+            "{}",
+            final_line(&written_path, &settings, &threads, &stats, render_time)
+        );
     }
     if args.stats {
         let stages = [
@@ -68,9 +77,16 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
             ("render", render_time),
             ("write", write_time),
         ];
-        println!("{}", stats_report(&stages, &stats, render_time));
+        println!("{}", stats_report(&stages, &threads, &stats, render_time));
     }
     Ok(())
+}
+
+/// True for an existing directory, or a name ending in a path separator
+/// (`renders/`, which can only mean a directory, existing or not).
+fn names_a_directory(path: &Path) -> bool {
+    let text = path.as_os_str().to_string_lossy();
+    path.is_dir() || text.ends_with('/') || text.ends_with(std::path::MAIN_SEPARATOR)
 }
 
 /// `scenes/room.rt` → `room.png` in the current directory.
@@ -82,15 +98,17 @@ fn default_output(scene: &Path) -> PathBuf {
     PathBuf::from(format!("{stem}.png"))
 }
 
+/// `--width` and `--height`: either replaces `R`'s side, one alone keeps `R`'s aspect ratio.
+fn size_override(args: &RenderArgs) -> SizeOverride {
+    SizeOverride {
+        width: args.width,
+        height: args.height,
+    }
+}
+
 /// The scene's settings with the command line's overrides.
 fn settings_for(scene: &minirt::Scene, args: &RenderArgs) -> RenderSettings {
-    let mut settings = RenderSettings::from_scene(scene);
-    if let Some(width) = args.width {
-        settings.width = width;
-    }
-    if let Some(height) = args.height {
-        settings.height = height;
-    }
+    let mut settings = RenderSettings::from_scene_sized(scene, size_override(args));
     apply_overrides(&mut settings, &args.trace);
     settings
 }
@@ -115,10 +133,43 @@ fn rays_per_second(rays: u64, time: Duration) -> f64 {
     rays as f64 / time.as_secs_f64().max(1e-9)
 }
 
+/// The threads a render runs and, when the camera asked for more than the
+/// CPUs and was cut to them, why: `(2, " (scene asked for 32, capped at 2 CPUs)")`.
+/// `--threads` is obeyed, so it never gets a note.
+struct ThreadsUsed {
+    count: usize,
+    note: String,
+}
+
+impl ThreadsUsed {
+    fn new(settings: &RenderSettings, scene_choice: ThreadChoice, from_command_line: bool) -> ThreadsUsed {
+        let note = match scene_choice.asked {
+            Some(asked) if !from_command_line && scene_choice.is_capped() => {
+                let cpus = scene_choice.cpus;
+                format!(
+                    " (scene asked for {asked}, capped at {cpus} CPU{})",
+                    plural(cpus as u32)
+                )
+            }
+            _ => String::new(),
+        };
+        ThreadsUsed {
+            count: settings.worker_threads(),
+            note,
+        }
+    }
+}
+
 /// `room.png: 1200×800, 100 samples, 3 bounces, 2 threads, 12.34 s, 4.56 Mrays/s`.
-fn final_line(path: &Path, settings: &RenderSettings, stats: &RenderStats, render_time: Duration) -> String {
+fn final_line(
+    path: &Path,
+    settings: &RenderSettings,
+    threads: &ThreadsUsed,
+    stats: &RenderStats,
+    render_time: Duration,
+) -> String {
     format!(
-        "{}: {}×{}, {} sample{}, {} bounce{}, {} thread{}, {:.2} s, {:.2} Mrays/s",
+        "{}: {}×{}, {} sample{}, {} bounce{}, {} thread{}{}, {:.2} s, {:.2} Mrays/s",
         path.display(),
         settings.width,
         settings.height,
@@ -126,8 +177,9 @@ fn final_line(path: &Path, settings: &RenderSettings, stats: &RenderStats, rende
         plural(settings.samples),
         settings.bounces,
         plural(settings.bounces),
-        settings.threads,
-        plural(settings.threads as u32),
+        threads.count,
+        plural(threads.count as u32),
+        threads.note,
         render_time.as_secs_f64(),
         rays_per_second(stats.total_rays(), render_time) / 1e6,
     )
@@ -141,8 +193,13 @@ fn plural(n: u32) -> &'static str {
     }
 }
 
-/// The `--stats` table: time per stage, rays by kind, throughput.
-fn stats_report(stages: &[(&str, Duration)], stats: &RenderStats, render_time: Duration) -> String {
+/// The `--stats` table: time per stage, rays by kind, throughput, threads.
+fn stats_report(
+    stages: &[(&str, Duration)],
+    threads: &ThreadsUsed,
+    stats: &RenderStats,
+    render_time: Duration,
+) -> String {
     let mut lines = Vec::new();
     for (name, time) in stages {
         lines.push(format!("{name:<12}{:>10.3} s", time.as_secs_f64()));
@@ -161,5 +218,6 @@ fn stats_report(stages: &[(&str, Duration)], stats: &RenderStats, render_time: D
         "rays/s",
         rays_per_second(stats.total_rays(), render_time) / 1e6
     ));
+    lines.push(format!("{:<12}{:>12}{}", "threads", threads.count, threads.note));
     lines.join("\n")
 }

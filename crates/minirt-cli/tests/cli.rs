@@ -351,3 +351,287 @@ fn a_bare_scene_without_a_display_renders_and_says_so() {
     assert!(stderr(&out).contains("no display"), "{}", stderr(&out));
     assert!(dir.path().join("plain.png").exists());
 }
+
+#[test]
+fn width_and_height_override_an_r_above_the_limit() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "huge.rt", &format!("{SMALL_SCENE}R 50000 50000\n"));
+    let out = minirt(
+        &[
+            "render", "huge.rt", "-o", "out.png", "--width", "48", "--height", "32", "-q",
+        ],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(png_size(&dir.path().join("out.png")), (48, 32));
+    // One side alone is enough; the other follows R's aspect ratio (1:1 here).
+    let out = minirt(
+        &["render", "huge.rt", "-o", "one.png", "--width", "30", "-q"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(png_size(&dir.path().join("one.png")), (30, 30));
+    // Without an override R is still range-checked, and R 0 always is.
+    let out = minirt(&["check", "huge.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    write_scene(dir.path(), "zero.rt", &format!("{SMALL_SCENE}R 0 50\n"));
+    let out = minirt(&["render", "zero.rt", "--width", "30", "-q"], dir.path());
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+}
+
+#[test]
+fn one_of_width_and_height_keeps_the_scene_aspect_ratio() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    // No R: the 1200×800 default.
+    write_scene(dir.path(), "plain.rt", SMALL_SCENE);
+    let out = minirt(
+        &["render", "plain.rt", "-o", "w.png", "--width", "48", "-q"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(png_size(&dir.path().join("w.png")), (48, 32));
+    write_scene(dir.path(), "tall.rt", &format!("{SMALL_SCENE}R 20 40\n"));
+    let out = minirt(
+        &["render", "tall.rt", "-o", "h.png", "--height", "25", "-q"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    // 25 · 20 / 40 = 12.5, rounded to 13.
+    assert_eq!(png_size(&dir.path().join("h.png")), (13, 25));
+}
+
+#[test]
+fn a_misspelt_command_gets_a_suggestion() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "x.rt", SMALL_SCENE);
+    let out = minirt(&["rendr", "x.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert_eq!(stderr(&out), "error: unknown command 'rendr'; did you mean 'render'?\n");
+    assert!(outputs_in(dir.path()).is_empty(), "{:?}", outputs_in(dir.path()));
+    let out = minirt(&["chek", "x.rt"], dir.path());
+    assert!(stderr(&out).contains("did you mean 'check'?"), "{}", stderr(&out));
+}
+
+#[test]
+fn a_word_that_is_neither_command_nor_file_is_a_missing_scene_without_the_display_note() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = minirt(&["frobnicate"], dir.path());
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let text = stderr(&out);
+    assert!(text.contains("cannot read `frobnicate`: no such file"), "{text}");
+    assert!(!text.contains("no display"), "{text}");
+    assert!(!text.contains("did you mean"), "{text}");
+}
+
+#[test]
+fn a_file_named_like_a_misspelt_command_is_read_as_a_scene() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "rendr", SMALL_SCENE);
+    let out = minirt(&["rendr", "--width", "8", "--height", "8", "-q"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(png_size(&dir.path().join("rendr.png")), (8, 8));
+}
+
+#[test]
+fn help_lists_the_commands_and_says_how_to_see_their_flags() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = minirt(&["--help"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    for command in ["check ", "render ", "view ", "help "] {
+        assert!(
+            text.lines().any(|line| line.trim_start().starts_with(command)),
+            "no line for {command}: {text}"
+        );
+    }
+    assert!(
+        text.contains("minirt help COMMAND") && text.contains("minirt COMMAND --help"),
+        "{text}"
+    );
+    assert!(text.contains("Exit status"), "{text}");
+}
+
+#[test]
+fn render_help_explains_every_flag() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = minirt(&["render", "--help"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    for flag in [
+        "--output",
+        "--width",
+        "--height",
+        "--samples",
+        "--bounces",
+        "--threads",
+        "--camera",
+        "--strict",
+        "--quiet",
+        "--stats",
+    ] {
+        assert!(text.contains(flag), "{flag} missing: {text}");
+    }
+    // The long help says how each flag meets the scene's own fields.
+    for explanation in [
+        "aspect ratio",
+        "480x320",
+        "`R`",
+        "samples field of the camera line",
+        "bounces field of the camera line",
+        "than the machine has CPUs",
+        ".exr (linear 32-bit float)",
+        "numbered from 1",
+    ] {
+        assert!(text.contains(explanation), "{explanation:?} missing: {text}");
+    }
+    assert_eq!(stdout(&minirt(&["help", "render"], dir.path())), text);
+}
+
+#[test]
+fn threads_and_camera_zero_say_they_must_be_at_least_1() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "ok.rt", SMALL_SCENE);
+    for args in [
+        &["render", "ok.rt", "--threads", "0"][..],
+        &["render", "ok.rt", "--camera", "0"],
+        &["check", "ok.rt", "--camera", "0"],
+    ] {
+        let out = minirt(args, dir.path());
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        let text = stderr(&out);
+        assert!(
+            text.contains(&format!("invalid value '0' for '{} <N>': must be at least 1", args[2])),
+            "{text}"
+        );
+    }
+    assert!(outputs_in(dir.path()).is_empty(), "{:?}", outputs_in(dir.path()));
+}
+
+#[test]
+fn an_output_that_is_a_directory_is_refused_before_the_scene_is_read() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    std::fs::create_dir(dir.path().join("renders")).expect("mkdir");
+    // A scene with errors: refusing the output first means they are never printed.
+    write_scene(dir.path(), "bad.rt", "sph 0,0,0\n");
+    for (output, shown) in [("renders/", "renders/"), ("renders", "renders"), ("new/", "new/")] {
+        let out = minirt(&["render", "bad.rt", "-o", output], dir.path());
+        assert_eq!(out.status.code(), Some(3), "{output}: {}", stderr(&out));
+        assert_eq!(stderr(&out), format!("error: cannot write {shown}: is a directory\n"));
+    }
+    assert!(!dir.path().join("new").exists());
+    assert_eq!(std::fs::read_dir(dir.path().join("renders")).expect("dir").count(), 0);
+}
+
+/// The CPUs the binary will see (the tests run it on the same machine).
+fn cpus() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+#[test]
+fn a_scene_asking_for_more_threads_than_cpus_runs_one_per_cpu_and_says_so() {
+    let cpus = cpus();
+    if cpus >= 32 {
+        return; // 32 is the most a scene may ask for: nothing to cap on this machine.
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "many.rt", &SMALL_SCENE.replace(" 60 1 1", " 60 1 1 36"));
+    let out = minirt(
+        &["render", "many.rt", "--width", "8", "--height", "8", "--stats"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    let cpu_word = if cpus == 1 { "CPU" } else { "CPUs" };
+    let used = format!(
+        "{cpus} thread{} (scene asked for 32, capped at {cpus} {cpu_word})",
+        if cpus == 1 { "" } else { "s" }
+    );
+    let final_line = text.lines().next().unwrap_or_default();
+    assert!(final_line.contains(&format!(", {used}, ")), "{text}");
+    let stats_line = text.lines().find(|l| l.starts_with("threads")).unwrap_or_default();
+    assert!(
+        stats_line.ends_with(&format!("{cpus} (scene asked for 32, capped at {cpus} {cpu_word})")),
+        "{text}"
+    );
+    // The command line is obeyed as given, with no note.
+    let out = minirt(
+        &["render", "many.rt", "--width", "8", "--height", "8", "--threads", "3"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(stdout(&out).contains(", 3 threads, "), "{}", stdout(&out));
+    // Above 32 it is cut to 32, with a warning.
+    let out = minirt(
+        &["render", "many.rt", "--width", "8", "--height", "8", "--threads", "40"],
+        dir.path(),
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(stdout(&out).contains(", 32 threads, "), "{}", stdout(&out));
+    assert!(
+        stderr(&out).contains("warning: --threads 40 is above 32"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn the_threads_warning_is_true_when_strict_makes_it_an_error() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "many.rt", &SMALL_SCENE.replace(" 60 1 1", " 60 1 1 36"));
+    let out = minirt(&["check", "--strict", "many.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let text = stderr(&out);
+    assert!(
+        text.contains("many.rt:2:23: error: camera threads 36 is more than the 32 allowed\n"),
+        "{text}"
+    );
+    assert!(!text.contains("using 32"), "nothing is rendered under --strict: {text}");
+}
+
+#[test]
+fn check_ends_with_a_count_of_errors_and_warnings_when_the_scene_fails() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    // One error (the typo), one warning (FOV 180).
+    let scene = SMALL_SCENE
+        .replace("sp 0,0,0", "sph 0,0,0")
+        .replace(" 60 1 1", " 180 1 1");
+    write_scene(dir.path(), "typo.rt", &scene);
+    let out = minirt(&["check", "typo.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+    let text = stderr(&out);
+    assert_eq!(text.lines().last(), Some("typo.rt: 1 error, 1 warning"), "{text}");
+    assert!(stdout(&out).is_empty(), "{}", stdout(&out));
+    // Under --strict the warning is printed, and counted, as an error.
+    let out = minirt(&["check", "--strict", "typo.rt"], dir.path());
+    let text = stderr(&out);
+    assert_eq!(text.lines().last(), Some("typo.rt: 2 errors, 0 warnings"), "{text}");
+    assert!(!text.contains("warning:"), "{text}");
+
+    write_scene(dir.path(), "wide.rt", &SMALL_SCENE.replace(" 60 1 1", " 180 1 1"));
+    let out = minirt(&["check", "--strict", "wide.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(
+        stderr(&out).lines().last(),
+        Some("wide.rt: 1 error, 0 warnings"),
+        "{}",
+        stderr(&out)
+    );
+
+    let out = minirt(&["check", "missing.rt"], dir.path());
+    assert_eq!(
+        stderr(&out).lines().last(),
+        Some("missing.rt: 1 error, 0 warnings"),
+        "{}",
+        stderr(&out)
+    );
+
+    let scene = SMALL_SCENE.replace("255,0,0", "256,0,0").replace("0.8 255", "1.8 255");
+    write_scene(dir.path(), "two.rt", &scene);
+    let out = minirt(&["check", "two.rt"], dir.path());
+    assert_eq!(
+        stderr(&out).lines().last(),
+        Some("two.rt: 2 errors, 0 warnings"),
+        "{}",
+        stderr(&out)
+    );
+}

@@ -4,12 +4,13 @@
 
 use super::checks::{self, Rule};
 use super::model::{Ambient, Camera, Light, Resolution, Rgb};
+use super::SizeOverride;
 use crate::diagnostic::{Diagnostic, DiagnosticKind, Span};
 use crate::format::desc::{AmbientDesc, CameraDesc, LightDesc, ResolutionDesc, SceneDesc};
 
 /// The widest field of view rendered; 180 is clamped to it.
 pub const MAX_RENDERED_FOV: f64 = 179.9;
-/// Threads above this are clamped to it.
+/// The most threads a camera line may ask for; more is read as this, with a warning.
 pub const MAX_THREADS: u32 = 32;
 /// The largest width or height `R` accepts.
 pub const MAX_RESOLUTION: i64 = 16384;
@@ -164,11 +165,14 @@ fn resolve_camera(camera: &CameraDesc, diagnostics: &mut Vec<Diagnostic>) -> Opt
                     DiagnosticKind::ThreadsClamped,
                     Some(requested.span),
                     format!(
-                        "camera threads {} is more than {MAX_THREADS}; using {MAX_THREADS}",
+                        "camera threads {} is more than the {MAX_THREADS} allowed",
                         requested.value
                     ),
                 )
-                .with_help(format!("ask for at most {MAX_THREADS} threads")),
+                .with_help(format!(
+                    "ask for at most {MAX_THREADS} threads; without --strict, {} is read as {MAX_THREADS}",
+                    requested.value
+                )),
             );
             Some(MAX_THREADS)
         }
@@ -209,8 +213,10 @@ pub fn lights(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Vec<Li
     lights
 }
 
-/// The `R` line, if any (at most one).
-pub fn resolution(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Option<Resolution> {
+/// The `R` line, if any (at most one). Each side must be an integer in
+/// 1..=[`MAX_RESOLUTION`]; when the caller overrides the size (`size`), `R`
+/// only gives the aspect ratio, so the upper limit is not checked.
+pub fn resolution(desc: &SceneDesc<'_>, size: SizeOverride, diagnostics: &mut Vec<Diagnostic>) -> Option<Resolution> {
     let first: &ResolutionDesc = desc.resolutions.first()?;
     for extra in &desc.resolutions[1..] {
         diagnostics.push(duplicate(
@@ -220,17 +226,75 @@ pub fn resolution(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Op
             "a scene has at most one",
         ));
     }
-    let width = checks::integer(diagnostics, "resolution", "width", first.width, 1, Some(MAX_RESOLUTION));
-    let height = checks::integer(
-        diagnostics,
-        "resolution",
-        "height",
-        first.height,
-        1,
-        Some(MAX_RESOLUTION),
-    );
+    let max = size.is_none().then_some(MAX_RESOLUTION);
+    let width = checks::integer(diagnostics, "resolution", "width", first.width, 1, max);
+    let height = checks::integer(diagnostics, "resolution", "height", first.height, 1, max);
     Some(Resolution {
         width: width?,
         height: height?,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::format;
+
+    fn resolution_of(text: &str, size: SizeOverride) -> (Option<Resolution>, Vec<Diagnostic>) {
+        let mut diagnostics = Vec::new();
+        let desc = format::parse(text, &mut diagnostics);
+        let resolution = resolution(&desc, size, &mut diagnostics);
+        (resolution, diagnostics)
+    }
+
+    #[test]
+    fn an_overridden_size_lifts_only_the_upper_limit_of_r() {
+        let huge = "R 50000 40000\n";
+        let (found, diagnostics) = resolution_of(huge, SizeOverride::default());
+        assert_eq!((found, diagnostics.len()), (None, 2));
+        for size in [
+            SizeOverride {
+                width: Some(480),
+                height: Some(320),
+            },
+            SizeOverride {
+                width: Some(480),
+                height: None,
+            },
+            SizeOverride {
+                width: None,
+                height: Some(320),
+            },
+        ] {
+            let (found, diagnostics) = resolution_of(huge, size);
+            assert!(diagnostics.is_empty(), "{size:?}: {diagnostics:?}");
+            assert_eq!(
+                found,
+                Some(Resolution {
+                    width: 50000,
+                    height: 40000
+                })
+            );
+            let (found, diagnostics) = resolution_of("R 0 400\n", size);
+            assert_eq!((found, diagnostics.len()), (None, 1), "{size:?}: R 0 is still refused");
+        }
+    }
+
+    #[test]
+    fn the_threads_warning_reads_true_as_an_error_too() {
+        let mut diagnostics = Vec::new();
+        let desc = format::parse("C 0,0,0 0,0,1 70 1 1 36\n", &mut diagnostics);
+        let _ = cameras(&desc, None, &mut diagnostics);
+        let [warning] = &diagnostics[..] else {
+            panic!("one warning expected: {diagnostics:?}");
+        };
+        assert_eq!(warning.kind, DiagnosticKind::ThreadsClamped);
+        // Under --strict this is printed as an error and nothing renders, so
+        // it must not claim that 32 threads are used.
+        assert_eq!(warning.message, "camera threads 36 is more than the 32 allowed");
+        assert_eq!(
+            warning.help.as_deref(),
+            Some("ask for at most 32 threads; without --strict, 36 is read as 32")
+        );
+    }
 }
