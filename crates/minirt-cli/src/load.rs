@@ -6,7 +6,7 @@ use crate::args::SceneArgs;
 use crate::exit::{Failure, SCENE_ERRORS};
 use crate::report;
 use minirt::scene::{FileLoader, LoadOptions, SizeOverride};
-use minirt::{Scene, Severity};
+use minirt::Scene;
 
 /// Why a scene cannot be used: the report to print (`Error`, then every
 /// problem) and how many errors and warnings it lists (with `--strict`,
@@ -41,7 +41,12 @@ pub fn read_scene(args: &SceneArgs, size: SizeOverride) -> Result<Scene, ScenePr
         size_override: size,
     };
     let scene = Scene::from_file_with(&args.scene, options).map_err(|error| {
-        let (errors, warnings) = count(error.diagnostics.iter().map(|d| d.severity), args.strict);
+        let counts = error.counts();
+        let (errors, warnings) = if args.strict {
+            (counts.total(), 0)
+        } else {
+            (counts.errors, counts.warnings)
+        };
         SceneProblems {
             report: report::format_failure(&error, args.strict),
             errors,
@@ -62,16 +67,4 @@ pub fn read_scene(args: &SceneArgs, size: SizeOverride) -> Result<Scene, ScenePr
         eprint!("{text}");
     }
     Ok(scene)
-}
-
-/// (errors, warnings) among `severities`; `strict` counts warnings as errors.
-fn count(severities: impl Iterator<Item = Severity>, strict: bool) -> (usize, usize) {
-    let (mut errors, mut warnings) = (0, 0);
-    for severity in severities {
-        match severity {
-            Severity::Warning if !strict => warnings += 1,
-            _ => errors += 1,
-        }
-    }
-    (errors, warnings)
 }

@@ -25,6 +25,9 @@ pub fn format_failure(error: &SceneError, as_errors: bool) -> String {
         &error.diagnostics,
         as_errors,
     ));
+    if let Some(line) = error.omitted_line() {
+        let _ = writeln!(out, "{line}");
+    }
     out
 }
 
@@ -50,6 +53,19 @@ fn format_one(out: &mut String, file: &str, source: &str, diagnostic: &Diagnosti
     }
     if let Some(help) = &diagnostic.help {
         let _ = writeln!(out, "  = help: {help}");
+    }
+    for note in &diagnostic.notes {
+        match note.span {
+            Some(span) => {
+                let _ = writeln!(out, "{file}:{}:{}: note: {}", span.line, span.column, note.message);
+                if let Some(line) = minirt::diagnostic::source_line(source, span.line) {
+                    write_source_excerpt(out, line, span.line, span.column, span.len);
+                }
+            }
+            None => {
+                let _ = writeln!(out, "{file}: note: {}", note.message);
+            }
+        }
     }
 }
 

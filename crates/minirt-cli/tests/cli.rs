@@ -635,3 +635,35 @@ fn check_ends_with_a_count_of_errors_and_warnings_when_the_scene_fails() {
         stderr(&out)
     );
 }
+
+#[test]
+fn a_file_with_very_many_problems_lists_the_first_50_and_counts_the_rest() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut scene = String::from("A 0.2 255,255,255\nC 0,0,-5 0,0,1 60\n");
+    scene.push_str(&"sph 0,0,0 1 255,0,0\n".repeat(1000));
+    write_scene(dir.path(), "many.rt", &scene);
+    let out = minirt(&["check", "many.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+    let text = stderr(&out);
+    assert_eq!(text.matches(": error: unknown identifier").count(), 50, "{text}");
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[lines.len() - 2], "... and 950 more errors", "{text}");
+    assert_eq!(lines[lines.len() - 1], "many.rt: 1000 errors, 0 warnings");
+}
+
+#[test]
+fn a_name_in_the_wrong_slot_prints_a_note_at_its_definition() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene = format!("{SMALL_SCENE}sp 0,1,0 1 255,0,0 Check\nTC Check 0,0,0 255,255,255 1\n");
+    write_scene(dir.path(), "slot.rt", &scene);
+    let out = minirt(&["check", "slot.rt"], dir.path());
+    let text = stderr(&out);
+    assert!(
+        text.contains("slot.rt:6:20: error: `Check` is a texture, not a material"),
+        "{text}"
+    );
+    assert!(
+        text.contains("slot.rt:7:4: note: `Check` is defined here\n7 | TC Check"),
+        "{text}"
+    );
+}

@@ -89,6 +89,21 @@ pub enum DiagnosticKind {
     FileExtension,
     /// Warning: a texture that has no effect on the object it is given to.
     IneffectiveTexture,
+    /// Warning: a color component with a fraction (`127.5`) was rounded
+    /// (said once per file).
+    RoundedColor,
+    /// Warning: the scene has no object; the picture will be black.
+    NothingToRender,
+}
+
+/// A remark attached to a [`Diagnostic`] that points somewhere else in the
+/// scene (`FILE:LINE:COL: note: MESSAGE`), e.g. where a name is defined.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Note {
+    /// Where it points; `None` for a remark about the whole file.
+    pub span: Option<Span>,
+    /// What it says.
+    pub message: String,
 }
 
 /// One problem in a scene, with where it is and what to do about it.
@@ -104,6 +119,8 @@ pub struct Diagnostic {
     pub message: String,
     /// A likely fix (`did you mean `sp`?`), when there is one.
     pub help: Option<String>,
+    /// Remarks pointing at other places (where a name is defined, …).
+    pub notes: Vec<Note>,
 }
 
 impl Diagnostic {
@@ -115,6 +132,7 @@ impl Diagnostic {
             span,
             message: message.into(),
             help: None,
+            notes: Vec::new(),
         }
     }
 
@@ -126,6 +144,7 @@ impl Diagnostic {
             span,
             message: message.into(),
             help: None,
+            notes: Vec::new(),
         }
     }
 
@@ -135,9 +154,130 @@ impl Diagnostic {
         self
     }
 
+    /// The same diagnostic with a note pointing at `span`.
+    pub fn with_note(mut self, span: Option<Span>, message: impl Into<String>) -> Self {
+        self.notes.push(Note {
+            span,
+            message: message.into(),
+        });
+        self
+    }
+
     /// True for errors.
     pub fn is_error(&self) -> bool {
         self.severity == Severity::Error
+    }
+}
+
+/// How many diagnostics a [`SceneError`] lists; the rest are only counted,
+/// so a wrong file (a binary, a 1M-line typo) cannot flood the terminal.
+pub const MAX_LISTED_DIAGNOSTICS: usize = 50;
+
+/// How many diagnostics the stages keep while reading a scene (more than
+/// are listed, so that sorting by position still finds the first ones of a
+/// file whose problems were found out of order); the rest are only counted,
+/// so memory stays bounded whatever the file.
+pub const MAX_KEPT_DIAGNOSTICS: usize = 2000;
+
+/// The problems found while reading a scene: the first
+/// [`MAX_KEPT_DIAGNOSTICS`] kept, the others counted by severity.
+#[derive(Debug, Clone, Default)]
+pub struct Diagnostics {
+    kept: Vec<Diagnostic>,
+    dropped: Counts,
+}
+
+/// Numbers of errors and warnings.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Counts {
+    /// Errors.
+    pub errors: usize,
+    /// Warnings.
+    pub warnings: usize,
+}
+
+impl Counts {
+    fn add(&mut self, severity: Severity) {
+        match severity {
+            Severity::Error => self.errors += 1,
+            Severity::Warning => self.warnings += 1,
+        }
+    }
+
+    /// Errors and warnings together.
+    pub fn total(&self) -> usize {
+        self.errors + self.warnings
+    }
+}
+
+impl Diagnostics {
+    /// No problem found yet.
+    pub fn new() -> Self {
+        Diagnostics::default()
+    }
+
+    /// Records `diagnostic` (kept, or only counted once enough are kept).
+    pub fn push(&mut self, diagnostic: Diagnostic) {
+        if self.kept.len() < MAX_KEPT_DIAGNOSTICS {
+            self.kept.push(diagnostic);
+        } else {
+            self.dropped.add(diagnostic.severity);
+        }
+    }
+
+    /// Errors and warnings found so far, kept or not.
+    pub fn counts(&self) -> Counts {
+        let mut counts = self.dropped;
+        for diagnostic in &self.kept {
+            counts.add(diagnostic.severity);
+        }
+        counts
+    }
+
+    /// Errors found so far, kept or not.
+    pub fn error_count(&self) -> usize {
+        self.counts().errors
+    }
+
+    /// True when no problem was found.
+    pub fn is_empty(&self) -> bool {
+        self.kept.is_empty() && self.dropped.total() == 0
+    }
+
+    /// How many problems were found, kept or not.
+    pub fn len(&self) -> usize {
+        self.kept.len() + self.dropped.total()
+    }
+
+    /// The kept diagnostics, in the order they were found.
+    pub fn as_slice(&self) -> &[Diagnostic] {
+        &self.kept
+    }
+
+    /// The kept diagnostics.
+    pub fn iter(&self) -> std::slice::Iter<'_, Diagnostic> {
+        self.kept.iter()
+    }
+
+    /// The first [`MAX_LISTED_DIAGNOSTICS`] by position (file-wide ones
+    /// first), and the counts of all the others.
+    pub fn into_listed(mut self) -> (Vec<Diagnostic>, Counts) {
+        self.kept.sort_by_key(|d| d.span.map(|s| (s.line, s.column)));
+        let mut omitted = self.dropped;
+        if self.kept.len() > MAX_LISTED_DIAGNOSTICS {
+            for diagnostic in self.kept.drain(MAX_LISTED_DIAGNOSTICS..) {
+                omitted.add(diagnostic.severity);
+            }
+        }
+        (self.kept, omitted)
+    }
+}
+
+impl Extend<Diagnostic> for Diagnostics {
+    fn extend<I: IntoIterator<Item = Diagnostic>>(&mut self, diagnostics: I) {
+        for diagnostic in diagnostics {
+            self.push(diagnostic);
+        }
     }
 }
 
@@ -149,14 +289,54 @@ pub struct SceneError {
     pub file: String,
     /// The scene text (empty when the file could not be read).
     pub source: Arc<str>,
-    /// All problems found, errors and warnings, sorted by position.
+    /// The problems found, errors and warnings, sorted by position: the first
+    /// [`MAX_LISTED_DIAGNOSTICS`] of them.
     pub diagnostics: Vec<Diagnostic>,
+    /// The problems found beyond those listed, only counted.
+    pub omitted: Counts,
 }
 
 impl SceneError {
-    /// The error diagnostics only.
+    /// A `SceneError` listing `diagnostics` of `file` (whose text is `source`).
+    pub fn new(file: impl Into<String>, source: Arc<str>, diagnostics: Vec<Diagnostic>) -> Self {
+        SceneError {
+            file: file.into(),
+            source,
+            diagnostics,
+            omitted: Counts::default(),
+        }
+    }
+
+    /// The listed error diagnostics only.
     pub fn errors(&self) -> impl Iterator<Item = &Diagnostic> {
         self.diagnostics.iter().filter(|d| d.is_error())
+    }
+
+    /// Errors and warnings found, listed or omitted.
+    pub fn counts(&self) -> Counts {
+        let mut counts = self.omitted;
+        for diagnostic in &self.diagnostics {
+            counts.add(diagnostic.severity);
+        }
+        counts
+    }
+
+    /// The line that ends a listing whose diagnostics were cut at
+    /// [`MAX_LISTED_DIAGNOSTICS`]: `... and 999950 more errors` (and
+    /// warnings), or `None` when nothing was omitted.
+    pub fn omitted_line(&self) -> Option<String> {
+        let Counts { errors, warnings } = self.omitted;
+        let plural = |n: usize, one: &str, many: &str| format!("{n} more {}", if n == 1 { one } else { many });
+        match (errors, warnings) {
+            (0, 0) => None,
+            (errors, 0) => Some(format!("... and {}", plural(errors, "error", "errors"))),
+            (0, warnings) => Some(format!("... and {}", plural(warnings, "warning", "warnings"))),
+            (errors, warnings) => Some(format!(
+                "... and {} and {}",
+                plural(errors, "error", "errors"),
+                plural(warnings, "warning", "warnings")
+            )),
+        }
     }
 
     /// The text of 1-based `line` of the source, without its line ending.
@@ -186,6 +366,15 @@ impl fmt::Display for SceneError {
             if let Some(help) = &d.help {
                 writeln!(f, "  help: {help}")?;
             }
+            for note in &d.notes {
+                match note.span {
+                    Some(s) => writeln!(f, "{}:{}:{}: note: {}", self.file, s.line, s.column, note.message)?,
+                    None => writeln!(f, "{}: note: {}", self.file, note.message)?,
+                }
+            }
+        }
+        if let Some(line) = self.omitted_line() {
+            writeln!(f, "{line}")?;
         }
         Ok(())
     }

@@ -43,44 +43,95 @@ pub fn shown(text: &str) -> String {
     }
 }
 
-/// A Number: decimal integer or float with optional sign, fraction and
-/// exponent. `nan`, `inf`, hex and values too large for f64 are refused.
-pub fn number(text: &str) -> Result<f64, Problem> {
+/// Numbers of this magnitude or more are refused as too large: no scene
+/// means them, f32 geometry cannot hold them, and the 42 parser testers
+/// refuse them (2³¹).
+pub const TOO_LARGE: f64 = 2_147_483_648.0;
+
+/// Why a field is not a valid Number or integer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NumberFault {
+    /// Not a decimal number at all (`abc`, `1.2.3`, empty).
+    NotANumber,
+    /// `nan`, `inf` and their spellings.
+    NotFinite,
+    /// `0x…`.
+    Hex,
+    /// Magnitude [`TOO_LARGE`] or more (or beyond f64).
+    TooLarge,
+    /// A fraction or exponent where an integer is required.
+    NotAnInteger,
+}
+
+impl NumberFault {
+    /// Why `text` is not a valid Number: the fault of `text`, which the caller
+    /// found unreadable or out of range.
+    fn of(text: &str) -> NumberFault {
+        let unsigned = text.strip_prefix(['+', '-']).unwrap_or(text);
+        let lower = unsigned.to_ascii_lowercase();
+        if lower.starts_with("nan") || lower.starts_with("inf") {
+            NumberFault::NotFinite
+        } else if lower.starts_with("0x") {
+            NumberFault::Hex
+        } else {
+            NumberFault::NotANumber
+        }
+    }
+
+    /// The diagnostic kind it is reported as.
+    pub fn kind(self) -> DiagnosticKind {
+        match self {
+            NumberFault::NotAnInteger => DiagnosticKind::NotAnInteger,
+            _ => DiagnosticKind::MalformedNumber,
+        }
+    }
+
+    /// "must be a number, found `x`": the rest of "<element> <field> …".
+    fn detail(self, text: &str) -> String {
+        let text = shown(text);
+        match self {
+            NumberFault::NotANumber => format!("must be a number, found `{text}`"),
+            NumberFault::NotFinite => format!("must be a finite number, found `{text}`"),
+            NumberFault::Hex => format!("must be a decimal number (hex is not accepted), found `{text}`"),
+            NumberFault::TooLarge => {
+                format!("is too large: numbers must be smaller than 2147483648 (2^31) in magnitude, found `{text}`")
+            }
+            NumberFault::NotAnInteger => format!("must be a whole number, found `{text}`"),
+        }
+    }
+
+    /// The same said of a quoted part ("`x` is not a number").
+    fn tail(self) -> &'static str {
+        match self {
+            NumberFault::NotANumber | NumberFault::Hex => "is not a number",
+            NumberFault::NotFinite => "is not a finite number",
+            NumberFault::TooLarge => "is too large (2^31 or more)",
+            NumberFault::NotAnInteger => "is not a whole number",
+        }
+    }
+
+    fn problem(self, text: &str) -> Problem {
+        Problem::new(self.kind(), self.detail(text))
+    }
+}
+
+/// A Number, or why not.
+fn read_number(text: &str) -> Result<f64, NumberFault> {
     let unsigned = text.strip_prefix(['+', '-']).unwrap_or(text);
     if matches!(unsigned.as_bytes().first(), Some(b'0'..=b'9' | b'.')) {
         if let Ok(value) = text.parse::<f64>() {
-            if value.is_finite() {
-                return Ok(value);
-            }
-            return Err(Problem::new(
-                DiagnosticKind::MalformedNumber,
-                format!("is too large to be a number, found `{}`", shown(text)),
-            ));
+            return if value.abs() < TOO_LARGE {
+                Ok(value)
+            } else {
+                Err(NumberFault::TooLarge)
+            };
         }
     }
-    Err(number_problem(text))
+    Err(NumberFault::of(text))
 }
 
-/// Why `text` (already known not to be a valid Number) is refused.
-fn number_problem(text: &str) -> Problem {
-    let unsigned = text.strip_prefix(['+', '-']).unwrap_or(text);
-    let lower = unsigned.to_ascii_lowercase();
-    let detail = if lower.starts_with("nan") || lower.starts_with("inf") {
-        format!("must be a finite number, found `{}`", shown(text))
-    } else if lower.starts_with("0x") {
-        format!(
-            "must be a decimal number (hex is not accepted), found `{}`",
-            shown(text)
-        )
-    } else {
-        format!("must be a number, found `{}`", shown(text))
-    };
-    Problem::new(DiagnosticKind::MalformedNumber, detail)
-}
-
-/// An integer: optional sign and decimal digits. Values beyond i64 saturate
-/// (every integer field has a range far inside i64, so the range check refuses them).
-pub fn integer(text: &str) -> Result<i64, Problem> {
+/// An integer, or why not.
+fn read_integer(text: &str) -> Result<i64, NumberFault> {
     let (negative, digits) = match text.as_bytes().first() {
         Some(b'-') => (true, &text[1..]),
         Some(b'+') => (false, &text[1..]),
@@ -90,15 +141,27 @@ pub fn integer(text: &str) -> Result<i64, Problem> {
         let magnitude = digits.bytes().fold(0i64, |acc, b| {
             acc.saturating_mul(10).saturating_add(i64::from(b - b'0'))
         });
-        return Ok(if negative { -magnitude } else { magnitude });
+        return if (magnitude as f64) < TOO_LARGE {
+            Ok(if negative { -magnitude } else { magnitude })
+        } else {
+            Err(NumberFault::TooLarge)
+        };
     }
-    if number(text).is_ok() {
-        return Err(Problem::new(
-            DiagnosticKind::NotAnInteger,
-            format!("must be a whole number, found `{}`", shown(text)),
-        ));
+    match read_number(text) {
+        Ok(_) => Err(NumberFault::NotAnInteger),
+        Err(fault) => Err(fault),
     }
-    Err(number_problem(text))
+}
+
+/// A Number: decimal integer or float with optional sign, fraction and
+/// exponent, of magnitude below 2³¹. `nan`, `inf`, hex and larger values are refused.
+pub fn number(text: &str) -> Result<f64, Problem> {
+    read_number(text).map_err(|fault| fault.problem(text))
+}
+
+/// An integer: optional sign and decimal digits, of magnitude below 2³¹.
+pub fn integer(text: &str) -> Result<i64, Problem> {
+    read_integer(text).map_err(|fault| fault.problem(text))
 }
 
 /// The parts of a comma-joined field: where its first two commas are, how
@@ -167,28 +230,14 @@ pub fn vector(text: &str) -> Result<[f64; 3], Problem> {
         .map_err(|detail| Problem::new(DiagnosticKind::MalformedVector, detail))?;
     let mut values = [0.0; 3];
     for (value, part) in values.iter_mut().zip(parts) {
-        *value = number(part).map_err(|problem| {
+        *value = read_number(part).map_err(|fault| {
             Problem::new(
                 DiagnosticKind::MalformedVector,
-                format!(
-                    "must be three numbers `x,y,z`, but `{}` {}",
-                    shown(part),
-                    detail_tail(&problem)
-                ),
+                format!("must be three numbers `x,y,z`, but `{}` {}", shown(part), fault.tail()),
             )
         })?;
     }
     Ok(values)
-}
-
-/// "found `x`" details rephrased to follow a quoted part ("is not a number").
-fn detail_tail(problem: &Problem) -> &'static str {
-    match problem.kind {
-        DiagnosticKind::NotAnInteger => "is not a whole number",
-        _ if problem.detail.contains("finite") => "is not a finite number",
-        _ if problem.detail.contains("too large") => "is too large",
-        _ => "is not a number",
-    }
 }
 
 /// `text` with every blank removed.
@@ -196,40 +245,56 @@ fn without_blanks(text: &str) -> String {
     text.chars().filter(|c| *c != ' ' && *c != '\t').collect()
 }
 
-/// An RGB: three integers in 0..=255 joined by commas (`255,128,0`).
-pub fn color(text: &str) -> Result<Rgb, Problem> {
+/// How far from an integer a color component may be and still count as
+/// that integer silently (exporters write `234.000015`).
+pub const COLOR_SNAP: f64 = 0.01;
+
+/// A color as read: its value, and whether a component had a fraction that
+/// had to be rounded (reported once per file as a warning).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ReadColor {
+    /// The channels, each rounded to the nearest integer.
+    pub rgb: Rgb,
+    /// True when a component was more than [`COLOR_SNAP`] from an integer.
+    pub rounded: bool,
+}
+
+/// An RGB: three numbers in 0..=255 joined by commas (`255,128,0`).
+/// Decimals are accepted (`255.000000,183.0,186.0`): a component within
+/// [`COLOR_SNAP`] of an integer is that integer; another fraction is rounded
+/// to the nearest integer and the color is marked `rounded`.
+pub fn color(text: &str) -> Result<ReadColor, Problem> {
     let malformed = |detail: String| Problem::new(DiagnosticKind::MalformedColor, detail);
     let commas = comma_parts(text);
     if commas.blank {
         return Err(malformed(format!("has blanks after its commas: `{}`", shown(text)))
             .with_help(format!("{BLANKS_AFTER_COMMAS}: `{}`", shown(&without_blanks(text)))));
     }
-    let parts = three_parts(text, &commas, "three integers in 0..=255", "r,g,b").map_err(malformed)?;
+    let parts = three_parts(text, &commas, "three numbers in 0..=255", "r,g,b").map_err(malformed)?;
     let mut channels = [0u8; 3];
+    let mut rounded = false;
     for (channel, part) in channels.iter_mut().zip(parts) {
-        *channel = match integer(part) {
-            Ok(value) => u8::try_from(value).map_err(|_| {
-                malformed(format!(
-                    "must be `r,g,b` with each in 0..=255, but `{}` is out of range",
-                    shown(part)
-                ))
-            })?,
-            Err(problem) if problem.kind == DiagnosticKind::NotAnInteger => {
-                return Err(malformed(format!(
-                    "must be `r,g,b` with integers in 0..=255, but `{}` is a fraction",
-                    shown(part)
-                ))
-                .with_help("colors are whole numbers from 0 to 255, e.g. `255,128,0`"));
-            }
-            Err(_) => {
-                return Err(malformed(format!(
-                    "must be `r,g,b` with integers in 0..=255, but `{}` is not a number",
-                    shown(part)
-                )))
-            }
-        };
+        let value = read_number(part).map_err(|fault| {
+            malformed(format!(
+                "must be `r,g,b` with each in 0..=255, but `{}` {}",
+                shown(part),
+                fault.tail()
+            ))
+        })?;
+        if !(-COLOR_SNAP..=255.0 + COLOR_SNAP).contains(&value) {
+            return Err(malformed(format!(
+                "must be `r,g,b` with each in 0..=255, but `{}` is out of range",
+                shown(part)
+            )));
+        }
+        let nearest = value.round();
+        rounded |= (value - nearest).abs() > COLOR_SNAP;
+        *channel = nearest.clamp(0.0, 255.0) as u8;
     }
-    Ok(Rgb(channels))
+    Ok(ReadColor {
+        rgb: Rgb(channels),
+        rounded,
+    })
 }
 
 /// A Name: 1–50 characters, not starting with a digit or a sign.
@@ -288,13 +353,29 @@ mod tests {
         ] {
             assert_eq!(number(text), Ok(value), "{text}");
         }
-        assert_eq!(number("1e308"), Ok(1e308));
+        assert_eq!(number("2147483647.9"), Ok(2147483647.9));
+        assert_eq!(number("-2147483647"), Ok(-2147483647.0));
+    }
+
+    #[test]
+    fn magnitudes_of_two_to_the_31_or_more_are_too_large() {
+        for text in ["2147483648.0", "-2147483648", "-1e19", "2.1e17", "1e308", "1e400"] {
+            let problem = number(text).expect_err(text);
+            assert_eq!(problem.kind, MalformedNumber, "{text}");
+            assert!(problem.detail.contains("too large"), "{text}: {}", problem.detail);
+        }
+        assert!(integer("2147483648").unwrap_err().detail.contains("too large"));
+        assert!(integer("99999999999999999999999")
+            .unwrap_err()
+            .detail
+            .contains("too large"));
+        assert!(vector("0,2147483648.0,0").unwrap_err().detail.contains("too large"));
     }
 
     #[test]
     fn non_finite_hex_and_garbage_are_refused() {
         for text in [
-            "nan", "NaN", "inf", "-inf", "infinity", "1e400", "0x10", "abc", "", "1.2.3", "--1", "1,2",
+            "nan", "NaN", "inf", "-inf", "infinity", "0x10", "abc", "", "1.2.3", "--1", "1,2",
         ] {
             assert_eq!(kind(number(text)), MalformedNumber, "{text}");
         }
@@ -303,13 +384,12 @@ mod tests {
     }
 
     #[test]
-    fn integers_refuse_fractions_and_saturate() {
+    fn integers_refuse_fractions() {
         assert_eq!(integer("200"), Ok(200));
         assert_eq!(integer("-3"), Ok(-3));
         assert_eq!(kind(integer("2.5")), NotAnInteger);
         assert_eq!(kind(integer("1e3")), NotAnInteger);
         assert_eq!(kind(integer("x")), MalformedNumber);
-        assert_eq!(integer("99999999999999999999999"), Ok(i64::MAX));
     }
 
     #[test]
@@ -325,13 +405,49 @@ mod tests {
     }
 
     #[test]
-    fn colors_are_three_bytes() {
-        assert_eq!(color("255,128,0"), Ok(Rgb([255, 128, 0])));
-        for text in ["255.0,0,0", "256,0,0", "-1,0,0", "1,2", "a,b,c", "1,2,3,4"] {
+    fn colors_are_three_numbers_in_0_to_255() {
+        let exact = |rgb: [u8; 3]| {
+            Ok(ReadColor {
+                rgb: Rgb(rgb),
+                rounded: false,
+            })
+        };
+        assert_eq!(color("255,128,0"), exact([255, 128, 0]));
+        for text in [
+            "256,0,0",
+            "-1,0,0",
+            "255.5,0,0",
+            "1,2",
+            "a,b,c",
+            "1,2,3,4",
+            "1,nan,0",
+            "1,2147483648,0",
+        ] {
             assert_eq!(kind(color(text)), MalformedColor, "{text}");
         }
-        assert!(color("255.0,0,0").unwrap_err().detail.contains("fraction"));
         assert!(color("300,0,0").unwrap_err().detail.contains("out of range"));
+    }
+
+    #[test]
+    fn decimal_colors_snap_to_near_integers_and_round_other_fractions() {
+        let read = |text| color(text).expect(text);
+        assert_eq!(read("255.000000,183.000000,186.000000").rgb, Rgb([255, 183, 186]));
+        assert!(!read("255.000000,183.000000,186.000000").rounded);
+        assert_eq!(
+            read("234.000015,0.004,254.996"),
+            ReadColor {
+                rgb: Rgb([234, 0, 255]),
+                rounded: false
+            }
+        );
+        assert_eq!(
+            read("127.5,10.2,0"),
+            ReadColor {
+                rgb: Rgb([128, 10, 0]),
+                rounded: true
+            }
+        );
+        assert_eq!(read("255.009,0,-0.009").rgb, Rgb([255, 0, 0]));
     }
 
     #[test]

@@ -20,10 +20,10 @@ mod scene_wide;
 
 pub use desc::{SceneDesc, Spanned};
 
-use crate::diagnostic::{Diagnostic, DiagnosticKind};
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics};
 use desc::Unreadable;
 use identifiers::Element;
-use reader::LineReader;
+use reader::{LineReader, RoundedColors};
 
 /// What an element function returns: `Ok` when the element was stored,
 /// `Err(name)` when the line had errors (with the name it defines, if readable).
@@ -32,8 +32,9 @@ type ElementResult<'a> = Result<(), Option<&'a str>>;
 /// Parses scene `text` into its elements. Problems are appended to
 /// `diagnostics`; elements with problems are left out of the result (and
 /// listed in [`SceneDesc::unreadable`]).
-pub fn parse<'a>(text: &'a str, diagnostics: &mut Vec<Diagnostic>) -> SceneDesc<'a> {
+pub fn parse<'a>(text: &'a str, diagnostics: &mut Diagnostics) -> SceneDesc<'a> {
     let mut desc = SceneDesc::default();
+    let mut rounded_colors = RoundedColors::default();
     for line in lexer::lines(text) {
         desc.element_lines += 1;
         let mut fields = line.fields();
@@ -42,7 +43,14 @@ pub fn parse<'a>(text: &'a str, diagnostics: &mut Vec<Diagnostic>) -> SceneDesc<
             diagnostics.push(unknown_identifier(first.text, first.span));
             continue;
         };
-        let reader = LineReader::new(fields, first.span, identifier.name, identifier.syntax, diagnostics);
+        let reader = LineReader::new(
+            fields,
+            first.span,
+            identifier.name,
+            identifier.syntax,
+            diagnostics,
+            &mut rounded_colors,
+        );
         let span = first.span;
         let result = match identifier.element {
             Element::Ambient => scene_wide::ambient(reader, span, &mut desc),
@@ -69,6 +77,9 @@ pub fn parse<'a>(text: &'a str, diagnostics: &mut Vec<Diagnostic>) -> SceneDesc<
                 name,
             });
         }
+    }
+    if let Some(warning) = rounded_colors.warning() {
+        diagnostics.push(warning);
     }
     desc
 }

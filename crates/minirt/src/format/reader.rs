@@ -5,9 +5,9 @@
 //! only when all of them were readable.
 
 use super::desc::{NameRange, SceneDesc, Spanned};
-use super::fields::{self, shown, Problem, BLANKS_AFTER_COMMAS};
+use super::fields::{self, shown, Problem, ReadColor, BLANKS_AFTER_COMMAS};
 use super::lexer::{Field, Fields};
-use crate::diagnostic::{Diagnostic, DiagnosticKind, Span};
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span};
 use crate::scene::Rgb;
 
 /// Cursor over the fields after an element's identifier.
@@ -23,7 +23,44 @@ pub struct LineReader<'a, 'd> {
     failed: bool,
     /// Set once a missing field has been reported (only the first is).
     missing: bool,
-    diagnostics: &'d mut Vec<Diagnostic>,
+    diagnostics: &'d mut Diagnostics,
+    rounded_colors: &'d mut RoundedColors,
+}
+
+/// The colors of a file whose fractions were rounded (`127.5,0,0`): said
+/// once per file, at the first, with the count of the others.
+#[derive(Debug, Default)]
+pub struct RoundedColors {
+    first: Option<(Span, String, ReadColor)>,
+    count: usize,
+}
+
+impl RoundedColors {
+    fn record(&mut self, span: Span, text: &str, color: ReadColor) {
+        if color.rounded {
+            self.count += 1;
+            self.first.get_or_insert_with(|| (span, shown(text), color));
+        }
+    }
+
+    /// The one warning for the file, if any color was rounded.
+    pub fn warning(&self) -> Option<Diagnostic> {
+        let (span, text, color) = self.first.as_ref()?;
+        let [r, g, b] = color.rgb.0;
+        let others = match self.count {
+            1 => String::new(),
+            2 => "; 1 more color in this file was rounded too".to_string(),
+            n => format!("; {} more colors in this file were rounded too", n - 1),
+        };
+        Some(
+            Diagnostic::warning(
+                DiagnosticKind::RoundedColor,
+                Some(*span),
+                format!("color `{text}` has fractions; rounded to `{r},{g},{b}`{others}"),
+            )
+            .with_help("colors are whole numbers from 0 to 255 (fractions within 0.01 of one are taken silently)"),
+        )
+    }
 }
 
 impl<'a, 'd> LineReader<'a, 'd> {
@@ -33,7 +70,8 @@ impl<'a, 'd> LineReader<'a, 'd> {
         identifier: Span,
         element: &'static str,
         syntax: &'static str,
-        diagnostics: &'d mut Vec<Diagnostic>,
+        diagnostics: &'d mut Diagnostics,
+        rounded_colors: &'d mut RoundedColors,
     ) -> Self {
         LineReader {
             fields,
@@ -43,6 +81,7 @@ impl<'a, 'd> LineReader<'a, 'd> {
             failed: false,
             missing: false,
             diagnostics,
+            rounded_colors,
         }
     }
 
@@ -154,15 +193,21 @@ impl<'a, 'd> LineReader<'a, 'd> {
     /// A required RGB.
     pub fn color(&mut self, field: &str) -> Option<Spanned<Rgb>> {
         let found = self.required(field)?;
-        let found = self.joined(found);
-        self.typed(field, found, fields::color)
+        self.color_from(field, found)
     }
 
     /// An optional RGB.
     pub fn optional_color(&mut self, field: &str) -> Option<Spanned<Rgb>> {
         let found = self.next()?;
+        self.color_from(field, found)
+    }
+
+    /// The RGB starting at `found`, noting a rounded one.
+    fn color_from(&mut self, field: &str, found: Field<'a>) -> Option<Spanned<Rgb>> {
         let found = self.joined(found);
-        self.typed(field, found, fields::color)
+        let color = self.typed(field, found, fields::color)?;
+        self.rounded_colors.record(color.span, found.text, color.value);
+        Some(Spanned::new(color.value.rgb, color.span))
     }
 
     /// A required Name.
@@ -193,9 +238,62 @@ impl<'a, 'd> LineReader<'a, 'd> {
         }
     }
 
+    /// When the next field is not a color but a later one on the line is
+    /// (`pl 0,0,0 0,1,0 32 0.7 0 38,18,83`, another project's bonus syntax
+    /// with numbers before the color), reports that once — the fields before
+    /// the color and what the line should look like — skips the rest of the
+    /// line and returns true.
+    fn misplaced_color(&mut self) -> bool {
+        let mut look = self.fields.clone();
+        let Some(first) = look.next() else { return false };
+        if fields::color(first.text).is_ok() {
+            return false;
+        }
+        let mut before = vec![first];
+        let color = loop {
+            let Some(next) = look.next() else { return false };
+            if fields::comma_count(next.text) == 2 && fields::color(next.text).is_ok() {
+                break next;
+            }
+            before.push(next);
+        };
+        let last = before[before.len() - 1];
+        let span = Span::new(
+            first.span.line,
+            first.span.column,
+            last.span.column + last.span.len - first.span.column,
+        );
+        let texts: Vec<&str> = before.iter().map(|field| field.text).collect();
+        let count = before.len();
+        self.failed = true;
+        self.diagnostics.push(
+            Diagnostic::error(
+                DiagnosticKind::ExtraField,
+                Some(span),
+                format!(
+                    "{} has {count} unexpected field{} (`{}`) before its color `{}`",
+                    self.element,
+                    if count == 1 { "" } else { "s" },
+                    shown(&texts.join(" ")),
+                    shown(color.text)
+                ),
+            )
+            .with_help(format!(
+                "the line reads `{}`; reflection, shininess and the like go into a material \
+                 (`M name rgb reflection` or `MA name rgb reflection diffuse specular shininess`) whose name follows the color",
+                self.syntax
+            )),
+        );
+        while self.next().is_some() {}
+        true
+    }
+
     /// An object's `rgb [material] [texture] [texture]`: the color, and the
     /// names appended to `desc.object_names`.
     pub fn appearance(&mut self, desc: &mut SceneDesc<'a>) -> Option<(Spanned<Rgb>, NameRange)> {
+        if self.misplaced_color() {
+            return None;
+        }
         let color = self.color("color");
         let start = desc.object_names.len();
         let mut count = 0u8;

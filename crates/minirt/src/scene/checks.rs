@@ -1,7 +1,7 @@
 //! Range and direction checks shared by the resolver: each turns a written
 //! value into a valid one or an error naming the element, field and value.
 
-use crate::diagnostic::{Diagnostic, DiagnosticKind};
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics};
 use crate::format::Spanned;
 use glam::DVec3;
 
@@ -52,7 +52,7 @@ pub fn vector_text(v: [f64; 3]) -> String {
 
 /// `value` if it follows `rule`, else an `OutOfRange` error.
 pub fn number(
-    diagnostics: &mut Vec<Diagnostic>,
+    diagnostics: &mut Diagnostics,
     element: &str,
     field: &str,
     value: Spanned<f64>,
@@ -75,7 +75,7 @@ pub fn number(
 
 /// `value` as u32 if it lies in `min..=max` (`max` None: no upper bound), else an `OutOfRange` error.
 pub fn integer(
-    diagnostics: &mut Vec<Diagnostic>,
+    diagnostics: &mut Diagnostics,
     element: &str,
     field: &str,
     value: Spanned<i64>,
@@ -105,12 +105,7 @@ pub fn integer(
 }
 
 /// A direction as written, normalized: every component in [−1, 1], not all zero.
-pub fn direction(
-    diagnostics: &mut Vec<Diagnostic>,
-    element: &str,
-    field: &str,
-    value: Spanned<[f64; 3]>,
-) -> Option<DVec3> {
+pub fn direction(diagnostics: &mut Diagnostics, element: &str, field: &str, value: Spanned<[f64; 3]>) -> Option<DVec3> {
     let written = DVec3::from_array(value.value);
     if value.value.iter().any(|c| !(-1.0..=1.0).contains(c)) {
         diagnostics.push(
@@ -157,11 +152,11 @@ mod tests {
 
     #[test]
     fn rules_and_messages() {
-        let mut d = Vec::new();
+        let mut d = Diagnostics::new();
         assert_eq!(number(&mut d, "sphere", "diameter", at(2.0), Rule::Positive), Some(2.0));
         assert_eq!(number(&mut d, "sphere", "diameter", at(-3.0), Rule::Positive), None);
-        assert_eq!(d[0].message, "sphere diameter must be > 0, found -3");
-        assert_eq!(d[0].kind, DiagnosticKind::OutOfRange);
+        assert_eq!(d.as_slice()[0].message, "sphere diameter must be > 0, found -3");
+        assert_eq!(d.as_slice()[0].kind, DiagnosticKind::OutOfRange);
         assert_eq!(number(&mut d, "light", "intensity", at(1.0), Rule::Unit), Some(1.0));
         assert_eq!(number(&mut d, "light", "intensity", at(1.5), Rule::Unit), None);
         assert_eq!(
@@ -170,12 +165,12 @@ mod tests {
         );
         assert_eq!(number(&mut d, "camera", "fov", at(0.0), Rule::UpTo(180.0)), None);
         assert_eq!(number(&mut d, "sphere", "diameter", at(-1e308), Rule::Positive), None);
-        assert!(d.last().is_some_and(|e| e.message.ends_with("found -1e308")));
+        assert!(d.as_slice().last().is_some_and(|e| e.message.ends_with("found -1e308")));
     }
 
     #[test]
     fn integers() {
-        let mut d = Vec::new();
+        let mut d = Diagnostics::new();
         assert_eq!(
             integer(&mut d, "camera", "samples", at(4096), 1, Some(4096)),
             Some(4096)
@@ -186,12 +181,12 @@ mod tests {
         );
         assert_eq!(integer(&mut d, "camera", "threads", at(i64::MAX), 1, None), None);
         assert_eq!(d.len(), 2);
-        assert!(d[0].message.contains("1..=4096, found 1000000000"));
+        assert!(d.as_slice()[0].message.contains("1..=4096, found 1000000000"));
     }
 
     #[test]
     fn directions_are_normalized_or_refused() {
-        let mut d = Vec::new();
+        let mut d = Diagnostics::new();
         let unit = direction(&mut d, "plane", "normal", at([0.0, 1.0, 1.0])).unwrap();
         assert!((unit.length() - 1.0).abs() < 1e-12);
         assert!(direction(&mut d, "plane", "normal", at([0.0, 0.0, 0.0])).is_none());

@@ -104,6 +104,6 @@ impl Scene {
     /// success the scene's warnings are in [`Scene::warnings`]; on failure
     /// every error and warning is in the [`SceneError`], sorted by position.
     pub fn from_str_with(text: &str, name: &str, options: LoadOptions<'_>) -> Result<Scene, SceneError> {
-        read::from_text(text, name, options, Vec::new())
+        read::from_text(text, name, options, crate::diagnostic::Diagnostics::new())
     }
 }

@@ -7,7 +7,7 @@
 use super::checks::{self, Rule};
 use super::images::{self, ImageCache};
 use super::model::{BumpId, BumpMap, Material, MaterialId, Texture, TextureId, TextureKind};
-use crate::diagnostic::{Diagnostic, DiagnosticKind, Span};
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span};
 use crate::format::desc::{MaterialDesc, SceneDesc, TextureDesc, TextureDescKind};
 use crate::format::identifiers::edit_distance;
 use crate::format::Spanned;
@@ -33,6 +33,10 @@ pub struct Names<'a> {
     material_order: Vec<&'a str>,
     textures: HashMap<&'a str, TextureRef>,
     texture_order: Vec<&'a str>,
+    /// Where each material name is defined (its first definition).
+    material_spans: HashMap<&'a str, Span>,
+    /// Where each texture or bump-map name is defined (its first definition).
+    texture_spans: HashMap<&'a str, Span>,
     /// Names of lines that could not be read: using them reports nothing more.
     unreadable: Vec<&'a str>,
     /// The resolved materials.
@@ -57,24 +61,25 @@ fn duplicate_name(what: &str, name: Spanned<&str>, first_line: u32) -> Diagnosti
 
 impl<'a> Names<'a> {
     /// Resolves every material and texture line of `desc`, loading images through `images`.
-    pub fn resolve(desc: &SceneDesc<'a>, images: &mut ImageCache<'_>, diagnostics: &mut Vec<Diagnostic>) -> Self {
+    pub fn resolve(desc: &SceneDesc<'a>, images: &mut ImageCache<'_>, diagnostics: &mut Diagnostics) -> Self {
         let mut names = Names {
             materials: HashMap::new(),
             material_order: Vec::new(),
             textures: HashMap::new(),
             texture_order: Vec::new(),
+            material_spans: HashMap::new(),
+            texture_spans: HashMap::new(),
             unreadable: desc.unreadable.iter().filter_map(|u| u.name).collect(),
             resolved_materials: Vec::new(),
             resolved_textures: Vec::new(),
             resolved_bumps: Vec::new(),
         };
-        let mut first_lines: HashMap<&str, u32> = HashMap::new();
         for material in &desc.materials {
-            if let Some(line) = first_lines.get(material.name.value) {
-                diagnostics.push(duplicate_name("material", material.name, *line));
+            if let Some(first) = names.material_spans.get(material.name.value) {
+                diagnostics.push(duplicate_name("material", material.name, first.line));
                 continue;
             }
-            first_lines.insert(material.name.value, material.span.line);
+            names.material_spans.insert(material.name.value, material.name.span);
             let id = resolve_material(material, diagnostics).and_then(|m| {
                 let id = MaterialId(u32::try_from(names.resolved_materials.len()).ok()?);
                 names.resolved_materials.push(m);
@@ -83,13 +88,16 @@ impl<'a> Names<'a> {
             names.materials.insert(material.name.value, id);
             names.material_order.push(material.name.value);
         }
-        first_lines.clear();
         for texture in &desc.textures {
-            if let Some(line) = first_lines.get(texture.name.value) {
-                diagnostics.push(duplicate_name(texture_kind_word(&texture.kind), texture.name, *line));
+            if let Some(first) = names.texture_spans.get(texture.name.value) {
+                diagnostics.push(duplicate_name(
+                    texture_kind_word(&texture.kind),
+                    texture.name,
+                    first.line,
+                ));
                 continue;
             }
-            first_lines.insert(texture.name.value, texture.span.line);
+            names.texture_spans.insert(texture.name.value, texture.name.span);
             let reference = names.resolve_texture(texture, images, diagnostics);
             names.textures.insert(texture.name.value, reference);
             names.texture_order.push(texture.name.value);
@@ -102,11 +110,11 @@ impl<'a> Names<'a> {
         &mut self,
         texture: &TextureDesc<'a>,
         images: &mut ImageCache<'_>,
-        diagnostics: &mut Vec<Diagnostic>,
+        diagnostics: &mut Diagnostics,
     ) -> TextureRef {
         let element = texture.kind.element();
         let name = texture.name.value.to_string();
-        let mut image_at = |path: Spanned<&str>, diagnostics: &mut Vec<Diagnostic>| match images.get(path.value) {
+        let mut image_at = |path: Spanned<&str>, diagnostics: &mut Diagnostics| match images.get(path.value) {
             Ok(id) => Some(id),
             Err(why) => {
                 diagnostics.push(Diagnostic::error(
@@ -188,12 +196,7 @@ impl<'a> Names<'a> {
     }
 
     /// Resolves an object's names. `Err(())` after reporting a problem.
-    pub fn slots(
-        &self,
-        element: &str,
-        names: &[Spanned<&'a str>],
-        diagnostics: &mut Vec<Diagnostic>,
-    ) -> Result<Slots, ()> {
+    pub fn slots(&self, element: &str, names: &[Spanned<&'a str>], diagnostics: &mut Diagnostics) -> Result<Slots, ()> {
         let mut slots = Slots::default();
         let mut ok = true;
         let Some((material, textures)) = names.split_first() else {
@@ -214,7 +217,11 @@ impl<'a> Names<'a> {
                         .with_help(format!(
                             "the first name after the color is the material; {}",
                             self.material_list("put one before it")
-                        )),
+                        ))
+                        .with_note(
+                            self.texture_spans.get(material.value).copied(),
+                            format!("`{}` is defined here", material.value),
+                        ),
                     );
                 } else if !self.unreadable.contains(&material.value) {
                     diagnostics.push(self.undefined(element, "material", *material, &self.material_order));
@@ -262,7 +269,11 @@ impl<'a> Names<'a> {
                                 Some(texture.span),
                                 format!("`{}` is a material, not a texture", texture.value),
                             )
-                            .with_help("an object takes one material, right after its color, then its textures"),
+                            .with_help("an object takes one material, right after its color, then its textures")
+                            .with_note(
+                                self.material_spans.get(texture.value).copied(),
+                                format!("`{}` is defined here", texture.value),
+                            ),
                         );
                     } else if !self.unreadable.contains(&texture.value) {
                         diagnostics.push(self.undefined(element, "texture", *texture, &self.texture_order));
@@ -367,7 +378,7 @@ pub struct Slots {
 }
 
 /// One material line: ranges and defaults.
-fn resolve_material(material: &MaterialDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Option<Material> {
+fn resolve_material(material: &MaterialDesc<'_>, diagnostics: &mut Diagnostics) -> Option<Material> {
     let d = diagnostics;
     let reflection = checks::number(d, "material", "reflection", material.reflection, Rule::Unit);
     let (diffuse, specular, shininess) = match material.advanced {

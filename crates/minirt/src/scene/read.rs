@@ -4,18 +4,14 @@
 
 use super::model::Scene;
 use super::{resolve, LoadOptions};
-use crate::diagnostic::{Diagnostic, DiagnosticKind, SceneError};
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, SceneError};
 use crate::format;
 use std::path::Path;
 use std::sync::Arc;
 
 /// A `SceneError` of one file-wide diagnostic.
 fn file_error(file: &str, kind: DiagnosticKind, message: String) -> SceneError {
-    SceneError {
-        file: file.to_string(),
-        source: Arc::from(""),
-        diagnostics: vec![Diagnostic::error(kind, None, message)],
-    }
+    SceneError::new(file, Arc::from(""), vec![Diagnostic::error(kind, None, message)])
 }
 
 /// Reads and resolves the scene file at `path`.
@@ -45,7 +41,7 @@ pub fn from_file(path: &Path, options: LoadOptions<'_>) -> Result<Scene, SceneEr
             format!("`{file}` is not UTF-8 text (invalid bytes on line {line})"),
         )
     })?;
-    let mut early = Vec::new();
+    let mut early = Diagnostics::new();
     if path.extension() != Some(std::ffi::OsStr::new("rt")) {
         early.push(
             Diagnostic::warning(
@@ -64,7 +60,7 @@ pub fn from_text(
     text: &str,
     name: &str,
     options: LoadOptions<'_>,
-    mut diagnostics: Vec<Diagnostic>,
+    mut diagnostics: Diagnostics,
 ) -> Result<Scene, SceneError> {
     let desc = format::parse(text, &mut diagnostics);
     let scene = if desc.element_lines == 0 {
@@ -81,16 +77,16 @@ pub fn from_text(
         resolve::resolve(&desc, name, options, &mut diagnostics)
     };
     drop(desc);
-    diagnostics.sort_by_key(|d| d.span.map(|s| (s.line, s.column)));
+    let failed = diagnostics.error_count() > 0;
+    let (listed, omitted) = diagnostics.into_listed();
     match scene {
-        Some(mut scene) if !diagnostics.iter().any(Diagnostic::is_error) => {
-            scene.warnings = diagnostics;
+        Some(mut scene) if !failed => {
+            scene.warnings = listed;
             Ok(scene)
         }
         _ => Err(SceneError {
-            file: name.to_string(),
-            source: Arc::from(text),
-            diagnostics,
+            omitted,
+            ..SceneError::new(name, Arc::from(text), listed)
         }),
     }
 }

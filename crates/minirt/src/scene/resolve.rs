@@ -6,7 +6,7 @@ use super::images::ImageCache;
 use super::model::{Material, Object, Scene};
 use super::names::Names;
 use super::{scene_wide, shapes, LoadOptions};
-use crate::diagnostic::{Diagnostic, DiagnosticKind};
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics};
 use crate::format::desc::SceneDesc;
 
 /// Resolves `desc` (the scene called `name`). Returns the scene when no
@@ -15,9 +15,9 @@ pub fn resolve(
     desc: &SceneDesc<'_>,
     name: &str,
     options: LoadOptions<'_>,
-    diagnostics: &mut Vec<Diagnostic>,
+    diagnostics: &mut Diagnostics,
 ) -> Option<Scene> {
-    let errors_before = diagnostics.iter().filter(|d| d.is_error()).count();
+    let errors_before = diagnostics.error_count();
     let ambient = scene_wide::ambient(desc, diagnostics);
     let cameras = scene_wide::cameras(desc, options.camera, diagnostics);
     let lights = scene_wide::lights(desc, diagnostics);
@@ -25,10 +25,20 @@ pub fn resolve(
     let mut images = ImageCache::new(options.loader);
     let names = Names::resolve(desc, &mut images, diagnostics);
     let objects = objects(desc, &names, diagnostics);
+    if desc.objects.is_empty() && desc.partial_shapes.is_empty() && diagnostics.error_count() == 0 {
+        diagnostics.push(
+            Diagnostic::warning(
+                DiagnosticKind::NothingToRender,
+                None,
+                "the scene has no objects: nothing to render; the picture will be black",
+            )
+            .with_help("add an object line such as `sp 0,0,0 2 255,0,0`"),
+        );
+    }
     for shape in &desc.partial_shapes {
         let _ = shapes::shape(shape, diagnostics);
     }
-    let errors_after = diagnostics.iter().filter(|d| d.is_error()).count();
+    let errors_after = diagnostics.error_count();
     let (Some(ambient), Some((cameras, active_camera)), true) = (ambient, cameras, errors_after == errors_before)
     else {
         return None;
@@ -50,7 +60,7 @@ pub fn resolve(
 }
 
 /// Every object line: its shape and its name slots.
-fn objects(desc: &SceneDesc<'_>, names: &Names<'_>, diagnostics: &mut Vec<Diagnostic>) -> Vec<Object> {
+fn objects(desc: &SceneDesc<'_>, names: &Names<'_>, diagnostics: &mut Diagnostics) -> Vec<Object> {
     let mut objects = Vec::with_capacity(desc.objects.len());
     for object in &desc.objects {
         let shape = shapes::shape(&object.shape, diagnostics);

@@ -5,7 +5,7 @@
 use super::checks::{self, Rule};
 use super::model::{Ambient, Camera, Light, Resolution, Rgb};
 use super::SizeOverride;
-use crate::diagnostic::{Diagnostic, DiagnosticKind, Span};
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span};
 use crate::format::desc::{AmbientDesc, CameraDesc, LightDesc, ResolutionDesc, SceneDesc};
 
 /// The widest field of view rendered; 180 is clamped to it.
@@ -31,7 +31,7 @@ fn duplicate(span: Span, what: &str, first: Span, rule: &str) -> Diagnostic {
 }
 
 /// The ambient light: exactly one `A`.
-pub fn ambient(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Option<Ambient> {
+pub fn ambient(desc: &SceneDesc<'_>, diagnostics: &mut Diagnostics) -> Option<Ambient> {
     let Some(first) = desc.ambients.first() else {
         if !unreadable(desc, &["A"]) {
             diagnostics.push(
@@ -61,7 +61,7 @@ pub fn ambient(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Optio
 pub fn cameras(
     desc: &SceneDesc<'_>,
     chosen: Option<usize>,
-    diagnostics: &mut Vec<Diagnostic>,
+    diagnostics: &mut Diagnostics,
 ) -> Option<(Vec<Camera>, usize)> {
     let upper: Vec<&CameraDesc> = desc.cameras.iter().filter(|c| !c.lowercase).collect();
     let lower: Vec<&CameraDesc> = desc.cameras.iter().filter(|c| c.lowercase).collect();
@@ -107,8 +107,14 @@ pub fn cameras(
     }
     let kept = if upper.is_empty() { &lower } else { &upper[..1] };
     let mut cameras = Vec::with_capacity(kept.len());
-    for camera in kept {
-        match resolve_camera(camera, diagnostics) {
+    for camera in &desc.cameras {
+        // Every camera line is checked, so a refused second `C` (or a `c`
+        // beside a `C`) still gets its own field errors reported.
+        let resolved = resolve_camera(camera, diagnostics);
+        if !kept.iter().any(|k| std::ptr::eq(*k, camera)) {
+            continue;
+        }
+        match resolved {
             Some(camera) => cameras.push(camera),
             None => valid = false,
         }
@@ -134,7 +140,7 @@ pub fn cameras(
 }
 
 /// One camera line: direction, FOV, samples, bounces, threads.
-fn resolve_camera(camera: &CameraDesc, diagnostics: &mut Vec<Diagnostic>) -> Option<Camera> {
+fn resolve_camera(camera: &CameraDesc, diagnostics: &mut Diagnostics) -> Option<Camera> {
     let direction = checks::direction(diagnostics, "camera", "orientation", camera.orientation);
     let mut fov = checks::number(diagnostics, "camera", "field of view", camera.fov, Rule::UpTo(180.0));
     if fov == Some(180.0) {
@@ -193,7 +199,7 @@ fn resolve_camera(camera: &CameraDesc, diagnostics: &mut Vec<Diagnostic>) -> Opt
 }
 
 /// Every light line.
-pub fn lights(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Vec<Light> {
+pub fn lights(desc: &SceneDesc<'_>, diagnostics: &mut Diagnostics) -> Vec<Light> {
     let mut lights = Vec::with_capacity(desc.lights.len());
     for LightDesc {
         position,
@@ -216,7 +222,7 @@ pub fn lights(desc: &SceneDesc<'_>, diagnostics: &mut Vec<Diagnostic>) -> Vec<Li
 /// The `R` line, if any (at most one). Each side must be an integer in
 /// 1..=[`MAX_RESOLUTION`]; when the caller overrides the size (`size`), `R`
 /// only gives the aspect ratio, so the upper limit is not checked.
-pub fn resolution(desc: &SceneDesc<'_>, size: SizeOverride, diagnostics: &mut Vec<Diagnostic>) -> Option<Resolution> {
+pub fn resolution(desc: &SceneDesc<'_>, size: SizeOverride, diagnostics: &mut Diagnostics) -> Option<Resolution> {
     let first: &ResolutionDesc = desc.resolutions.first()?;
     for extra in &desc.resolutions[1..] {
         diagnostics.push(duplicate(
@@ -241,10 +247,10 @@ mod tests {
     use crate::format;
 
     fn resolution_of(text: &str, size: SizeOverride) -> (Option<Resolution>, Vec<Diagnostic>) {
-        let mut diagnostics = Vec::new();
+        let mut diagnostics = Diagnostics::new();
         let desc = format::parse(text, &mut diagnostics);
         let resolution = resolution(&desc, size, &mut diagnostics);
-        (resolution, diagnostics)
+        (resolution, diagnostics.as_slice().to_vec())
     }
 
     #[test]
@@ -282,10 +288,10 @@ mod tests {
 
     #[test]
     fn the_threads_warning_reads_true_as_an_error_too() {
-        let mut diagnostics = Vec::new();
+        let mut diagnostics = Diagnostics::new();
         let desc = format::parse("C 0,0,0 0,0,1 70 1 1 36\n", &mut diagnostics);
         let _ = cameras(&desc, None, &mut diagnostics);
-        let [warning] = &diagnostics[..] else {
+        let [warning] = diagnostics.as_slice() else {
             panic!("one warning expected: {diagnostics:?}");
         };
         assert_eq!(warning.kind, DiagnosticKind::ThreadsClamped);

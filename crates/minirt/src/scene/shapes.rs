@@ -3,7 +3,7 @@
 
 use super::checks::{self, Rule};
 use super::model::Shape;
-use crate::diagnostic::{Diagnostic, DiagnosticKind, Span};
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span};
 use crate::format::desc::ShapeDesc;
 use glam::DVec3;
 
@@ -11,7 +11,7 @@ use glam::DVec3;
 const FLAT_TRIANGLE_SINE: f64 = 1e-12;
 
 /// The shape of an object line, or `None` after reporting its errors.
-pub fn shape(desc: &ShapeDesc, diagnostics: &mut Vec<Diagnostic>) -> Option<Shape> {
+pub fn shape(desc: &ShapeDesc, diagnostics: &mut Diagnostics) -> Option<Shape> {
     let element = desc.element();
     let d = diagnostics;
     match *desc {

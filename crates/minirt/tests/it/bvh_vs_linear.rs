@@ -7,8 +7,6 @@
 use glam::Vec3;
 use minirt::geometry::{Accelerator, Cone, Cylinder, Plane, Ray, Shape, Sphere, Square, Triangle, NO_HINT};
 
-
-
 use crate::common::Rng;
 
 impl Rng {

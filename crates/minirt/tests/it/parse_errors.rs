@@ -144,14 +144,10 @@ fn blanks_after_commas_are_one_error_with_a_fix() {
 }
 
 #[test]
-fn malformed_color_fraction_and_range() {
-    let d = only("sp 0,0,0 5 255.0,0,0", DiagnosticKind::MalformedColor);
+fn malformed_color_range() {
+    let d = only("sp 0,0,0 5 255.5,0,0", DiagnosticKind::MalformedColor);
     at(&d, 12, 9);
-    assert!(
-        d.message.contains("fraction") && d.message.contains("255.0"),
-        "{}",
-        d.message
-    );
+    assert!(d.message.contains("`255.5` is out of range"), "{}", d.message);
     let d = only("sp 0,0,0 5 0,256,0", DiagnosticKind::MalformedColor);
     at(&d, 12, 7);
     assert!(d.message.contains("`256` is out of range"), "{}", d.message);
@@ -400,7 +396,7 @@ fn no_such_camera() {
 
 #[test]
 fn fov_180_is_clamped_with_a_warning() {
-    let text = "A 0.2 255,255,255\nC 0,0,-10 0,0,1 180\n";
+    let text = "A 0.2 255,255,255\nC 0,0,-10 0,0,1 180\nsp 0,0,0 1 255,0,0\n";
     let found = warnings(text);
     assert_eq!(found.len(), 1);
     assert_eq!(found[0].kind, DiagnosticKind::FovClamped);
@@ -411,7 +407,7 @@ fn fov_180_is_clamped_with_a_warning() {
 
 #[test]
 fn threads_above_32_are_clamped_with_a_warning() {
-    let text = "A 0.2 255,255,255\nC 0,0,-10 0,0,1 70 200 3 36\n";
+    let text = "A 0.2 255,255,255\nC 0,0,-10 0,0,1 70 200 3 36\nsp 0,0,0 1 255,0,0\n";
     let found = warnings(text);
     assert_eq!(found.len(), 1);
     assert_eq!(found[0].kind, DiagnosticKind::ThreadsClamped);
@@ -434,7 +430,7 @@ fn texture_on_a_perfect_mirror_is_ineffective() {
 
 #[test]
 fn flat_bump_map_is_ineffective() {
-    let text = format!("{HEAD}B flat flat.png\n");
+    let text = format!("{HEAD}B flat flat.png\nsp 0,0,0 1 255,0,0\n");
     let loader = PngLoader;
     let options = LoadOptions {
         camera: None,
@@ -540,11 +536,12 @@ fn io_errors_have_no_span() {
 
 #[test]
 fn file_name_not_ending_in_rt_is_a_warning() {
-    let file = Scratch::new("scene.txt", HEAD.as_bytes());
+    let text = format!("{HEAD}sp 0,0,0 1 255,0,0\n");
+    let file = Scratch::new("scene.txt", text.as_bytes());
     let scene = Scene::from_file(&file.0).unwrap();
     assert_eq!(scene.warnings.len(), 1);
     assert_eq!(scene.warnings[0].kind, DiagnosticKind::FileExtension);
-    let good = Scratch::new("scene.rt", HEAD.as_bytes());
+    let good = Scratch::new("scene.rt", text.as_bytes());
     assert!(Scene::from_file(&good.0).unwrap().warnings.is_empty());
 }
 
@@ -607,4 +604,99 @@ fn a_line_with_a_bad_color_still_has_its_shape_checked() {
             (DiagnosticKind::MalformedColor, Some(Span::new(4, 16, 11))),
         ]
     );
+}
+
+// ------------------------------------------------ scenes from the wild (issue 11)
+
+#[test]
+fn decimal_colors_near_integers_are_taken_silently() {
+    let text = format!("{HEAD}sp 0,0,0 1 255.000000,183.000000,186.000000\npl 0,-1,0 0,1,0 234.000015,0.0,12\n");
+    let scene = Scene::from_str(&text, "test.rt").unwrap_or_else(|error| panic!("{error}"));
+    assert!(scene.warnings.is_empty(), "{:?}", scene.warnings);
+    assert_eq!(scene.objects[0].color, minirt::scene::Rgb([255, 183, 186]));
+    assert_eq!(scene.objects[1].color, minirt::scene::Rgb([234, 0, 12]));
+}
+
+#[test]
+fn other_color_fractions_are_rounded_with_one_warning_per_file() {
+    let text = format!("{HEAD}sp 0,0,0 1 127.5,10.2,0\nsp 0,2,0 1 0,0.5,0\nsp 0,4,0 1 3.7,0,0\n");
+    let found = warnings(&text);
+    assert_eq!(found.len(), 1, "{found:#?}");
+    assert_eq!(found[0].kind, DiagnosticKind::RoundedColor);
+    assert_eq!(found[0].span, Some(Span::new(4, 12, 12)));
+    assert!(
+        found[0].message.contains("rounded to `128,10,0`"),
+        "{}",
+        found[0].message
+    );
+    assert!(found[0].message.contains("2 more colors"), "{}", found[0].message);
+    let scene = Scene::from_str(&text, "test.rt").unwrap();
+    assert_eq!(scene.objects[2].color, minirt::scene::Rgb([4, 0, 0]));
+}
+
+#[test]
+fn numbers_of_two_to_the_31_or_more_are_too_large() {
+    for line in [
+        "sp 2147483648.0,0,0 1 255,0,0",
+        "sp -1e19,0,0 1 255,0,0",
+        "sp 0,0,0 2.1e17 255,0,0",
+    ] {
+        let diagnostics = refused(&format!("{HEAD}{line}\n"));
+        assert_eq!(diagnostics.len(), 1, "{line}: {diagnostics:#?}");
+        assert!(
+            diagnostics[0].message.contains("too large"),
+            "{line}: {}",
+            diagnostics[0].message
+        );
+    }
+}
+
+#[test]
+fn another_projects_bonus_fields_before_the_color_are_one_error() {
+    let d = only("pl 0,0,0 0,1,0 32 0.7 0 38,18,83", DiagnosticKind::ExtraField);
+    at(&d, 16, 8);
+    assert!(
+        d.message
+            .contains("3 unexpected fields (`32 0.7 0`) before its color `38,18,83`"),
+        "{}",
+        d.message
+    );
+    let help = d.help.unwrap_or_default();
+    assert!(help.contains("pl point normal rgb"), "{help}");
+    let d = only("sp 0,0,0 5 10 255,0,0 extra", DiagnosticKind::ExtraField);
+    assert!(d.message.contains("1 unexpected field (`10`)"), "{}", d.message);
+}
+
+#[test]
+fn a_second_cameras_own_field_errors_are_reported_too() {
+    let text = "A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\nC 0,0,0 0,0,0 200\n";
+    let kinds: Vec<DiagnosticKind> = refused(text).iter().map(|d| d.kind).collect();
+    assert!(kinds.contains(&DiagnosticKind::DuplicateElement), "{kinds:?}");
+    assert!(kinds.contains(&DiagnosticKind::BadDirection), "{kinds:?}");
+    assert!(kinds.contains(&DiagnosticKind::OutOfRange), "{kinds:?}");
+}
+
+#[test]
+fn a_name_in_the_wrong_slot_notes_where_it_is_defined() {
+    let text = format!("{HEAD}sp 0,0,0 1 255,0,0 Check\nTC Check 0,0,0 255,255,255 1\n");
+    let diagnostics = refused(&text);
+    assert_eq!(diagnostics.len(), 1, "{diagnostics:#?}");
+    let d = &diagnostics[0];
+    assert_eq!(d.kind, DiagnosticKind::WrongNameKind);
+    assert!(d.message.contains("not a material"), "{}", d.message);
+    assert_eq!(d.notes.len(), 1);
+    assert_eq!(d.notes[0].span, Some(Span::new(5, 4, 5)));
+    assert_eq!(d.notes[0].message, "`Check` is defined here");
+    let text = format!("{HEAD}sp 0,0,0 1 255,0,0 red red\nM red 255,0,0 0\n");
+    let d = &refused(&text)[0];
+    assert_eq!(d.notes[0].span, Some(Span::new(5, 3, 3)));
+}
+
+#[test]
+fn a_scene_with_no_objects_gets_a_warning() {
+    let found = warnings(HEAD);
+    assert_eq!(found.len(), 1, "{found:#?}");
+    assert_eq!(found[0].kind, DiagnosticKind::NothingToRender);
+    assert!(found[0].message.contains("nothing to render"));
+    assert!(warnings(&format!("{HEAD}sp 0,0,0 1 255,0,0\n")).is_empty());
 }

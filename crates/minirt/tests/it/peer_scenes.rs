@@ -208,7 +208,7 @@ fn cell(error: &SceneError) -> String {
         },
         None => "refused".to_string(),
     };
-    let more = error.errors().count().saturating_sub(1);
+    let more = error.counts().errors.saturating_sub(1);
     let text = if more > 0 {
         format!("{text} (+{more} more)")
     } else {

@@ -9,8 +9,6 @@
 use glam::Vec3;
 use minirt::geometry::{offset_origin, Cone, Cylinder, Hit, Plane, Ray, Shape, Sphere, Square, Triangle};
 
-
-
 use crate::common::Rng;
 
 impl Rng {

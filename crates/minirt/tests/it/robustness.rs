@@ -110,11 +110,14 @@ fn one_megabyte_line() {
 #[test]
 fn huge_numbers_are_checked_not_trusted() {
     let head = "A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\n";
-    assert!(read(&format!("{head}sp 0,0,0 1e308 1,1,1\n")).is_ok());
-    assert_eq!(
-        error_kinds(&format!("{head}sp 0,0,0 1e309 1,1,1\n")),
-        [DiagnosticKind::MalformedNumber]
-    );
+    assert!(read(&format!("{head}sp 0,0,0 2147483647 1,1,1\n")).is_ok());
+    for huge in ["2147483648", "1e308", "1e309", "2.1e17"] {
+        assert_eq!(
+            error_kinds(&format!("{head}sp 0,0,0 {huge} 1,1,1\n")),
+            [DiagnosticKind::MalformedNumber],
+            "{huge}"
+        );
+    }
     assert_eq!(
         error_kinds(&format!("{head}sp 1e400,0,0 1 1,1,1\n")),
         [DiagnosticKind::MalformedVector]
@@ -129,7 +132,7 @@ fn huge_numbers_are_checked_not_trusted() {
     );
     assert_eq!(
         error_kinds("A 0.2 255,255,255\nC 0,0,-10 0,0,1 70 99999999999999999999999999 1\n"),
-        [DiagnosticKind::OutOfRange]
+        [DiagnosticKind::MalformedNumber]
     );
     assert_eq!(
         error_kinds(&format!("{head}R 0 -5\n")),
@@ -147,9 +150,25 @@ fn long_names_are_refused() {
 }
 
 #[test]
-fn many_errors_are_all_collected() {
+fn many_errors_are_all_counted_and_the_first_50_listed() {
     let text = "sp 0,0,0 -1 1,1,1\n".repeat(10_000);
     let errors = read(&text).unwrap_err();
     // 10000 bad diameters + missing A + missing C.
-    assert_eq!(errors.diagnostics.len(), 10_002);
+    assert_eq!(errors.counts().errors, 10_002);
+    assert_eq!(errors.diagnostics.len(), 50);
+    // The file-wide ones (missing A and C) first, then lines 1..=48 in order.
+    assert_eq!(errors.diagnostics[2].span.map(|s| s.line), Some(1));
+    assert_eq!(errors.diagnostics[49].span.map(|s| s.line), Some(48));
+    assert_eq!(errors.omitted_line().as_deref(), Some("... and 9952 more errors"));
+    assert!(errors.to_string().ends_with("... and 9952 more errors\n"));
+}
+
+#[test]
+fn a_million_bad_lines_are_read_in_bounded_time_and_memory() {
+    let text = "sph 0,0,0 1 255,0,0\n".repeat(1_000_000);
+    let started = std::time::Instant::now();
+    let errors = read(&text).unwrap_err();
+    assert_eq!(errors.counts().errors, 1_000_002);
+    assert_eq!(errors.diagnostics.len(), 50);
+    assert!(started.elapsed().as_secs() < 20, "{:?}", started.elapsed());
 }

@@ -175,7 +175,11 @@ fn uv_checker_uses_uv_where_it_spans_the_shape_and_the_solid_rule_on_planar_coor
     let on_sphere = texturing.color(TextureId(0), &surface(point, Vec3::Y, uv, UvMapping::Sphere));
     let on_cylinder = texturing.color(TextureId(0), &surface(point, Vec3::Y, uv, UvMapping::Unit));
     assert_eq!(on_sphere, BLUE.to_unit());
-    assert_eq!(on_cylinder, BLUE.to_unit(), "cylinder/cone sides and triangles use their (u, v) too");
+    assert_eq!(
+        on_cylinder,
+        BLUE.to_unit(),
+        "cylinder/cone sides and triangles use their (u, v) too"
+    );
     let far = Vec3::new(4.5, 0.5, 0.5);
     assert_eq!(
         texturing.color(TextureId(0), &surface(far, Vec3::Y, uv, UvMapping::Planar)),
