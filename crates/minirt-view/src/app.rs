@@ -1,18 +1,20 @@
-//! The window and its event loop: keys and mouse move the camera and send
-//! jobs to the render thread; its frames are drawn with softbuffer; the scene
-//! file and its textures are polled for changes and reloaded.
+//! The window and its event loop (winit's `ApplicationHandler`): starts the
+//! render thread, turns window events into actions (`input`) and jobs for
+//! the render thread (`worker`), draws its frames with softbuffer
+//! (`display`), and asks `reload` whether the scene changed on disk.
 
-use crate::camera_control::{c_line, look, translate};
-use crate::debounce::{stamps_of, Debouncer};
+use crate::console::say;
 use crate::display::{blit, fit_window};
+use crate::input::{key_action, wheel_action, Action, Drag};
+use crate::navigation::Navigator;
+use crate::reload::{Outcome, Reloader};
+use crate::snapshot::{save, snapshot_path};
+use crate::title::window_title;
 use crate::worker::{self, Frame, Job};
 use crate::{ViewError, ViewOptions};
-use minirt::io::ImageFormat;
 use minirt::render::RenderSettings;
-use minirt::scene::{Camera, Scene};
-use std::io::Write as _;
+use minirt::scene::Scene;
 use std::num::NonZeroU32;
-use std::path::{Path, PathBuf};
 use std::rc::Rc;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::Sender;
@@ -20,21 +22,13 @@ use std::sync::{Arc, Mutex, PoisonError};
 use std::time::{Duration, Instant};
 use winit::application::ApplicationHandler;
 use winit::dpi::PhysicalSize;
-use winit::event::{ElementState, KeyEvent, MouseButton, MouseScrollDelta, WindowEvent};
+use winit::event::{ElementState, MouseButton, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
-use winit::keyboard::{Key, ModifiersState, NamedKey};
+use winit::keyboard::ModifiersState;
 use winit::window::{Window, WindowId};
 
-/// How often the watched files are polled.
-const POLL_INTERVAL: Duration = Duration::from_millis(250);
-/// How long the files must stay unchanged before a reload.
-const QUIET_PERIOD: Duration = Duration::from_millis(200);
 /// How long after the last move the full accumulation starts.
 const SETTLE_DELAY: Duration = Duration::from_millis(150);
-/// Degrees turned per arrow press.
-const ARROW_DEGREES: f64 = 3.0;
-/// Degrees turned per pixel of mouse drag.
-const DRAG_DEGREES_PER_PIXEL: f64 = 0.2;
 
 /// Sent by the render thread when a new frame is ready.
 #[derive(Debug, Clone, Copy)]
@@ -44,14 +38,10 @@ type Surface = softbuffer::Surface<Rc<Window>, Rc<Window>>;
 
 struct App {
     options: ViewOptions,
-    base_camera: Camera,
-    camera: Camera,
+    navigator: Navigator,
     settings: RenderSettings,
-    step: f64,
     has_errors: bool,
-    watched: Vec<PathBuf>,
-    debouncer: Debouncer,
-    next_poll: Instant,
+    reloader: Reloader,
     settle_at: Option<Instant>,
     window: Option<Rc<Window>>,
     surface: Option<Surface>,
@@ -59,8 +49,7 @@ struct App {
     newest: Arc<AtomicU64>,
     frame: Arc<Mutex<Option<Frame>>>,
     pending_scene: Option<Box<Scene>>,
-    dragging: bool,
-    last_cursor: Option<(f64, f64)>,
+    drag: Drag,
     modifiers: ModifiersState,
     announced: u64,
     error: Option<ViewError>,
@@ -107,18 +96,11 @@ impl App {
     fn new(options: ViewOptions, jobs: Sender<Job>, newest: Arc<AtomicU64>, frame: Arc<Mutex<Option<Frame>>>) -> App {
         let scene = options.scene.clone();
         let settings = (options.settings_for)(&scene);
-        let watched = watch_list(&options.scene_path, &scene);
-        let debouncer = Debouncer::new(stamps_of(&watched), QUIET_PERIOD);
-        let camera = scene.camera().clone();
         App {
-            step: initial_step(&camera),
-            base_camera: camera.clone(),
-            camera,
+            navigator: Navigator::new(scene.camera().clone()),
             settings,
             has_errors: false,
-            watched,
-            debouncer,
-            next_poll: Instant::now() + POLL_INTERVAL,
+            reloader: Reloader::new(&options.scene_path, &scene),
             settle_at: None,
             window: None,
             surface: None,
@@ -126,8 +108,7 @@ impl App {
             newest,
             frame,
             pending_scene: Some(Box::new(scene)),
-            dragging: false,
-            last_cursor: None,
+            drag: Drag::default(),
             modifiers: ModifiersState::empty(),
             announced: 0,
             error: None,
@@ -141,16 +122,12 @@ impl App {
         let job = Job {
             generation,
             scene: self.pending_scene.take(),
-            camera: self.camera.clone(),
+            camera: self.navigator.camera().clone(),
             settings: self.settings,
             moving,
         };
         let _ = self.jobs.send(job);
         self.settle_at = moving.then(|| Instant::now() + SETTLE_DELAY);
-    }
-
-    fn moved(&mut self) {
-        self.send_job(true);
     }
 
     fn scene_name(&self) -> String {
@@ -180,8 +157,11 @@ impl App {
         if let Some((generation, samples, elapsed)) = converged {
             if generation != self.announced && generation == self.newest.load(Ordering::Relaxed) {
                 self.announced = generation;
-                println!("converged: {} samples in {:.2} s", samples, elapsed.as_secs_f64());
-                let _ = std::io::stdout().flush();
+                say(format_args!(
+                    "converged: {} samples in {:.2} s",
+                    samples,
+                    elapsed.as_secs_f64()
+                ));
             }
         }
         self.update_title();
@@ -218,123 +198,61 @@ impl App {
                 return;
             }
         };
-        let stem = self
-            .options
-            .scene_path
-            .file_stem()
-            .map_or_else(|| "render".into(), |s| s.to_string_lossy().into_owned());
-        let path = PathBuf::from(format!("{stem}.png"));
-        let written = std::fs::File::create(&path).and_then(|file| {
-            let mut writer = std::io::BufWriter::new(file);
-            minirt::io::encode(&film, ImageFormat::Png, &mut writer)?;
-            writer.flush()
-        });
+        let path = snapshot_path(&self.options.scene_path);
         let shown = std::env::current_dir().map_or(path.clone(), |dir| dir.join(&path));
-        match written {
-            Ok(()) => println!("saved {}", shown.display()),
+        match save(&film, &path) {
+            Ok(()) => say(format_args!("saved {}", shown.display())),
             Err(error) => eprintln!("error: cannot write {}: {error}", shown.display()),
         }
-        let _ = std::io::stdout().flush();
     }
 
-    fn poll_files(&mut self) {
-        let now = Instant::now();
-        if now < self.next_poll {
-            return;
-        }
-        self.next_poll = now + POLL_INTERVAL;
-        if !self.debouncer.observe(stamps_of(&self.watched), now) {
-            return;
-        }
-        match (self.options.reload)() {
-            Ok(scene) => {
-                println!("reloaded {}", self.options.scene_path.display());
-                let _ = std::io::stdout().flush();
-                self.has_errors = false;
-                let new_camera = scene.camera().clone();
-                if !same_view(&new_camera, &self.base_camera) {
-                    self.camera = new_camera.clone();
-                    self.step = initial_step(&new_camera);
-                } else {
-                    self.camera.samples = new_camera.samples;
-                    self.camera.bounces = new_camera.bounces;
-                    self.camera.threads = new_camera.threads;
-                }
-                self.base_camera = new_camera;
-                let settings = (self.options.settings_for)(&scene);
-                if (settings.width, settings.height) != (self.settings.width, self.settings.height) {
-                    if let Some(window) = &self.window {
-                        let (w, h) = fit_window((settings.width, settings.height), screen_of(window));
-                        let _ = window.request_inner_size(PhysicalSize::new(w, h));
-                    }
-                }
-                self.settings = settings;
-                self.watched = watch_list(&self.options.scene_path, &scene);
-                self.debouncer.set_loaded(stamps_of(&self.watched));
-                self.pending_scene = Some(Box::new(scene));
-                self.send_job(false);
-            }
-            Err(report) => {
-                eprint!("{report}");
+    /// Reloads the scene when its files changed.
+    fn check_files(&mut self) {
+        match self.reloader.check(Instant::now(), &self.options.reload) {
+            Outcome::Unchanged => {}
+            Outcome::Reloaded(scene) => self.show_reloaded(scene),
+            Outcome::Broken => {
                 self.has_errors = true;
                 self.update_title();
             }
         }
     }
 
-    fn key(&mut self, event_loop: &ActiveEventLoop, event: &KeyEvent) {
-        if event.state != ElementState::Pressed {
-            return;
+    /// Switches to a reloaded scene (and its camera when the `C` line changed).
+    fn show_reloaded(&mut self, scene: Box<Scene>) {
+        self.has_errors = false;
+        self.navigator.adopt(scene.camera().clone());
+        let settings = (self.options.settings_for)(&scene);
+        if (settings.width, settings.height) != (self.settings.width, self.settings.height) {
+            if let Some(window) = &self.window {
+                let (w, h) = fit_window((settings.width, settings.height), screen_of(window));
+                let _ = window.request_inner_size(PhysicalSize::new(w, h));
+            }
         }
-        let step = self.step;
-        match &event.logical_key {
-            Key::Named(NamedKey::Escape) => event_loop.exit(),
-            Key::Named(NamedKey::ArrowLeft) => self.turn(-ARROW_DEGREES, 0.0),
-            Key::Named(NamedKey::ArrowRight) => self.turn(ARROW_DEGREES, 0.0),
-            Key::Named(NamedKey::ArrowUp) => self.turn(0.0, ARROW_DEGREES),
-            Key::Named(NamedKey::ArrowDown) => self.turn(0.0, -ARROW_DEGREES),
-            Key::Named(NamedKey::Space) => self.go(0.0, 0.0, 1.0, step),
-            Key::Named(NamedKey::Shift) => self.go(0.0, 0.0, -1.0, step),
-            Key::Character(text) => match text.to_lowercase().as_str() {
-                "s" if self.modifiers.control_key() => self.save(),
-                "p" => self.save(),
-                "w" => self.go(1.0, 0.0, 0.0, step),
-                "s" => self.go(-1.0, 0.0, 0.0, step),
-                "a" => self.go(0.0, -1.0, 0.0, step),
-                "d" => self.go(0.0, 1.0, 0.0, step),
-                "q" => self.go(0.0, 0.0, -1.0, step),
-                "e" => self.go(0.0, 0.0, 1.0, step),
-                "+" | "=" => self.scale_step(1.5),
-                "-" | "_" => self.scale_step(1.0 / 1.5),
-                "r" => {
-                    self.camera = self.base_camera.clone();
-                    self.step = initial_step(&self.camera);
-                    self.send_job(false);
-                }
-                "c" => {
-                    println!("{}", c_line(&self.camera));
-                    let _ = std::io::stdout().flush();
-                }
-                _ => {}
-            },
-            _ => {}
+        self.settings = settings;
+        self.pending_scene = Some(scene);
+        self.send_job(false);
+    }
+
+    fn act(&mut self, event_loop: &ActiveEventLoop, action: Action) {
+        match action {
+            Action::Quit => event_loop.exit(),
+            Action::Save => self.save(),
+            Action::PrintCamera => say(crate::camera_control::c_line(self.navigator.camera())),
+            Action::ScaleStep(factor) => say(format_args!("step {}", self.navigator.scale_step(factor))),
+            Action::ResetCamera => {
+                self.navigator.reset();
+                self.send_job(false);
+            }
+            Action::Move { forward, right, up } => {
+                self.navigator.go(forward, right, up);
+                self.send_job(true);
+            }
+            Action::Turn { yaw, pitch } => {
+                self.navigator.turn(yaw, pitch);
+                self.send_job(true);
+            }
         }
-    }
-
-    fn go(&mut self, forward: f64, right: f64, up: f64, step: f64) {
-        translate(&mut self.camera, forward, right, up, step);
-        self.moved();
-    }
-
-    fn turn(&mut self, yaw: f64, pitch: f64) {
-        look(&mut self.camera, yaw, pitch);
-        self.moved();
-    }
-
-    fn scale_step(&mut self, factor: f64) {
-        self.step = (self.step * factor).clamp(1e-4, 1e6);
-        println!("step {}", self.step);
-        let _ = std::io::stdout().flush();
     }
 }
 
@@ -379,124 +297,57 @@ impl ApplicationHandler<FrameReady> for App {
     }
 
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
-        match event {
-            WindowEvent::CloseRequested => event_loop.exit(),
-            WindowEvent::RedrawRequested => self.redraw(),
+        let action = match event {
+            WindowEvent::CloseRequested => Some(Action::Quit),
+            WindowEvent::RedrawRequested => {
+                self.redraw();
+                None
+            }
             WindowEvent::Resized(_) => {
                 if let Some(window) = &self.window {
                     window.request_redraw();
                 }
+                None
             }
-            WindowEvent::ModifiersChanged(modifiers) => self.modifiers = modifiers.state(),
-            WindowEvent::KeyboardInput { event, .. } => self.key(event_loop, &event),
+            WindowEvent::ModifiersChanged(modifiers) => {
+                self.modifiers = modifiers.state();
+                None
+            }
+            WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
+                key_action(&event.logical_key, self.modifiers.control_key())
+            }
             WindowEvent::MouseInput {
                 state,
                 button: MouseButton::Left,
                 ..
             } => {
-                self.dragging = state == ElementState::Pressed;
+                self.drag.button(state == ElementState::Pressed);
+                None
             }
-            WindowEvent::CursorMoved { position, .. } => {
-                let current = (position.x, position.y);
-                if let (true, Some(last)) = (self.dragging, self.last_cursor) {
-                    let (dx, dy) = (current.0 - last.0, current.1 - last.1);
-                    if dx != 0.0 || dy != 0.0 {
-                        self.turn(dx * DRAG_DEGREES_PER_PIXEL, -dy * DRAG_DEGREES_PER_PIXEL);
-                    }
-                }
-                self.last_cursor = Some(current);
-            }
-            WindowEvent::MouseWheel { delta, .. } => {
-                let lines = match delta {
-                    MouseScrollDelta::LineDelta(_, y) => f64::from(y),
-                    MouseScrollDelta::PixelDelta(position) => position.y / 40.0,
-                };
-                if lines != 0.0 {
-                    self.go(lines, 0.0, 0.0, self.step);
-                }
-            }
-            _ => {}
+            WindowEvent::CursorMoved { position, .. } => self.drag.cursor_moved(position.x, position.y),
+            WindowEvent::MouseWheel { delta, .. } => wheel_action(delta),
+            _ => None,
+        };
+        if let Some(action) = action {
+            self.act(event_loop, action);
         }
     }
 
     fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
-        self.poll_files();
+        self.check_files();
         if self.settle_at.is_some_and(|at| Instant::now() >= at) {
             self.send_job(false);
         }
+        let next_poll = self.reloader.next_poll();
         let wake = match self.settle_at {
-            Some(at) => at.min(self.next_poll),
-            None => self.next_poll,
+            Some(at) => at.min(next_poll),
+            None => next_poll,
         };
         event_loop.set_control_flow(ControlFlow::WaitUntil(wake));
     }
 }
 
-/// The scene file and every image file it loaded.
-fn watch_list(scene_path: &Path, scene: &Scene) -> Vec<PathBuf> {
-    let mut paths = vec![scene_path.to_path_buf()];
-    for image in &scene.images {
-        let path = PathBuf::from(&image.source);
-        if !paths.contains(&path) {
-            paths.push(path);
-        }
-    }
-    paths
-}
-
 /// The screen size of the monitor the window is on.
 fn screen_of(window: &Window) -> Option<(u32, u32)> {
     window.current_monitor().map(|m| (m.size().width, m.size().height))
-}
-
-/// True when both cameras look from the same place the same way.
-fn same_view(a: &Camera, b: &Camera) -> bool {
-    a.position == b.position && a.direction == b.direction && a.fov_degrees == b.fov_degrees
-}
-
-/// The first move step: a twentieth of the camera's distance from the origin, at least 0.1.
-fn initial_step(camera: &Camera) -> f64 {
-    (camera.position.length() / 20.0).max(0.1)
-}
-
-/// The window's title: `minirt - showcase.rt - 12/100 samples - 3.4 s`, or
-/// `... - starting` before the first frame, with ` - scene has errors` after
-/// a broken reload. It starts with `minirt` and uses ASCII separators only,
-/// so `xdotool search --name minirt` and similar tools find it.
-fn window_title(scene_name: &str, progress: Option<(u32, u32, Duration)>, has_errors: bool) -> String {
-    let mut title = format!("minirt - {scene_name}");
-    match progress {
-        Some((done, total, elapsed)) => {
-            title.push_str(&format!(" - {done}/{total} samples - {:.1} s", elapsed.as_secs_f64()));
-        }
-        None => title.push_str(" - starting"),
-    }
-    if has_errors {
-        title.push_str(" - scene has errors");
-    }
-    title
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_title_starts_with_minirt_and_is_ascii() {
-        let progress = Some((12, 100, Duration::from_millis(3400)));
-        assert_eq!(
-            window_title("showcase.rt", progress, false),
-            "minirt - showcase.rt - 12/100 samples - 3.4 s"
-        );
-        assert_eq!(
-            window_title("showcase.rt", None, false),
-            "minirt - showcase.rt - starting"
-        );
-        let broken = window_title("showcase.rt", progress, true);
-        assert_eq!(
-            broken,
-            "minirt - showcase.rt - 12/100 samples - 3.4 s - scene has errors"
-        );
-        assert!(broken.is_ascii());
-    }
 }

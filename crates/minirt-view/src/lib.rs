@@ -6,8 +6,14 @@
 
 mod app;
 pub mod camera_control;
+mod console;
 pub mod debounce;
 pub mod display;
+mod input;
+mod navigation;
+mod reload;
+mod snapshot;
+mod title;
 pub mod worker;
 
 use minirt::render::RenderSettings;
