@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # End-to-end test of `minirt view` under a virtual X server: open the window on
 # a small scene, wait until it converges, press Ctrl+S, check the saved PNG has
-# exactly the pixels `minirt render` writes, press Escape, expect status 0.
-# Then check that without any display `minirt view` exits with status 2.
+# exactly the pixels `minirt render` writes; save the scene by rename (write
+# e2e.rt.tmp, mv it over e2e.rt, as vim and many editors do) and check it is
+# reloaded exactly once and the new picture is again `minirt render`'s; press
+# Escape, expect status 0. First, check that without any display
+# `minirt view` exits with status 2.
 # Installs xvfb, xdotool and imagemagick with apt-get when they are missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -84,13 +87,27 @@ cd "$work"
 "$minirt" view e2e.rt >"$work/viewer.out" 2>"$work/viewer.err" &
 viewer_pid=$!
 
-wait_for_line() { # pattern seconds what
-    local deadline=$((SECONDS + $2))
-    while ! grep -q "$1" "$work/viewer.out" 2>/dev/null; do
-        kill -0 "$viewer_pid" 2>/dev/null || fail "the viewer exited while waiting for $3"
-        ((SECONDS < deadline)) || fail "timed out after $2 s waiting for $3"
+count_lines() { # pattern
+    grep -c "$1" "$work/viewer.out" 2>/dev/null || true
+}
+
+wait_for_lines() { # pattern count seconds what
+    local deadline=$((SECONDS + $3))
+    while (($(count_lines "$1") < $2)); do
+        kill -0 "$viewer_pid" 2>/dev/null || fail "the viewer exited while waiting for $4"
+        ((SECONDS < deadline)) || fail "timed out after $3 s waiting for $4"
         sleep 0.2
     done
+}
+
+wait_for_line() { # pattern seconds what
+    wait_for_lines "$1" 1 "$2" "$3"
+}
+
+same_pixels() { # a.png b.png what
+    local differing
+    differing=$(compare -metric AE "$1" "$2" null: 2>&1 || true)
+    [[ "$differing" == "0" || "$differing" == "0 (0)" ]] || fail "$3 differs from minirt render in $differing pixels"
 }
 
 wait_for_line "^converged:" 120 "convergence"
@@ -103,9 +120,23 @@ wait_for_line "^saved " 30 "the picture to be saved"
 [[ -f "$work/e2e.png" ]] || fail "saved line printed but $work/e2e.png is missing"
 
 "$minirt" render e2e.rt -o "$work/reference.png" -q || fail "minirt render failed"
-differing=$(compare -metric AE "$work/e2e.png" "$work/reference.png" null: 2>&1 || true)
-[[ "$differing" == "0" || "$differing" == "0 (0)" ]] || fail "saved picture differs from minirt render in $differing pixels"
+same_pixels "$work/e2e.png" "$work/reference.png" "saved picture"
 echo "viewer-e2e: ok: converged picture is identical to minirt render"
+
+# 3. A save by rename reloads the scene, once (reading the scene again and
+# writing e2e.png beside it must not count as changes), and shows the new one.
+sed 's/200,40,40/40,40,200/' e2e.rt >e2e.rt.tmp
+mv e2e.rt.tmp e2e.rt
+wait_for_line "^reloaded " 20 "the reload after a save by rename"
+wait_for_lines "^converged:" 2 120 "convergence after the reload"
+xdotool key --clearmodifiers ctrl+s
+wait_for_lines "^saved " 2 30 "the reloaded picture to be saved"
+sleep 1
+reloads=$(count_lines "^reloaded ")
+[[ $reloads -eq 1 ]] || fail "one save by rename gave $reloads reloads, expected 1"
+"$minirt" render e2e.rt -o "$work/reference2.png" -q || fail "minirt render failed"
+same_pixels "$work/e2e.png" "$work/reference2.png" "the reloaded picture"
+echo "viewer-e2e: ok: a save by rename reloads once and shows the new scene"
 
 xdotool key Escape
 deadline=$((SECONDS + 20))

@@ -1,7 +1,8 @@
 //! The window and its event loop (winit's `ApplicationHandler`): starts the
 //! render thread, turns window events into actions (`input`) and jobs for
 //! the render thread (`worker`), draws its frames with softbuffer
-//! (`display`), and asks `reload` whether the scene changed on disk.
+//! (`display`), and asks `reload` whether the scene changed on disk (when
+//! the file watch wakes it, or when it is time to poll).
 
 use crate::console::say;
 use crate::display::{blit, fit_window};
@@ -30,9 +31,14 @@ use winit::window::{Window, WindowId};
 /// How long after the last move the full accumulation starts.
 const SETTLE_DELAY: Duration = Duration::from_millis(150);
 
-/// Sent by the render thread when a new frame is ready.
+/// Why another thread woke the event loop up.
 #[derive(Debug, Clone, Copy)]
-struct FrameReady;
+enum Wake {
+    /// The render thread published a frame.
+    FrameReady,
+    /// The file watch saw the scene's files change.
+    FilesChanged,
+}
 
 type Surface = softbuffer::Surface<Rc<Window>, Rc<Window>>;
 
@@ -57,13 +63,17 @@ struct App {
 
 /// Opens the window; returns when it is closed.
 pub fn run(options: ViewOptions) -> Result<(), ViewError> {
-    let built = std::panic::catch_unwind(|| EventLoop::<FrameReady>::with_user_event().build());
+    let built = std::panic::catch_unwind(|| EventLoop::<Wake>::with_user_event().build());
     let event_loop = match built {
         Ok(Ok(event_loop)) => event_loop,
         Ok(Err(error)) => return Err(ViewError::NoDisplay(error.to_string())),
         Err(_) => return Err(ViewError::NoDisplay("the window system could not be started".into())),
     };
     let proxy = event_loop.create_proxy();
+    let files_proxy = event_loop.create_proxy();
+    let files_changed = Box::new(move || {
+        let _ = files_proxy.send_event(Wake::FilesChanged);
+    });
     let (jobs, receiver) = std::sync::mpsc::channel();
     let newest = Arc::new(AtomicU64::new(0));
     let frame = Arc::new(Mutex::new(None));
@@ -76,12 +86,12 @@ pub fn run(options: ViewOptions) -> Result<(), ViewError> {
                 newest,
                 frame,
                 Box::new(move || {
-                    let _ = proxy.send_event(FrameReady);
+                    let _ = proxy.send_event(Wake::FrameReady);
                 }),
             )
         })
     };
-    let mut app = App::new(options, jobs, newest.clone(), frame);
+    let mut app = App::new(options, jobs, newest.clone(), frame, files_changed);
     let result = event_loop.run_app(&mut app);
     let error = app.error.take();
     // Stop the render thread: cancel the running pass, close the channel.
@@ -93,14 +103,20 @@ pub fn run(options: ViewOptions) -> Result<(), ViewError> {
 }
 
 impl App {
-    fn new(options: ViewOptions, jobs: Sender<Job>, newest: Arc<AtomicU64>, frame: Arc<Mutex<Option<Frame>>>) -> App {
+    fn new(
+        options: ViewOptions,
+        jobs: Sender<Job>,
+        newest: Arc<AtomicU64>,
+        frame: Arc<Mutex<Option<Frame>>>,
+        files_changed: crate::watch::Wake,
+    ) -> App {
         let scene = options.scene.clone();
         let settings = (options.settings_for)(&scene);
         App {
             navigator: Navigator::new(scene.camera().clone()),
             settings,
             has_errors: false,
-            reloader: Reloader::new(&options.scene_path, &scene),
+            reloader: Reloader::new(&options.scene_path, &scene, files_changed),
             settle_at: None,
             window: None,
             surface: None,
@@ -256,7 +272,7 @@ impl App {
     }
 }
 
-impl ApplicationHandler<FrameReady> for App {
+impl ApplicationHandler<Wake> for App {
     fn resumed(&mut self, event_loop: &ActiveEventLoop) {
         if self.window.is_some() {
             return;
@@ -292,8 +308,11 @@ impl ApplicationHandler<FrameReady> for App {
         self.send_job(false);
     }
 
-    fn user_event(&mut self, _event_loop: &ActiveEventLoop, _event: FrameReady) {
-        self.on_frame();
+    fn user_event(&mut self, _event_loop: &ActiveEventLoop, event: Wake) {
+        match event {
+            Wake::FrameReady => self.on_frame(),
+            Wake::FilesChanged => self.check_files(),
+        }
     }
 
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
@@ -338,12 +357,11 @@ impl ApplicationHandler<FrameReady> for App {
         if self.settle_at.is_some_and(|at| Instant::now() >= at) {
             self.send_job(false);
         }
-        let next_poll = self.reloader.next_poll();
-        let wake = match self.settle_at {
-            Some(at) => at.min(next_poll),
-            None => next_poll,
+        let wake = match (self.settle_at, self.reloader.next_poll()) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
         };
-        event_loop.set_control_flow(ControlFlow::WaitUntil(wake));
+        event_loop.set_control_flow(wake.map_or(ControlFlow::Wait, ControlFlow::WaitUntil));
     }
 }
 

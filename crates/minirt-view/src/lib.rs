@@ -7,13 +7,13 @@
 mod app;
 pub mod camera_control;
 mod console;
-pub mod debounce;
 pub mod display;
 mod input;
 mod navigation;
 mod reload;
 mod snapshot;
 mod title;
+mod watch;
 pub mod worker;
 
 use minirt::render::RenderSettings;

@@ -1,19 +1,14 @@
-//! Reloading the scene when its file or one of its textures changes: decides
-//! when (through the file watch), loads it again with the front end's
-//! function, and says on stdout or stderr how it went. A broken save keeps
-//! the last good scene.
+//! Reloading the scene when its file or one of its textures changes: the
+//! file watch (`watch`) says when, the front end's function loads it again,
+//! and the outcome is said on stdout (`reloaded …`) or stderr (the errors,
+//! as `minirt check` prints them). A broken save keeps the last good scene.
 
 use crate::console::say;
-use crate::debounce::{stamps_of, Debouncer};
+use crate::watch::{FileWatch, Wake};
 use crate::LoadScene;
 use minirt::Scene;
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
-
-/// How often the watched files are polled.
-const POLL_INTERVAL: Duration = Duration::from_millis(250);
-/// How long the files must stay unchanged before a reload.
-const QUIET_PERIOD: Duration = Duration::from_millis(200);
+use std::time::Instant;
 
 /// What a look at the watched files gave.
 pub enum Outcome {
@@ -28,42 +23,33 @@ pub enum Outcome {
 /// Watches a scene's files and reloads it.
 pub struct Reloader {
     scene_path: PathBuf,
-    watched: Vec<PathBuf>,
-    debouncer: Debouncer,
-    next_poll: Instant,
+    watch: FileWatch,
 }
 
 impl Reloader {
-    /// Starts watching `scene_path` and the images `scene` loaded.
-    pub fn new(scene_path: &Path, scene: &Scene) -> Reloader {
-        let watched = watch_list(scene_path, scene);
+    /// Starts watching `scene_path` and the images `scene` loaded; `wake`
+    /// is called from another thread when they may have changed.
+    pub fn new(scene_path: &Path, scene: &Scene, wake: Wake) -> Reloader {
         Reloader {
             scene_path: scene_path.to_path_buf(),
-            debouncer: Debouncer::new(stamps_of(&watched), QUIET_PERIOD),
-            watched,
-            next_poll: Instant::now() + POLL_INTERVAL,
+            watch: FileWatch::start(watch_list(scene_path, scene), wake),
         }
     }
 
-    /// When the event loop must wake up next to poll.
-    pub fn next_poll(&self) -> Instant {
-        self.next_poll
+    /// When the event loop must wake up to poll the files, if it must.
+    pub fn next_poll(&self) -> Option<Instant> {
+        self.watch.next_poll()
     }
 
-    /// Looks at the files (when it is time to) and reloads with `load` when they changed.
+    /// Reloads with `load` when the files changed.
     pub fn check(&mut self, now: Instant, load: &LoadScene) -> Outcome {
-        if now < self.next_poll {
-            return Outcome::Unchanged;
-        }
-        self.next_poll = now + POLL_INTERVAL;
-        if !self.debouncer.observe(stamps_of(&self.watched), now) {
+        if !self.watch.changed(now) {
             return Outcome::Unchanged;
         }
         match load() {
             Ok(scene) => {
                 say(format_args!("reloaded {}", self.scene_path.display()));
-                self.watched = watch_list(&self.scene_path, &scene);
-                self.debouncer.set_loaded(stamps_of(&self.watched));
+                self.watch.set_files(watch_list(&self.scene_path, &scene));
                 Outcome::Reloaded(Box::new(scene))
             }
             Err(report) => {

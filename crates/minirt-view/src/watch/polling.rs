@@ -1,11 +1,10 @@
-//! Deciding when a watched file has finished changing: a reload fires only
-//! once the files' modification times differ from the last loaded ones and
-//! have stayed the same for a quiet period (editors write in several steps).
+//! The fallback watch, when the system gives no file events: the files'
+//! stamps are polled, and a reload fires only once they differ from the last
+//! loaded ones and have stayed the same for a quiet period (editors write in
+//! several steps).
 
-use std::time::{Duration, Instant, SystemTime};
-
-/// The modification time of every watched file, `None` when it is missing.
-pub type Stamps = Vec<Option<SystemTime>>;
+use super::stamps::Stamps;
+use std::time::{Duration, Instant};
 
 /// Turns a stream of polled [`Stamps`] into "reload now" decisions.
 #[derive(Debug, Clone)]
@@ -55,22 +54,25 @@ impl Debouncer {
         self.loaded = stamps;
         self.pending = None;
     }
-}
 
-/// The current stamps of `paths`.
-pub fn stamps_of(paths: &[std::path::PathBuf]) -> Stamps {
-    paths
-        .iter()
-        .map(|path| std::fs::metadata(path).and_then(|meta| meta.modified()).ok())
-        .collect()
+    /// The stamps of what is loaded.
+    pub fn loaded(&self) -> &Stamps {
+        &self.loaded
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::watch::stamps::Stamp;
+    use std::time::SystemTime;
 
-    fn at(seconds: u64) -> Option<SystemTime> {
-        Some(SystemTime::UNIX_EPOCH + Duration::from_secs(seconds))
+    fn at(seconds: u64) -> Option<Stamp> {
+        Some(Stamp {
+            modified: SystemTime::UNIX_EPOCH + Duration::from_secs(seconds),
+            len: 1,
+            file_id: 1,
+        })
     }
 
     #[test]
