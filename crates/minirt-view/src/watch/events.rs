@@ -7,7 +7,7 @@
 //! event loop, which then compares the files' stamps.
 
 use notify::{RecommendedWatcher, RecursiveMode};
-use notify_debouncer_mini::{new_debouncer, DebounceEventResult, DebouncedEventKind, Debouncer};
+use notify_debouncer_mini::{new_debouncer_opt, Config, DebounceEventResult, DebouncedEventKind, Debouncer};
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -51,7 +51,10 @@ impl FolderWatch {
                 }
             }
         };
-        let debouncer = new_debouncer(quiet, handler)?;
+        // Without batch mode each file is reported `quiet` after its own
+        // last event, however busy the rest of the folder is.
+        let config = Config::default().with_timeout(quiet).with_batch_mode(false);
+        let debouncer = new_debouncer_opt(config, handler)?;
         let mut watch = FolderWatch {
             debouncer,
             folders: Vec::new(),
