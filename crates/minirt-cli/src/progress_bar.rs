@@ -1,5 +1,6 @@
 //! Render progress for the terminal (a bar with ETA on stderr when stderr is a
-//! terminal) and Ctrl-C: the first interrupt asks the render to stop.
+//! terminal) and Ctrl-C: the first interrupt asks the render to stop, a
+//! second exits at once (removing the unfinished output file).
 
 use indicatif::{ProgressBar, ProgressStyle};
 use minirt::render::Progress;
@@ -53,6 +54,7 @@ pub fn interrupt_flag() -> Arc<AtomicBool> {
     let handler_flag = Arc::clone(&flag);
     let _ = ctrlc::set_handler(move || {
         if handler_flag.swap(true, Ordering::Relaxed) {
+            crate::output::remove_unfinished();
             std::process::exit(i32::from(crate::exit::INTERRUPTED));
         }
     });

@@ -287,9 +287,10 @@ fn the_camera_flag_picks_one_of_several_old_style_cameras() {
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
 }
 
+/// Starts a long render, sends it `interrupts` SIGINTs (back to back) after
+/// 1.5 s, and checks it ends within 20 s with status 130 and no file left.
 #[cfg(unix)]
-#[test]
-fn ctrl_c_stops_the_render_promptly_and_leaves_no_file() {
+fn interrupt_a_long_render(interrupts: usize) {
     use std::time::{Duration, Instant};
     let dir = tempfile::tempdir().expect("tempdir");
     write_scene(dir.path(), "slow.rt", SMALL_SCENE);
@@ -312,11 +313,13 @@ fn ctrl_c_stops_the_render_promptly_and_leaves_no_file() {
         .spawn()
         .expect("the binary starts");
     std::thread::sleep(Duration::from_millis(1500));
-    let sent = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .expect("kill runs");
-    assert!(sent.success());
+    for _ in 0..interrupts {
+        let sent = Command::new("kill")
+            .args(["-INT", &child.id().to_string()])
+            .status()
+            .expect("kill runs");
+        assert!(sent.success());
+    }
     let interrupted = Instant::now();
     let status = loop {
         if let Some(status) = child.try_wait().expect("wait") {
@@ -330,6 +333,20 @@ fn ctrl_c_stops_the_render_promptly_and_leaves_no_file() {
     };
     assert_eq!(status.code(), Some(130), "{status:?}");
     assert!(outputs_in(dir.path()).is_empty(), "{:?}", outputs_in(dir.path()));
+}
+
+#[cfg(unix)]
+#[test]
+fn ctrl_c_stops_the_render_promptly_and_leaves_no_file() {
+    interrupt_a_long_render(1);
+}
+
+/// A second Ctrl-C exits at once, without unwinding: the temporary file
+/// must still go.
+#[cfg(unix)]
+#[test]
+fn a_second_ctrl_c_exits_at_once_and_leaves_no_temporary_file() {
+    interrupt_a_long_render(2);
 }
 
 #[test]
