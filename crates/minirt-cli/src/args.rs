@@ -2,6 +2,7 @@
 //! range-checked here, so a bad flag is a usage error (exit status 2) before
 //! any scene is read.
 
+use crate::window_support::WindowSupport;
 use clap::{Args, Parser, Subcommand};
 use minirt::format::identifiers::edit_distance;
 use std::ffi::OsString;
@@ -23,7 +24,8 @@ minirt SCENE.rt [FLAGS]\n       minirt help [COMMAND]")]
 #[command(after_help = concat!(
     "Run `minirt help COMMAND` or `minirt COMMAND --help` to see a command's flags.\n\n",
     "`minirt SCENE.rt` is `minirt view SCENE.rt` when a display is available\n",
-    "(and no render-only flag is given), else `minirt render SCENE.rt`.\n\n",
+    "(and no render-only flag is given), else `minirt render SCENE.rt`; always\n",
+    "`render` in a build without window support (cargo feature `view`).\n\n",
     exit_status!(),
 ))]
 pub struct Cli {
@@ -80,12 +82,29 @@ pub enum DefaultCommand {
     Render,
     /// `render` was inserted because there is no display to view on.
     RenderWithoutDisplay,
+    /// `render` was inserted because this build has no viewer.
+    RenderWithoutWindowSupport,
 }
 
-/// `minirt SCENE.rt …` means `minirt view SCENE.rt …` when a display is
-/// available and no render-only flag is given, else `minirt render SCENE.rt …`:
+impl DefaultCommand {
+    /// What to say on stderr before rendering instead of viewing, if anything.
+    pub fn note(self) -> Option<&'static str> {
+        match self {
+            DefaultCommand::RenderWithoutDisplay => Some(
+                "note: no display (DISPLAY and WAYLAND_DISPLAY unset): rendering to a file instead of opening a window",
+            ),
+            DefaultCommand::RenderWithoutWindowSupport => {
+                Some("note: this minirt was built without window support (cargo feature `view`): rendering to a file")
+            }
+            DefaultCommand::Explicit | DefaultCommand::View | DefaultCommand::Render => None,
+        }
+    }
+}
+
+/// `minirt SCENE.rt …` means `minirt view SCENE.rt …` when a window can be
+/// opened and no render-only flag is given, else `minirt render SCENE.rt …`:
 /// inserts the subcommand when the first argument is not one (or a help/version flag).
-pub fn with_default_command(mut args: Vec<OsString>, display_available: bool) -> (Vec<OsString>, DefaultCommand) {
+pub fn with_default_command(mut args: Vec<OsString>, window: WindowSupport) -> (Vec<OsString>, DefaultCommand) {
     let first = args.get(1).and_then(|a| a.to_str());
     if args.len() <= 1 || first.is_some_and(|a| COMMAND_WORDS.contains(&a)) {
         return (args, DefaultCommand::Explicit);
@@ -95,10 +114,11 @@ pub fn with_default_command(mut args: Vec<OsString>, display_available: bool) ->
             .iter()
             .any(|flag| arg == *flag || (flag.starts_with("--") && arg.starts_with(&format!("{flag}="))))
     });
-    let choice = match (render_only, display_available) {
+    let choice = match (render_only, window) {
         (true, _) => DefaultCommand::Render,
-        (false, true) => DefaultCommand::View,
-        (false, false) => DefaultCommand::RenderWithoutDisplay,
+        (false, WindowSupport::Available) => DefaultCommand::View,
+        (false, WindowSupport::NoDisplay) => DefaultCommand::RenderWithoutDisplay,
+        (false, WindowSupport::NotBuilt) => DefaultCommand::RenderWithoutWindowSupport,
     };
     let word = if choice == DefaultCommand::View {
         "view"
@@ -128,7 +148,8 @@ Q/E, Shift/Space  move down / up\n  arrows, left drag look around\n  wheel      
 + / -            larger / smaller steps\n  R                reset the camera to the scene's\n  \
 C                print the camera as a `C` line\n  Ctrl+S or P      save the picture as SCENE.png in the current directory\n  \
 Escape, close    quit\n\nThe window reloads the scene when the file or its textures change; a broken save keeps \
-the last good picture and prints the errors. Without a display, `minirt view` exits with status 2.";
+the last good picture and prints the errors. Without a display, or in a build without window support \
+(cargo feature `view`), `minirt view` exits with status 2.";
 
 /// `minirt view`.
 #[derive(Debug, Args)]
@@ -275,28 +296,50 @@ mod tests {
 
     #[test]
     fn a_bare_scene_views_only_with_a_display_and_no_render_flags() {
-        let (args, choice) = with_default_command(words(&["minirt", "a.rt"]), true);
+        let available = WindowSupport::decide(true, true);
+        let (args, choice) = with_default_command(words(&["minirt", "a.rt"]), available);
         assert_eq!(
             (args, choice),
             (words(&["minirt", "view", "a.rt"]), DefaultCommand::View)
         );
-        let (args, choice) = with_default_command(words(&["minirt", "a.rt"]), false);
+        let no_display = WindowSupport::decide(true, false);
+        let (args, choice) = with_default_command(words(&["minirt", "a.rt"]), no_display);
         assert_eq!(args, words(&["minirt", "render", "a.rt"]));
         assert_eq!(choice, DefaultCommand::RenderWithoutDisplay);
-        let (args, choice) = with_default_command(words(&["minirt", "a.rt", "--output=x.png"]), true);
+        let (args, choice) = with_default_command(words(&["minirt", "a.rt", "--output=x.png"]), available);
         assert_eq!(
             (args[1].clone(), choice),
             (OsString::from("render"), DefaultCommand::Render)
         );
-        let (args, choice) = with_default_command(words(&["minirt", "check", "a.rt"]), true);
+        let (args, choice) = with_default_command(words(&["minirt", "check", "a.rt"]), available);
         assert_eq!(
             (args, choice),
             (words(&["minirt", "check", "a.rt"]), DefaultCommand::Explicit)
         );
         assert_eq!(
-            with_default_command(words(&["minirt"]), true).1,
+            with_default_command(words(&["minirt"]), available).1,
             DefaultCommand::Explicit
         );
+    }
+
+    #[test]
+    fn a_build_without_window_support_always_renders_a_bare_scene_and_says_why() {
+        for display in [true, false] {
+            let window = WindowSupport::decide(false, display);
+            let (args, choice) = with_default_command(words(&["minirt", "a.rt"]), window);
+            assert_eq!(args, words(&["minirt", "render", "a.rt"]));
+            assert_eq!(choice, DefaultCommand::RenderWithoutWindowSupport);
+            let note = choice.note().expect("a note");
+            assert!(note.contains("without window support"), "{note}");
+        }
+        let window = WindowSupport::decide(false, true);
+        let (args, choice) = with_default_command(words(&["minirt", "view", "a.rt"]), window);
+        assert_eq!(
+            (args[1].clone(), choice),
+            (OsString::from("view"), DefaultCommand::Explicit)
+        );
+        assert_eq!(DefaultCommand::View.note(), None);
+        assert_eq!(DefaultCommand::Render.note(), None);
     }
 
     #[test]

@@ -5,16 +5,22 @@
 mod args;
 mod check;
 mod exit;
+// `load::load_scene` serves only the window: unused without the `view` feature.
+#[cfg_attr(not(feature = "view"), allow(dead_code))]
 mod load;
 mod output;
 mod progress_bar;
 mod render_cmd;
 mod report;
 mod view_cmd;
+#[cfg(feature = "view")]
+mod view_window;
+mod window_support;
 
-use args::{Cli, Command, DefaultCommand};
+use args::{Cli, Command};
 use clap::Parser;
 use std::process::ExitCode;
+use window_support::WindowSupport;
 
 fn main() -> ExitCode {
     let words: Vec<_> = std::env::args_os().collect();
@@ -22,15 +28,15 @@ fn main() -> ExitCode {
         let message = format!("error: unknown command '{typed}'; did you mean '{command}'?");
         return exit::Failure::new(exit::USAGE, message).report();
     }
-    let (args, choice) = args::with_default_command(words, minirt_view::display_available());
+    let (args, choice) = args::with_default_command(words, WindowSupport::here());
     let cli = Cli::parse_from(args);
     let result = match &cli.command {
         Command::Check(args) => check::run(args),
         Command::Render(args) => {
             // Only worth saying when there is a scene to render: a missing
             // file gets its error alone.
-            if choice == DefaultCommand::RenderWithoutDisplay && !args.quiet && args.scene.scene.is_file() {
-                eprintln!("note: no display (DISPLAY and WAYLAND_DISPLAY unset): rendering to a file instead of opening a window");
+            if let Some(note) = choice.note().filter(|_| !args.quiet && args.scene.scene.is_file()) {
+                eprintln!("{note}");
             }
             render_cmd::run(args)
         }

@@ -355,7 +355,12 @@ fn view_without_a_display_exits_with_status_2_and_says_why() {
     write_scene(dir.path(), "ok.rt", SMALL_SCENE);
     let out = minirt(&["view", "ok.rt"], dir.path());
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    assert!(stderr(&out).contains("needs a display"), "{}", stderr(&out));
+    let why = if cfg!(feature = "view") {
+        "needs a display"
+    } else {
+        "built without window support"
+    };
+    assert!(stderr(&out).contains(why), "{}", stderr(&out));
     assert!(outputs_in(dir.path()).is_empty());
 }
 
@@ -365,8 +370,41 @@ fn a_bare_scene_without_a_display_renders_and_says_so() {
     write_scene(dir.path(), "plain.rt", SMALL_SCENE);
     let out = minirt(&["plain.rt", "--samples", "1"], dir.path());
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-    assert!(stderr(&out).contains("no display"), "{}", stderr(&out));
+    let why = if cfg!(feature = "view") {
+        "no display"
+    } else {
+        "without window support"
+    };
+    assert!(stderr(&out).contains(why), "{}", stderr(&out));
     assert!(dir.path().join("plain.png").exists());
+}
+
+/// Runs only in a build without the viewer
+/// (`cargo test -p minirt-cli --no-default-features`): a display changes nothing.
+#[cfg(not(feature = "view"))]
+#[test]
+fn a_build_without_window_support_renders_even_with_a_display_and_refuses_view() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "plain.rt", SMALL_SCENE);
+    let with_display = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_minirt"))
+            .args(args)
+            .current_dir(dir.path())
+            .env("DISPLAY", ":0")
+            .output()
+            .expect("the binary runs")
+    };
+    let out = with_display(&["plain.rt", "--samples", "1"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(stderr(&out).contains("without window support"), "{}", stderr(&out));
+    assert!(dir.path().join("plain.png").exists());
+    let out = with_display(&["view", "plain.rt"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("built without window support"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]
