@@ -4,10 +4,13 @@
 //! writing a temporary file and renaming it over the original replaces the
 //! file, and a watch on the old file would see nothing more. Events are
 //! filtered to the watched names; one that passes sets a flag and wakes the
-//! event loop, which then compares the files' stamps.
+//! event loop, which then compares the files' stamps. Access events (opens,
+//! reads) are not asked for, so reading the scene wakes nothing.
 
-use notify::{RecommendedWatcher, RecursiveMode};
-use notify_debouncer_mini::{new_debouncer_opt, Config, DebounceEventResult, DebouncedEventKind, Debouncer};
+use notify_debouncer_mini::notify::{self, RecommendedWatcher, RecursiveMode};
+use notify_debouncer_mini::{
+    new_debouncer_opt, Config, DebounceEventResult, DebouncedEventBatch, DebouncedEventKind, Debouncer,
+};
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -36,14 +39,14 @@ impl FolderWatch {
             let touched = Arc::clone(&touched);
             move |result: DebounceEventResult| {
                 let relevant = match result {
-                    Ok(events) => {
+                    Ok(DebouncedEventBatch::Events(events)) => {
                         let names = names.lock().unwrap_or_else(PoisonError::into_inner);
                         events
                             .iter()
                             .any(|event| event.kind == DebouncedEventKind::Any && names.contains(&event.path))
                     }
-                    // Events may have been lost: let the stamps decide.
-                    Err(_) => true,
+                    // Events were lost (a rescan, an error): let the stamps decide.
+                    Ok(_) | Err(_) => true,
                 };
                 if relevant {
                     touched.store(true, Ordering::Release);
@@ -52,7 +55,8 @@ impl FolderWatch {
             }
         };
         // Without batch mode each file is reported `quiet` after its own
-        // last event, however busy the rest of the folder is.
+        // last event, however busy the rest of the folder is. The default
+        // notify configuration leaves out access events.
         let config = Config::default().with_timeout(quiet).with_batch_mode(false);
         let debouncer = new_debouncer_opt(config, handler)?;
         let mut watch = FolderWatch {

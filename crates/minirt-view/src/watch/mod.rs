@@ -1,8 +1,8 @@
 //! Knowing when the scene's files changed on disk. File system events
 //! (`events`) when the system gives them, else polling (`polling`), said
 //! once on stderr. Either way a change counts only when the files' stamps
-//! (`stamps`) differ from those of the scene on screen, so reading the
-//! files, or an event that changed nothing, reloads nothing.
+//! (`stamps`) differ from those of the scene on screen, so an event that
+//! changed nothing (a `chmod`, a rescan) reloads nothing.
 
 mod events;
 mod polling;
@@ -11,6 +11,7 @@ mod stamps;
 pub use events::Wake;
 
 use events::FolderWatch;
+use notify_debouncer_mini::notify;
 use polling::Debouncer;
 use stamps::{carry_over, stamps_of, Stamps};
 use std::path::PathBuf;
@@ -157,10 +158,12 @@ mod tests {
         let mut watch = FileWatch::start(vec![scene.clone()], wake);
         assert!(!watch.is_polling(), "this system gives file events");
         assert_eq!(watch.next_poll(), None);
-        // Reading the file is an event (an open) but no change.
+        // Reading the file and changing its permissions change nothing.
         let _ = std::fs::read(&scene).expect("read");
+        let permissions = std::fs::metadata(&scene).expect("meta").permissions();
+        std::fs::set_permissions(&scene, permissions).expect("chmod");
         if receiver.recv_timeout(Duration::from_secs(2)).is_ok() {
-            assert!(!watch.changed(Instant::now()), "a read reloads nothing");
+            assert!(!watch.changed(Instant::now()), "no change, no reload");
         }
         std::fs::write(&scene, "new text").expect("written");
         let deadline = Instant::now() + Duration::from_secs(10);
