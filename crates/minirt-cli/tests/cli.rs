@@ -287,9 +287,10 @@ fn the_camera_flag_picks_one_of_several_old_style_cameras() {
     assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
 }
 
+/// Starts a long render, sends it `interrupts` SIGINTs (back to back) after
+/// 1.5 s, and checks it ends within 20 s with status 130 and no file left.
 #[cfg(unix)]
-#[test]
-fn ctrl_c_stops_the_render_promptly_and_leaves_no_file() {
+fn interrupt_a_long_render(interrupts: usize) {
     use std::time::{Duration, Instant};
     let dir = tempfile::tempdir().expect("tempdir");
     write_scene(dir.path(), "slow.rt", SMALL_SCENE);
@@ -312,11 +313,13 @@ fn ctrl_c_stops_the_render_promptly_and_leaves_no_file() {
         .spawn()
         .expect("the binary starts");
     std::thread::sleep(Duration::from_millis(1500));
-    let sent = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .expect("kill runs");
-    assert!(sent.success());
+    for _ in 0..interrupts {
+        let sent = Command::new("kill")
+            .args(["-INT", &child.id().to_string()])
+            .status()
+            .expect("kill runs");
+        assert!(sent.success());
+    }
     let interrupted = Instant::now();
     let status = loop {
         if let Some(status) = child.try_wait().expect("wait") {
@@ -332,13 +335,32 @@ fn ctrl_c_stops_the_render_promptly_and_leaves_no_file() {
     assert!(outputs_in(dir.path()).is_empty(), "{:?}", outputs_in(dir.path()));
 }
 
+#[cfg(unix)]
+#[test]
+fn ctrl_c_stops_the_render_promptly_and_leaves_no_file() {
+    interrupt_a_long_render(1);
+}
+
+/// A second Ctrl-C exits at once, without unwinding: the temporary file
+/// must still go.
+#[cfg(unix)]
+#[test]
+fn a_second_ctrl_c_exits_at_once_and_leaves_no_temporary_file() {
+    interrupt_a_long_render(2);
+}
+
 #[test]
 fn view_without_a_display_exits_with_status_2_and_says_why() {
     let dir = tempfile::tempdir().expect("tempdir");
     write_scene(dir.path(), "ok.rt", SMALL_SCENE);
     let out = minirt(&["view", "ok.rt"], dir.path());
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
-    assert!(stderr(&out).contains("needs a display"), "{}", stderr(&out));
+    let why = if cfg!(feature = "view") {
+        "needs a display"
+    } else {
+        "built without window support"
+    };
+    assert!(stderr(&out).contains(why), "{}", stderr(&out));
     assert!(outputs_in(dir.path()).is_empty());
 }
 
@@ -348,8 +370,41 @@ fn a_bare_scene_without_a_display_renders_and_says_so() {
     write_scene(dir.path(), "plain.rt", SMALL_SCENE);
     let out = minirt(&["plain.rt", "--samples", "1"], dir.path());
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-    assert!(stderr(&out).contains("no display"), "{}", stderr(&out));
+    let why = if cfg!(feature = "view") {
+        "no display"
+    } else {
+        "without window support"
+    };
+    assert!(stderr(&out).contains(why), "{}", stderr(&out));
     assert!(dir.path().join("plain.png").exists());
+}
+
+/// Runs only in a build without the viewer
+/// (`cargo test -p minirt-cli --no-default-features`): a display changes nothing.
+#[cfg(not(feature = "view"))]
+#[test]
+fn a_build_without_window_support_renders_even_with_a_display_and_refuses_view() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    write_scene(dir.path(), "plain.rt", SMALL_SCENE);
+    let with_display = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_minirt"))
+            .args(args)
+            .current_dir(dir.path())
+            .env("DISPLAY", ":0")
+            .output()
+            .expect("the binary runs")
+    };
+    let out = with_display(&["plain.rt", "--samples", "1"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(stderr(&out).contains("without window support"), "{}", stderr(&out));
+    assert!(dir.path().join("plain.png").exists());
+    let out = with_display(&["view", "plain.rt"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("built without window support"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]

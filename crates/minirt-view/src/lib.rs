@@ -6,8 +6,14 @@
 
 mod app;
 pub mod camera_control;
-pub mod debounce;
+mod console;
 pub mod display;
+mod input;
+mod navigation;
+mod reload;
+mod snapshot;
+mod title;
+mod watch;
 pub mod worker;
 
 use minirt::render::RenderSettings;
