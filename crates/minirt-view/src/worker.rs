@@ -3,7 +3,7 @@
 //! pass with `minirt::render::Accumulator`, publishing the picture after each
 //! pass. A newer job cancels the running one between rows.
 
-use minirt::render::{Accumulator, Film, PreparedScene, Progress, RenderSettings, RenderStats};
+use minirt::render::{Accumulator, Film, PreparedScene, Progress, RenderSettings};
 use minirt::scene::{Camera, Scene};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::mpsc::{Receiver, TryRecvError};
@@ -145,37 +145,23 @@ fn render_job(
     }
 }
 
-/// A cheap picture: sample 0 of one pixel per `block × block` block, copied
-/// over the block; `None` when cancelled.
+/// A cheap picture: the image rendered through the kernel at one pixel per
+/// `block × block` block and one sample (the pixel centers of the coarse
+/// grid), each pixel copied over its block; `None` when cancelled.
 pub fn preview(prepared: &PreparedScene, settings: &RenderSettings, block: u32, cancel: &dyn Progress) -> Option<Film> {
-    use rayon::prelude::*;
     let block = block.max(1);
     let (width, height) = (settings.width, settings.height);
-    let rows: Vec<Option<Vec<glam::Vec3>>> = (0..height.div_ceil(block))
-        .into_par_iter()
-        .map(|block_row| {
-            if cancel.is_cancelled() {
-                return None;
-            }
-            let mut stats = RenderStats::default();
-            let y = block_row * block;
-            Some(
-                (0..width.div_ceil(block))
-                    .map(|block_column| {
-                        minirt::render::render_sample(prepared, settings, block_column * block, y, 0, &mut stats)
-                    })
-                    .collect(),
-            )
-        })
-        .collect();
+    let coarse_settings = RenderSettings {
+        width: width.div_ceil(block),
+        height: height.div_ceil(block),
+        samples: 1,
+        ..*settings
+    };
+    let (coarse, _) = minirt::render::render(prepared, &coarse_settings, cancel).ok()?;
     let mut film = Film::new(width, height);
-    for (block_row, colors) in rows.into_iter().enumerate() {
-        let colors = colors?;
-        let top = block_row as u32 * block;
-        for y in top..(top + block).min(height) {
-            for x in 0..width {
-                film.pixels[(y * width + x) as usize] = colors[(x / block) as usize];
-            }
+    for y in 0..height {
+        for x in 0..width {
+            film.pixels[(y * width + x) as usize] = coarse.pixel(x / block, y / block);
         }
     }
     Some(film)

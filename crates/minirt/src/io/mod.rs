@@ -2,6 +2,7 @@
 //! PNG and PPM hold the clamped 8-bit image ([`Film::to_rgb8`]); EXR holds
 //! the linear, unclamped f32 RGB values.
 
+#[cfg(feature = "exr")]
 mod exr_file;
 mod ppm;
 
@@ -48,7 +49,16 @@ pub fn encode(film: &Film, format: ImageFormat, out: &mut dyn Write) -> std::io:
     match format {
         ImageFormat::Png => encode_png(film, out),
         ImageFormat::Ppm => ppm::encode_ppm(film, out),
+        #[cfg(feature = "exr")]
         ImageFormat::Exr => exr_file::encode_exr(film, out),
+        #[cfg(not(feature = "exr"))]
+        ImageFormat::Exr => {
+            let _ = (film, out);
+            Err(std::io::Error::new(
+                std::io::ErrorKind::Unsupported,
+                "this build of minirt has no OpenEXR support (the `exr` feature); write .png or .ppm",
+            ))
+        }
     }
 }
 
@@ -93,6 +103,7 @@ mod tests {
     }
 
     #[test]
+    #[cfg(feature = "exr")]
     fn exr_keeps_linear_unclamped_values() {
         let film = film();
         let mut bytes = Vec::new();

@@ -4,6 +4,8 @@
 //! field of view. Pixel (x, y) has y growing downwards.
 
 use crate::geometry::Ray;
+use crate::render::sampler::SamplePattern;
+use crate::render::settings::RenderSettings;
 use crate::scene::Camera;
 use glam::{DVec3, Vec3};
 
@@ -49,6 +51,27 @@ impl CameraBasis {
             direction,
         }
     }
+}
+
+/// The camera ray of sample `index` of pixel (`x`, `y`) of a
+/// `settings.width × settings.height` image; `pattern` is `settings`' sample
+/// pattern (`SamplePattern::new(settings.samples_per_pixel())`).
+#[inline]
+pub fn camera_ray(
+    camera: &CameraBasis,
+    settings: &RenderSettings,
+    pattern: &SamplePattern,
+    x: u32,
+    y: u32,
+    index: u32,
+) -> Ray {
+    let (offset_x, offset_y) = pattern.offset(x, y, index);
+    camera.ray(
+        x as f32 + offset_x,
+        y as f32 + offset_y,
+        settings.width,
+        settings.height,
+    )
 }
 
 /// The image's (right, up) for a unit viewing direction: up is world +Y made

@@ -1,11 +1,17 @@
 //! The prepare and render stages: `Scene` → [`PreparedScene`] → [`Film`].
 //!
 //! [`PreparedScene::new`] builds the accelerator and the per-object shading
-//! parameters once; [`render`] cuts the image into tiles rendered over a
-//! thread pool; each pixel is a pure function of (scene, settings, x, y).
+//! parameters once. Every picture comes from one kernel,
+//! [`kernel::render_block`]; [`render`] / [`render_region`] (tiles over a
+//! thread pool) and [`Accumulator`] (one sample per pass, for the viewer)
+//! schedule its blocks. Each pixel is a pure function of (scene, settings,
+//! x, y, sample).
 
 pub mod camera;
+pub mod context;
 pub mod film;
+pub mod kernel;
+pub(crate) mod pool;
 pub mod prepared;
 pub mod progress;
 pub mod progressive;
@@ -13,12 +19,16 @@ pub mod sampler;
 pub mod settings;
 pub mod shade;
 pub mod shade_packet;
+pub mod stats;
 pub mod texturing;
 pub mod tiles;
 
+pub use context::TraceContext;
 pub use film::Film;
+pub use kernel::{render_block, TileRect};
 pub use prepared::PreparedScene;
 pub use progress::{Cancelled, NoProgress, Progress};
-pub use progressive::{render_sample, Accumulator};
+pub use progressive::Accumulator;
 pub use settings::RenderSettings;
-pub use tiles::{render, render_rect, RenderStats, TileRect};
+pub use stats::RenderStats;
+pub use tiles::{render, render_region};

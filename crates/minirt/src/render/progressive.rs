@@ -1,67 +1,22 @@
-//! Progressive rendering: the image built one sample index at a time, for the
-//! live viewer. Every pixel's color is the sum of its samples 0, 1, 2, … in
-//! index order, divided by their count — exactly the accumulation order of
-//! [`crate::render::render`], so once all `settings.samples`
-//! passes are in, [`Accumulator::film`] is bit-identical to [`crate::render::render`].
+//! Progressive rendering, a scheduler over the kernel for the live viewer
+//! (and the browser): the image built one sample index at a time. Each pass
+//! adds sample index k of every pixel to its running sum through
+//! [`render_block`], tile by tile; every pixel's sum is thus its samples 0,
+//! 1, 2, … added in index order from zero — exactly what one batch
+//! [`render`](crate::render::render) call does — so once all
+//! `settings.samples` passes are in, [`Accumulator::film`] is bit-identical
+//! to the batch picture.
 
-use crate::geometry::Ray;
 use crate::render::film::Film;
+use crate::render::kernel::{render_block, TileRect};
+use crate::render::pool::{map_blocks, Threads};
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
 use crate::render::sampler::SamplePattern;
 use crate::render::settings::RenderSettings;
-use crate::render::shade::trace;
-use crate::render::tiles::RenderStats;
+use crate::render::stats::RenderStats;
+use crate::render::tiles::tiles;
 use glam::Vec3;
-use rayon::prelude::*;
-
-/// The color of sample `index` (0-based, below `settings.samples_per_pixel()`)
-/// of pixel (`x`, `y`), before averaging.
-pub fn render_sample(
-    prepared: &PreparedScene,
-    settings: &RenderSettings,
-    x: u32,
-    y: u32,
-    index: u32,
-    stats: &mut RenderStats,
-) -> Vec3 {
-    let pattern = SamplePattern::new(settings.samples_per_pixel());
-    sample_with(prepared, settings, &pattern, (x, y), index, stats)
-}
-
-/// [`render_sample`] with `settings`' sample pattern worked out beforehand.
-fn sample_with(
-    prepared: &PreparedScene,
-    settings: &RenderSettings,
-    pattern: &SamplePattern,
-    (x, y): (u32, u32),
-    index: u32,
-    stats: &mut RenderStats,
-) -> Vec3 {
-    stats.camera_rays += 1;
-    let ray = camera_ray(prepared, settings, pattern, x, y, index);
-    trace(prepared, &ray, settings.bounces, stats)
-}
-
-/// The camera ray of sample `index` of pixel (`x`, `y`); `pattern` is
-/// `settings`' (`SamplePattern::new(settings.samples_per_pixel())`).
-#[inline]
-pub fn camera_ray(
-    prepared: &PreparedScene,
-    settings: &RenderSettings,
-    pattern: &SamplePattern,
-    x: u32,
-    y: u32,
-    index: u32,
-) -> Ray {
-    let (offset_x, offset_y) = pattern.offset(x, y, index);
-    prepared.camera.ray(
-        x as f32 + offset_x,
-        y as f32 + offset_y,
-        settings.width,
-        settings.height,
-    )
-}
 
 /// Running per-pixel sums of the first `samples_done` samples of an image.
 #[derive(Debug, Clone, PartialEq)]
@@ -93,10 +48,11 @@ impl Accumulator {
         self.samples_done >= settings.samples_per_pixel()
     }
 
-    /// Adds the next sample index to every pixel, rows in parallel on the
-    /// current rayon pool. `Err(Cancelled)` (and nothing changed) when
-    /// `progress` asked to stop; `Ok` with no work when already complete.
-    /// `settings` must have this accumulator's width and height.
+    /// Adds the next sample index to every pixel, tiles in parallel on the
+    /// current rayon pool (with the `parallel` feature). `Err(Cancelled)`
+    /// (and nothing changed) when `progress` asked to stop; `Ok` with no work
+    /// when already complete. `settings` must have this accumulator's width
+    /// and height.
     pub fn add_pass(
         &mut self,
         prepared: &PreparedScene,
@@ -107,31 +63,42 @@ impl Accumulator {
             return Ok(RenderStats::default());
         }
         let index = self.samples_done;
-        let width = self.width.max(1) as usize;
         let pattern = SamplePattern::new(settings.samples_per_pixel());
-        let rows: Vec<Option<(Vec<Vec3>, RenderStats)>> = (0..self.height)
-            .into_par_iter()
-            .map(|y| {
-                if progress.is_cancelled() {
-                    return None;
-                }
-                let mut stats = RenderStats::default();
-                let row = (0..self.width)
-                    .map(|x| sample_with(prepared, settings, &pattern, (x, y), index, &mut stats))
-                    .collect();
-                Some((row, stats))
-            })
-            .collect();
+        let tiles = tiles(TileRect::whole(self.width, self.height));
+        let passes = map_blocks(Threads::Current, &tiles, |context, rect| {
+            if progress.is_cancelled() {
+                return None;
+            }
+            let mut samples = vec![Vec3::ZERO; rect.pixel_count() as usize];
+            render_block(
+                prepared,
+                settings,
+                &pattern,
+                *rect,
+                index..index + 1,
+                &mut samples,
+                context,
+                Some(progress),
+            )
+            .ok()?;
+            Some((samples, context.take_stats()))
+        });
         let mut stats = RenderStats::default();
-        let mut finished = Vec::with_capacity(rows.len());
-        for row in rows {
-            let (pixels, row_stats) = row.ok_or(Cancelled)?;
-            stats.add(&row_stats);
-            finished.push(pixels);
+        let mut finished = Vec::with_capacity(passes.len());
+        for pass in passes {
+            let (samples, pass_stats) = pass.ok_or(Cancelled)?;
+            stats.add(&pass_stats);
+            finished.push(samples);
         }
-        for (sums, samples) in self.sums.chunks_mut(width).zip(finished) {
-            for (sum, sample) in sums.iter_mut().zip(samples) {
-                *sum += sample;
+        let width = self.width as usize;
+        for (rect, samples) in tiles.iter().zip(finished) {
+            for (row, line) in samples.chunks(rect.width.max(1) as usize).enumerate() {
+                let start = (rect.y as usize + row) * width + rect.x as usize;
+                // 0 + sample is the sample itself, so each sum grows exactly
+                // as a batch render's does: sample by sample in index order.
+                for (sum, sample) in self.sums[start..start + line.len()].iter_mut().zip(line) {
+                    *sum += *sample;
+                }
             }
         }
         self.samples_done += 1;

@@ -21,48 +21,42 @@
 //!   black as the reflected color: color = (1 − r) · local. A ray that hits
 //!   nothing is black.
 
-use crate::geometry::{offset_origin, shadow_ray_limit, Hit, Ray, NO_HINT};
+use crate::geometry::{offset_origin, shadow_ray_limit, Hit, Ray};
+use crate::render::context::TraceContext;
 use crate::render::prepared::{PreparedLight, PreparedScene, SurfaceLook};
-use crate::render::tiles::RenderStats;
 use glam::Vec3;
-use std::cell::Cell;
-
-/// Lights that get a last-occluder hint (further lights go without).
-const HINTED_LIGHTS: usize = 16;
-
-thread_local! {
-    /// Per thread and light: the shape that last blocked a shadow ray towards
-    /// it. Neighbouring pixels are mostly shadowed by the same shape, so it is
-    /// tried first; the answer never depends on it, only the speed.
-    pub(super) static LAST_OCCLUDERS: Cell<[u32; HINTED_LIGHTS]> = const { Cell::new([NO_HINT; HINTED_LIGHTS]) };
-}
 
 /// The color seen along `ray`, with `bounces_left` mirror bounces still
-/// allowed. Counts the shadow and reflection rays it casts into `stats`.
-pub fn trace(scene: &PreparedScene, ray: &Ray, bounces_left: u32, stats: &mut RenderStats) -> Vec3 {
+/// allowed. Counts the shadow and reflection rays it casts into `context`.
+pub fn trace(scene: &PreparedScene, ray: &Ray, bounces_left: u32, context: &mut TraceContext) -> Vec3 {
     shade(
         scene,
         ray,
         scene.accelerator.nearest(ray, f32::INFINITY),
         bounces_left,
-        stats,
+        context,
     )
 }
 
 /// The color seen along `ray` whose nearest hit is `hit` (`None`: nothing,
 /// black), as [`trace`] gives it, for rays whose hits were found together.
-pub fn shade(scene: &PreparedScene, ray: &Ray, hit: Option<Hit>, bounces_left: u32, stats: &mut RenderStats) -> Vec3 {
+pub fn shade(
+    scene: &PreparedScene,
+    ray: &Ray,
+    hit: Option<Hit>,
+    bounces_left: u32,
+    context: &mut TraceContext,
+) -> Vec3 {
     let Some(surface) = SurfaceHit::new(scene, ray, hit) else {
         return Vec3::ZERO;
     };
     let mut local = surface.ambient(scene);
-    let mut hints = LAST_OCCLUDERS.with(Cell::get);
     for (light_index, light) in scene.lights.iter().enumerate() {
         let Some(shadow) = surface.shadow_ray(light) else {
             continue;
         };
-        stats.shadow_rays += 1;
-        let blocked = match hints.get_mut(light_index) {
+        context.stats.shadow_rays += 1;
+        let blocked = match context.occluder_hint(light_index) {
             Some(hint) => scene.accelerator.occluded_with_hint(&shadow.ray, shadow.distance, hint),
             None => scene.accelerator.occluded(&shadow.ray, shadow.distance),
         };
@@ -70,8 +64,7 @@ pub fn shade(scene: &PreparedScene, ray: &Ray, hit: Option<Hit>, bounces_left: u
             local += surface.lit_by(light, &shadow);
         }
     }
-    LAST_OCCLUDERS.with(|cell| cell.set(hints));
-    surface.with_reflection(scene, ray, local, bounces_left, stats)
+    surface.with_reflection(scene, ray, local, bounces_left, context)
 }
 
 /// A hit made ready for lighting: where it is, which way it faces (towards
@@ -180,7 +173,7 @@ impl<'a> SurfaceHit<'a> {
         ray: &Ray,
         local: Vec3,
         bounces_left: u32,
-        stats: &mut RenderStats,
+        context: &mut TraceContext,
     ) -> Vec3 {
         let look = self.look;
         if look.reflection <= 0.0 {
@@ -191,8 +184,8 @@ impl<'a> SurfaceHit<'a> {
                 origin: self.origin,
                 direction: reflect(ray.direction, self.normal).normalize(),
             };
-            stats.reflection_rays += 1;
-            trace(scene, &mirror, bounces_left - 1, stats)
+            context.stats.reflection_rays += 1;
+            trace(scene, &mirror, bounces_left - 1, context)
         } else {
             Vec3::ZERO
         };
@@ -380,11 +373,11 @@ mod tests {
             }
         }
 
-        fn center_color(scene: &Scene, bounces: u32) -> (Vec3, RenderStats) {
+        fn center_color(scene: &Scene, bounces: u32) -> (Vec3, crate::render::RenderStats) {
             let prepared = PreparedScene::new(scene);
             let ray = CameraBasis::new(scene.camera()).ray(0.5, 0.5, 1, 1);
-            let mut stats = RenderStats::default();
-            (trace(&prepared, &ray, bounces, &mut stats), stats)
+            let mut context = TraceContext::new();
+            (trace(&prepared, &ray, bounces, &mut context), context.stats)
         }
 
         fn assert_close(actual: Vec3, expected: Vec3) {

@@ -8,11 +8,10 @@
 //! rays are traced one by one.
 
 use crate::geometry::{lane_mask, Hit, Ray, NO_HINT, PACKET_SIZE};
+use crate::render::context::TraceContext;
 use crate::render::prepared::PreparedScene;
-use crate::render::shade::{ShadowRay, SurfaceHit, LAST_OCCLUDERS};
-use crate::render::tiles::RenderStats;
+use crate::render::shade::{ShadowRay, SurfaceHit};
 use glam::Vec3;
-use std::cell::Cell;
 
 /// The colors seen along `rays` whose nearest hits are `hits`, lane by lane
 /// as [`shade`](super::shade::shade) gives them; lanes whose bit in `cast`
@@ -23,7 +22,7 @@ pub fn shade_packet(
     hits: [Option<Hit>; PACKET_SIZE],
     cast: u32,
     bounces_left: u32,
-    stats: &mut RenderStats,
+    context: &mut TraceContext,
 ) -> [Vec3; PACKET_SIZE] {
     let surfaces: [Option<SurfaceHit>; PACKET_SIZE] = std::array::from_fn(|lane| {
         if cast & (1 << lane) == 0 {
@@ -34,7 +33,6 @@ pub fn shade_packet(
     let mut local = surfaces
         .each_ref()
         .map(|surface| surface.as_ref().map_or(Vec3::ZERO, |surface| surface.ambient(scene)));
-    let mut hints = LAST_OCCLUDERS.with(Cell::get);
     for (light_index, light) in scene.lights.iter().enumerate() {
         let shadows: [Option<ShadowRay>; PACKET_SIZE] = surfaces
             .each_ref()
@@ -48,9 +46,9 @@ pub fn shade_packet(
         let distances = shadows
             .each_ref()
             .map(|shadow| shadow.as_ref().map_or(0.0, |shadow| shadow.distance));
-        stats.shadow_rays += u64::from(shadow_cast.count_ones());
+        context.stats.shadow_rays += u64::from(shadow_cast.count_ones());
         let mut no_hint = NO_HINT;
-        let hint = hints.get_mut(light_index).unwrap_or(&mut no_hint);
+        let hint = context.occluder_hint(light_index).unwrap_or(&mut no_hint);
         let blocked = scene
             .accelerator
             .occluded_packet(&shadow_rays, distances, shadow_cast, hint);
@@ -62,9 +60,8 @@ pub fn shade_packet(
             }
         }
     }
-    LAST_OCCLUDERS.with(|cell| cell.set(hints));
     std::array::from_fn(|lane| match &surfaces[lane] {
-        Some(surface) => surface.with_reflection(scene, &rays[lane], local[lane], bounces_left, stats),
+        Some(surface) => surface.with_reflection(scene, &rays[lane], local[lane], bounces_left, context),
         None => Vec3::ZERO,
     })
 }

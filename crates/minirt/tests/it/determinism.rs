@@ -1,10 +1,10 @@
 //! The image must not depend on how it was rendered: 1, 2 and 3 threads give
-//! identical bytes, and tiles rendered one by one with `render_rect` and
+//! identical bytes, and regions rendered one by one with `render_region` and
 //! stitched together equal the full render. The scene is built by hand so
 //! this test does not depend on the parser.
 
 use glam::DVec3;
-use minirt::render::{render, render_rect, NoProgress, PreparedScene, RenderSettings, TileRect};
+use minirt::render::{render, render_region, NoProgress, PreparedScene, RenderSettings, TileRect};
 use minirt::scene::{Ambient, Camera, Light, Material, MaterialId, Object, Rgb, Scene, Shape};
 use minirt::Span;
 
@@ -131,7 +131,7 @@ fn stitched_rectangles_equal_the_full_render() {
                 width: step_x as u32,
                 height: step_y as u32,
             };
-            let part = render_rect(&prepared, &settings, rect);
+            let (part, _) = render_region(&prepared, &settings, rect, &NoProgress).unwrap();
             assert_eq!(part.width, (step_x as u32).min(settings.width - x));
             assert_eq!(part.height, (step_y as u32).min(settings.height - y));
             for row in 0..part.height {

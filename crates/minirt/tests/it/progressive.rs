@@ -1,9 +1,11 @@
 //! The viewer's progressive accumulation must converge to exactly the batch
-//! render: same sampler, same order of summation, same bits. (The batch
-//! render casts camera and shadow rays in packets of four, the progressive
-//! one ray by ray, so this also checks that packets change nothing.)
+//! render: same kernel, same order of summation, same bits. And the kernel's
+//! packets must change nothing: the picture equals one traced ray by ray.
 
-use minirt::render::{render, Accumulator, NoProgress, PreparedScene, RenderSettings};
+use minirt::render::camera::camera_ray;
+use minirt::render::sampler::SamplePattern;
+use minirt::render::shade::trace;
+use minirt::render::{render, Accumulator, NoProgress, PreparedScene, RenderSettings, TraceContext};
 use minirt::Scene;
 
 const SCENE: &str = "R 37 23\nA 0.2 255,255,255\nC 0,1,6 0,-0.2,-1 70 5 2 2\nL -3,4,4 0.8 255,240,220\nL 4,3,2 0.5 180,200,255\n\
@@ -48,6 +50,32 @@ fn all_passes_equal_the_batch_render_bit_for_bit() {
         .add_pass(&prepared, &settings, &NoProgress)
         .expect("not cancelled");
     assert_eq!(accumulator.film(), batch);
+}
+
+#[test]
+fn packets_give_the_picture_of_single_rays_bit_for_bit() {
+    let (scene, settings) = settings_and_scene();
+    let prepared = PreparedScene::new(&scene);
+    let (batch, batch_stats) = render(&prepared, &settings, &NoProgress).expect("not cancelled");
+    let pattern = SamplePattern::new(settings.samples_per_pixel());
+    let mut context = TraceContext::new();
+    for y in 0..settings.height {
+        for x in 0..settings.width {
+            let mut sum = glam::Vec3::ZERO;
+            for index in 0..settings.samples_per_pixel() {
+                let ray = camera_ray(prepared.camera(), &settings, &pattern, x, y, index);
+                context.stats.camera_rays += 1;
+                sum += trace(&prepared, &ray, settings.bounces, &mut context);
+            }
+            let single = sum / settings.samples_per_pixel() as f32;
+            assert_eq!(
+                single.to_array().map(f32::to_bits),
+                batch.pixel(x, y).to_array().map(f32::to_bits),
+                "pixel ({x}, {y})"
+            );
+        }
+    }
+    assert_eq!(context.stats, batch_stats);
 }
 
 #[test]

@@ -1,0 +1,115 @@
+//! The render kernel: the one function every picture comes from.
+//!
+//! [`render_block`] renders a rectangle of the full image for a range of
+//! sample indices, adding each sample's linear color to the rectangle's
+//! running sums in index order. Inside the rectangle pixels go in 2×2 blocks
+//! whose camera rays, for each sample index, are cast as one four-ray packet
+//! through the BVH; their shadow rays towards each light are packets too
+//! (`shade_packet`); mirror rays are single. A packet answers each ray
+//! exactly as a single ray would, so a pixel's color is a pure function of
+//! (scene, settings, x, y, sample index) and the sums do not depend on how
+//! the image was cut into rectangles, on the sample ranges, or on threads.
+//!
+//! Schedulers over it: tiles over a thread pool (`tiles`), one sample index
+//! per pass over the whole image (`progressive`, the viewer), regions (a
+//! cluster task), blocks per Web Worker (the browser).
+
+use crate::geometry::lane_mask;
+use crate::render::camera::camera_ray;
+use crate::render::context::TraceContext;
+use crate::render::prepared::PreparedScene;
+use crate::render::progress::{Cancelled, Progress};
+use crate::render::sampler::SamplePattern;
+use crate::render::settings::RenderSettings;
+use crate::render::shade_packet::shade_packet;
+use glam::Vec3;
+use std::ops::Range;
+
+/// A rectangle of pixels: columns `x..x + width`, rows `y..y + height`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct TileRect {
+    /// First column.
+    pub x: u32,
+    /// First row (row 0 at the top).
+    pub y: u32,
+    /// Number of columns.
+    pub width: u32,
+    /// Number of rows.
+    pub height: u32,
+}
+
+impl TileRect {
+    /// The whole `width × height` image.
+    pub fn whole(width: u32, height: u32) -> TileRect {
+        TileRect {
+            x: 0,
+            y: 0,
+            width,
+            height,
+        }
+    }
+
+    /// The number of pixels in the rectangle.
+    pub fn pixel_count(&self) -> u64 {
+        self.width as u64 * self.height as u64
+    }
+
+    /// This rectangle cut to the `width × height` image (empty when outside it).
+    pub fn clipped_to(&self, width: u32, height: u32) -> TileRect {
+        let x = self.x.min(width);
+        let y = self.y.min(height);
+        TileRect {
+            x,
+            y,
+            width: self.width.min(width - x),
+            height: self.height.min(height - y),
+        }
+    }
+}
+
+/// Adds to `sums` (row-major, `rect.width × rect.height`, one entry per
+/// pixel of `rect`) the colors of sample indices `samples` of every pixel of
+/// `rect`, a rectangle inside the `settings.width × settings.height` image;
+/// each pixel's samples are added in index order. `pattern` is `settings`'
+/// sample pattern. Rays are counted in `context.stats`, camera rays included.
+///
+/// `Err(Cancelled)` when `progress` asked to stop (polled before each row of
+/// blocks); `sums` then hold a part of the work and must be thrown away.
+pub fn render_block(
+    prepared: &PreparedScene,
+    settings: &RenderSettings,
+    pattern: &SamplePattern,
+    rect: TileRect,
+    samples: Range<u32>,
+    sums: &mut [Vec3],
+    context: &mut TraceContext,
+    progress: Option<&dyn Progress>,
+) -> Result<(), Cancelled> {
+    debug_assert_eq!(sums.len() as u64, rect.pixel_count());
+    for top in (0..rect.height).step_by(2) {
+        if progress.is_some_and(|progress| progress.is_cancelled()) {
+            return Err(Cancelled);
+        }
+        for left in (0..rect.width).step_by(2) {
+            // The block's pixels in the rectangle, lane by lane; lanes past
+            // its edge repeat the first pixel and are not cast.
+            let block = [(left, top), (left + 1, top), (left, top + 1), (left + 1, top + 1)];
+            let inside = block.map(|(x, y)| x < rect.width && y < rect.height);
+            let cast = lane_mask(inside);
+            let block = std::array::from_fn::<_, 4, _>(|lane| if inside[lane] { block[lane] } else { (left, top) });
+            for index in samples.clone() {
+                let rays =
+                    block.map(|(x, y)| camera_ray(&prepared.camera, settings, pattern, rect.x + x, rect.y + y, index));
+                let hits = prepared.accelerator.nearest_packet(&rays, cast, f32::INFINITY);
+                let colors = shade_packet(prepared, &rays, hits, cast, settings.bounces, context);
+                for (lane, ((x, y), color)) in block.iter().zip(colors).enumerate() {
+                    if cast & (1 << lane) != 0 {
+                        context.stats.camera_rays += 1;
+                        sums[(y * rect.width + x) as usize] += color;
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,80 @@
+//! Running the kernel's blocks on threads: over a rayon pool with the
+//! `parallel` feature (on by default), else one after another on the calling
+//! thread (the browser build). Either way each block gets a
+//! [`TraceContext`] of the thread it runs on and the results come back in
+//! block order, so the picture is the same bytes.
+
+use crate::render::context::TraceContext;
+
+/// How many threads to run the blocks on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Threads {
+    /// A pool of this many threads, started for the call.
+    Exactly(usize),
+    /// The pool the caller is running in (rayon's global pool otherwise).
+    Current,
+}
+
+/// `work(context, block)` for every block, in any order on `threads`
+/// threads; the results in block order.
+#[cfg(feature = "parallel")]
+pub fn map_blocks<B, R, F>(threads: Threads, blocks: &[B], work: F) -> Vec<R>
+where
+    B: Sync,
+    R: Send,
+    F: Fn(&mut TraceContext, &B) -> R + Sync,
+{
+    use rayon::prelude::*;
+    let run = || {
+        blocks
+            .par_iter()
+            .with_max_len(1)
+            .map_init(TraceContext::new, |context, block| work(context, block))
+            .collect()
+    };
+    match threads {
+        Threads::Current => run(),
+        Threads::Exactly(count) => match rayon::ThreadPoolBuilder::new().num_threads(count.max(1)).build() {
+            Ok(pool) => pool.install(run),
+            // No threads could be started: the calling thread does it all (same pixels).
+            Err(_) => sequential(blocks, work),
+        },
+    }
+}
+
+/// `work(context, block)` for every block, on the calling thread.
+#[cfg(not(feature = "parallel"))]
+pub fn map_blocks<B, R, F>(_threads: Threads, blocks: &[B], work: F) -> Vec<R>
+where
+    F: Fn(&mut TraceContext, &B) -> R,
+{
+    sequential(blocks, work)
+}
+
+/// `work` over `blocks` in order with one context.
+fn sequential<B, R, F>(blocks: &[B], work: F) -> Vec<R>
+where
+    F: Fn(&mut TraceContext, &B) -> R,
+{
+    let mut context = TraceContext::new();
+    blocks.iter().map(|block| work(&mut context, block)).collect()
+}
+
+/// `(left(), right())`, side by side on the pool with the `parallel`
+/// feature, one after the other without it.
+pub fn join<A, B, RA, RB>(left: A, right: B) -> (RA, RB)
+where
+    A: FnOnce() -> RA + Send,
+    B: FnOnce() -> RB + Send,
+    RA: Send,
+    RB: Send,
+{
+    #[cfg(feature = "parallel")]
+    {
+        rayon::join(left, right)
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        (left(), right())
+    }
+}
