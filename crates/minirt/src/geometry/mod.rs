@@ -4,7 +4,8 @@
 //!
 //! Dispatch over shapes happens here and only here.
 //!
-//! Typical use: build [`Shape`]s with [`Shape::from_scene`], hand them to
+//! Typical use: build [`Shape`]s (the prepare stage converts the scene's
+//! with `render::prepared::shape_of`), hand them to
 //! [`Accelerator::new`], find hits with [`Accelerator::nearest`] /
 //! [`Accelerator::occluded`], then ask the hit shape for its
 //! [`Shape::surface`]; start secondary rays at [`offset_origin`].
@@ -36,8 +37,7 @@ pub use sphere::Sphere;
 pub use square::Square;
 pub use triangle::{Triangle, TriangleRay};
 
-use crate::scene;
-use glam::{DVec3, Vec2, Vec3};
+use glam::{Vec2, Vec3};
 
 /// A ray `origin + t * direction`; `direction` is unit length.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -120,45 +120,6 @@ pub enum Shape {
 }
 
 impl Shape {
-    /// The f32 shape, with its constants precomputed (in f64 where that is
-    /// more accurate, e.g. the cone's slope), from the resolved scene shape.
-    pub fn from_scene(shape: &scene::Shape) -> Shape {
-        let single = |v: DVec3| v.as_vec3();
-        match *shape {
-            scene::Shape::Sphere { center, radius } => Shape::Sphere(Sphere::new(single(center), radius as f32)),
-            scene::Shape::Plane { point, normal } => Shape::Plane(Plane::new(single(point), single(normal))),
-            scene::Shape::Cylinder {
-                center,
-                axis,
-                radius,
-                height,
-            } => Shape::Cylinder(Cylinder::new(
-                single(center),
-                single(axis),
-                radius as f32,
-                height as f32,
-            )),
-            scene::Shape::Cone {
-                apex,
-                axis,
-                radius,
-                height,
-            } => Shape::Cone(Cone {
-                apex: single(apex),
-                axis: single(axis),
-                radius: radius as f32,
-                height: height as f32,
-                slope: (radius / height) as f32,
-            }),
-            scene::Shape::Triangle { vertices } => Shape::Triangle(Triangle {
-                vertices: vertices.map(single),
-            }),
-            scene::Shape::Square { center, normal, side } => {
-                Shape::Square(Square::new(single(center), single(normal), side as f32))
-            }
-        }
-    }
-
     /// Nearest hit with `t` in `(t_min, t_max)`: `(t, part, extra)`, where
     /// `part` says which piece was hit (see [`cylinder`] and [`cone`]; 0 for
     /// one-piece shapes) and `extra` holds the barycentrics of `b` and `c` for
@@ -237,56 +198,6 @@ impl Shape {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn from_scene_converts_every_kind() {
-        let triangle = Shape::from_scene(&scene::Shape::Triangle {
-            vertices: [
-                DVec3::new(1.0, 0.0, 0.0),
-                DVec3::new(3.0, 0.0, 0.0),
-                DVec3::new(1.0, 2.0, 0.0),
-            ],
-        });
-        assert_eq!(
-            triangle,
-            Shape::Triangle(Triangle::new(
-                Vec3::X,
-                Vec3::new(3.0, 0.0, 0.0),
-                Vec3::new(1.0, 2.0, 0.0)
-            ))
-        );
-        let cone = Shape::from_scene(&scene::Shape::Cone {
-            apex: DVec3::ZERO,
-            axis: DVec3::NEG_Y,
-            radius: 1.0,
-            height: 4.0,
-        });
-        assert_eq!(cone, Shape::Cone(Cone::new(Vec3::ZERO, Vec3::NEG_Y, 1.0, 4.0)));
-        let cylinder = Shape::from_scene(&scene::Shape::Cylinder {
-            center: DVec3::ONE,
-            axis: DVec3::Z,
-            radius: 0.5,
-            height: 2.0,
-        });
-        assert_eq!(cylinder, Shape::Cylinder(Cylinder::new(Vec3::ONE, Vec3::Z, 0.5, 2.0)));
-        let plane = Shape::from_scene(&scene::Shape::Plane {
-            point: DVec3::ZERO,
-            normal: DVec3::NEG_Y,
-        });
-        assert!(plane.bounds().is_none() && !plane.is_sphere());
-        let sphere = Shape::from_scene(&scene::Shape::Sphere {
-            center: DVec3::ZERO,
-            radius: 2.0,
-        });
-        assert!(sphere.is_sphere());
-        assert_eq!(sphere.bounds().map(|b| b.max.x > 2.0 && b.max.x < 2.001), Some(true));
-        let square = Shape::from_scene(&scene::Shape::Square {
-            center: DVec3::ZERO,
-            normal: DVec3::Y,
-            side: 2.0,
-        });
-        assert_eq!(square, Shape::Square(Square::new(Vec3::ZERO, Vec3::Y, 2.0)));
-    }
 
     #[test]
     fn dispatch_reports_parts_and_barycentrics() {

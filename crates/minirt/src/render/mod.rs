@@ -11,6 +11,8 @@ pub mod camera;
 pub mod context;
 pub mod film;
 pub mod kernel;
+pub mod light;
+pub mod material;
 pub(crate) mod pool;
 pub mod prepared;
 pub mod progress;

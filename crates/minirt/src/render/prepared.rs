@@ -3,23 +3,21 @@
 //! object's shape, per-object shading parameters, lights, ambient term,
 //! camera frame and textures.
 
-use crate::geometry::{Accelerator, Shape};
+use crate::geometry::{Accelerator, Cone, Cylinder, Plane, Shape, Sphere, Square, Triangle};
 use crate::render::camera::CameraBasis;
+use crate::render::light::{Light, PointLight};
+use crate::render::material::{Material, Phong};
 use crate::render::texturing::Texturing;
-use crate::scene::{BumpId, Material, Object, Scene, TextureId};
-use glam::Vec3;
+use crate::scene::{self, BumpId, Object, Scene, TextureId};
+use glam::{DVec3, Vec3};
 
 /// How one object's surface is shaded (FORMAT.md section 4), in f32.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SurfaceLook {
     /// Base color K when there is no color texture: the material's RGB, else the object's.
     pub color: Vec3,
-    /// Diffuse weight kd.
-    pub diffuse: f32,
-    /// Specular weight ks.
-    pub specular: f32,
-    /// Phong exponent n.
-    pub shininess: f32,
+    /// How the surface reflects each light.
+    pub material: Material,
     /// Mirror reflection r in [0, 1].
     pub reflection: f32,
     /// Color texture, which beats `color`.
@@ -31,7 +29,7 @@ pub struct SurfaceLook {
 impl SurfaceLook {
     /// The look of `object`: its material's parameters, or the defaults
     /// (reflection 0, kd 0.9, ks 0.1, n 5) when it has none.
-    pub fn of(object: &Object, materials: &[Material]) -> SurfaceLook {
+    pub fn of(object: &Object, materials: &[scene::Material]) -> SurfaceLook {
         let material = object.material.and_then(|id| materials.get(id.0 as usize));
         let (color, reflection, diffuse, specular, shininess) = match material {
             Some(material) => (
@@ -43,17 +41,19 @@ impl SurfaceLook {
             ),
             None => (
                 object.color,
-                Material::DEFAULT_REFLECTION,
-                Material::DEFAULT_DIFFUSE,
-                Material::DEFAULT_SPECULAR,
-                Material::DEFAULT_SHININESS,
+                scene::Material::DEFAULT_REFLECTION,
+                scene::Material::DEFAULT_DIFFUSE,
+                scene::Material::DEFAULT_SPECULAR,
+                scene::Material::DEFAULT_SHININESS,
             ),
         };
         SurfaceLook {
             color: color.to_unit(),
-            diffuse: diffuse as f32,
-            specular: specular as f32,
-            shininess: shininess as f32,
+            material: Material::Phong(Phong {
+                diffuse: diffuse as f32,
+                specular: specular as f32,
+                shininess: shininess as f32,
+            }),
             reflection: reflection as f32,
             texture: object.texture,
             bump: object.bump,
@@ -61,13 +61,52 @@ impl SurfaceLook {
     }
 }
 
-/// A point light in f32 with its intensity folded into its color.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PreparedLight {
-    /// Position.
-    pub position: Vec3,
-    /// `intensity · rgb / 255`.
-    pub radiance: Vec3,
+/// The render light of a scene light: position in f32, intensity folded into its color.
+fn light_of(light: &scene::Light) -> Light {
+    Light::Point(PointLight {
+        position: light.position.as_vec3(),
+        radiance: light.color.to_unit() * light.intensity as f32,
+    })
+}
+
+/// The render shape (f32, with its derived constants) of a scene shape (f64,
+/// as written): the one place the model's numbers become the render path's.
+/// Derived constants are worked out in f64 before rounding (the cone's slope).
+pub fn shape_of(shape: &scene::Shape) -> Shape {
+    let single = |v: DVec3| v.as_vec3();
+    match *shape {
+        scene::Shape::Sphere { center, radius } => Shape::Sphere(Sphere::new(single(center), radius as f32)),
+        scene::Shape::Plane { point, normal } => Shape::Plane(Plane::new(single(point), single(normal))),
+        scene::Shape::Cylinder {
+            center,
+            axis,
+            radius,
+            height,
+        } => Shape::Cylinder(Cylinder::new(
+            single(center),
+            single(axis),
+            radius as f32,
+            height as f32,
+        )),
+        scene::Shape::Cone {
+            apex,
+            axis,
+            radius,
+            height,
+        } => Shape::Cone(Cone {
+            apex: single(apex),
+            axis: single(axis),
+            radius: radius as f32,
+            height: height as f32,
+            slope: (radius / height) as f32,
+        }),
+        scene::Shape::Triangle { vertices } => Shape::Triangle(Triangle {
+            vertices: vertices.map(single),
+        }),
+        scene::Shape::Square { center, normal, side } => {
+            Shape::Square(Square::new(single(center), single(normal), side as f32))
+        }
+    }
 }
 
 /// A scene ready to render: built once, read-only while rendering.
@@ -77,8 +116,8 @@ pub struct PreparedScene {
     pub(crate) accelerator: Accelerator,
     /// Every object's shading parameters, indexed like `Scene::objects`.
     pub(crate) looks: Vec<SurfaceLook>,
-    /// Point lights in file order.
-    pub(crate) lights: Vec<PreparedLight>,
+    /// Lights in file order.
+    pub(crate) lights: Vec<Light>,
     /// `ambient_rgb · ambient_ratio`.
     pub(crate) ambient: Vec3,
     /// The active camera's frame.
@@ -90,24 +129,13 @@ pub struct PreparedScene {
 impl PreparedScene {
     /// Prepares `scene` for rendering with its active camera.
     pub fn new(scene: &Scene) -> PreparedScene {
-        let shapes: Vec<Shape> = scene
-            .objects
-            .iter()
-            .map(|object| Shape::from_scene(&object.shape))
-            .collect();
+        let shapes: Vec<Shape> = scene.objects.iter().map(|object| shape_of(&object.shape)).collect();
         let looks = scene
             .objects
             .iter()
             .map(|object| SurfaceLook::of(object, &scene.materials))
             .collect();
-        let lights = scene
-            .lights
-            .iter()
-            .map(|light| PreparedLight {
-                position: light.position.as_vec3(),
-                radiance: light.color.to_unit() * light.intensity as f32,
-            })
-            .collect();
+        let lights = scene.lights.iter().map(light_of).collect();
         PreparedScene {
             accelerator: Accelerator::new(shapes),
             looks,
@@ -137,5 +165,60 @@ impl PreparedScene {
     /// The number of objects.
     pub fn object_count(&self) -> usize {
         self.looks.len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_scene_shape_kind_is_converted() {
+        let triangle = shape_of(&scene::Shape::Triangle {
+            vertices: [
+                DVec3::new(1.0, 0.0, 0.0),
+                DVec3::new(3.0, 0.0, 0.0),
+                DVec3::new(1.0, 2.0, 0.0),
+            ],
+        });
+        assert_eq!(
+            triangle,
+            Shape::Triangle(Triangle::new(
+                Vec3::X,
+                Vec3::new(3.0, 0.0, 0.0),
+                Vec3::new(1.0, 2.0, 0.0)
+            ))
+        );
+        let cone = shape_of(&scene::Shape::Cone {
+            apex: DVec3::ZERO,
+            axis: DVec3::NEG_Y,
+            radius: 1.0,
+            height: 4.0,
+        });
+        assert_eq!(cone, Shape::Cone(Cone::new(Vec3::ZERO, Vec3::NEG_Y, 1.0, 4.0)));
+        let cylinder = shape_of(&scene::Shape::Cylinder {
+            center: DVec3::ONE,
+            axis: DVec3::Z,
+            radius: 0.5,
+            height: 2.0,
+        });
+        assert_eq!(cylinder, Shape::Cylinder(Cylinder::new(Vec3::ONE, Vec3::Z, 0.5, 2.0)));
+        let plane = shape_of(&scene::Shape::Plane {
+            point: DVec3::ZERO,
+            normal: DVec3::NEG_Y,
+        });
+        assert!(plane.bounds().is_none() && !plane.is_sphere());
+        let sphere = shape_of(&scene::Shape::Sphere {
+            center: DVec3::ZERO,
+            radius: 2.0,
+        });
+        assert!(sphere.is_sphere());
+        assert_eq!(sphere.bounds().map(|b| b.max.x > 2.0 && b.max.x < 2.001), Some(true));
+        let square = shape_of(&scene::Shape::Square {
+            center: DVec3::ZERO,
+            normal: DVec3::Y,
+            side: 2.0,
+        });
+        assert_eq!(square, Shape::Square(Square::new(Vec3::ZERO, Vec3::Y, 2.0)));
     }
 }

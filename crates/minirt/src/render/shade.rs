@@ -23,7 +23,9 @@
 
 use crate::geometry::{offset_origin, shadow_ray_limit, Hit, Ray};
 use crate::render::context::TraceContext;
-use crate::render::prepared::{PreparedLight, PreparedScene, SurfaceLook};
+use crate::render::light::Light;
+use crate::render::material::reflect;
+use crate::render::prepared::{PreparedScene, SurfaceLook};
 use glam::Vec3;
 
 /// The color seen along `ray`, with `bounces_left` mirror bounces still
@@ -61,7 +63,7 @@ pub fn shade(
             None => scene.accelerator.occluded(&shadow.ray, shadow.distance),
         };
         if !blocked {
-            local += surface.lit_by(light, &shadow);
+            local += surface.lit_by(&shadow);
         }
     }
     surface.with_reflection(scene, ray, local, bounces_left, context)
@@ -83,11 +85,12 @@ pub(super) struct SurfaceHit<'a> {
 }
 
 /// A shadow ray towards one light, how far it goes, and the direction to
-/// the light from the surface point itself (for the Phong terms).
+/// the light and its radiance from the surface point itself (for shading).
 pub(super) struct ShadowRay {
     pub ray: Ray,
     pub distance: f32,
     light_direction: Vec3,
+    radiance: Vec3,
 }
 
 impl<'a> SurfaceHit<'a> {
@@ -131,37 +134,38 @@ impl<'a> SurfaceHit<'a> {
 
     /// The shadow ray towards `light`, or `None` when the light is on the
     /// other side of the surface (or at the point itself) and adds nothing.
-    pub fn shadow_ray(&self, light: &PreparedLight) -> Option<ShadowRay> {
-        let to_light = light.position - self.point;
-        let distance = to_light.length();
-        if distance <= 0.0 {
+    pub fn shadow_ray(&self, light: &Light) -> Option<ShadowRay> {
+        let seen = light.sample(self.point)?;
+        if self.geometric_normal.dot(seen.direction) <= 0.0 {
             return None;
         }
-        let light_direction = to_light / distance;
-        if self.geometric_normal.dot(light_direction) <= 0.0 {
-            return None;
-        }
-        let to_light_from_origin = light.position - self.origin;
-        let shadow_distance = to_light_from_origin.length();
+        // A light exactly at the ray's start has nothing in between: a zero-length ray.
+        let (direction, distance) = match light.sample(self.origin) {
+            Some(from_origin) => (
+                from_origin.direction,
+                shadow_ray_limit(from_origin.distance, from_origin.position),
+            ),
+            None => (seen.direction, 0.0),
+        };
         Some(ShadowRay {
             ray: Ray {
                 origin: self.origin,
-                direction: to_light_from_origin / shadow_distance,
+                direction,
             },
-            distance: shadow_ray_limit(shadow_distance, light.position),
-            light_direction,
+            distance,
+            light_direction: seen.direction,
+            radiance: seen.radiance,
         })
     }
 
-    /// What `light` adds when `shadow` gets through.
-    pub fn lit_by(&self, light: &PreparedLight, shadow: &ShadowRay) -> Vec3 {
-        phong_light(
+    /// What the light of `shadow` adds when `shadow` gets through.
+    pub fn lit_by(&self, shadow: &ShadowRay) -> Vec3 {
+        self.look.material.light(
             self.base_color,
             self.normal,
             self.view,
             shadow.light_direction,
-            light.radiance,
-            self.look,
+            shadow.radiance,
         )
     }
 
@@ -193,38 +197,6 @@ impl<'a> SurfaceHit<'a> {
     }
 }
 
-/// One unshadowed light's Phong term
-/// `radiance ⊙ (kd · K · max(0, N·Ld) + ks · max(0, Rl·V)^n)` with
-/// `Rl = reflect(−Ld, N)`; zero when N·Ld ≤ 0 (light behind the surface).
-/// All directions unit length; `radiance` is I · light_rgb.
-pub fn phong_light(
-    base_color: Vec3,
-    normal: Vec3,
-    view: Vec3,
-    light_direction: Vec3,
-    radiance: Vec3,
-    look: &SurfaceLook,
-) -> Vec3 {
-    let lambert = normal.dot(light_direction);
-    if lambert <= 0.0 {
-        return Vec3::ZERO;
-    }
-    let diffuse = look.diffuse * lambert * base_color;
-    let mirrored_light = reflect(-light_direction, normal);
-    let highlight = mirrored_light.dot(view).max(0.0);
-    let specular = if look.specular > 0.0 && highlight > 0.0 {
-        look.specular * highlight.powf(look.shininess)
-    } else {
-        0.0
-    };
-    radiance * (diffuse + Vec3::splat(specular))
-}
-
-/// `direction` mirrored about the plane with unit normal `normal`.
-pub fn reflect(direction: Vec3, normal: Vec3) -> Vec3 {
-    direction - 2.0 * direction.dot(normal) * normal
-}
-
 /// `normal` or its opposite, whichever points to the side of `towards`.
 pub fn face_towards(normal: Vec3, towards: Vec3) -> Vec3 {
     if normal.dot(towards) < 0.0 {
@@ -238,68 +210,8 @@ pub fn face_towards(normal: Vec3, towards: Vec3) -> Vec3 {
 mod tests {
     use super::*;
 
-    fn look(diffuse: f32, specular: f32, shininess: f32) -> SurfaceLook {
-        SurfaceLook {
-            color: Vec3::ONE,
-            diffuse,
-            specular,
-            shininess,
-            reflection: 0.0,
-            texture: None,
-            bump: None,
-        }
-    }
-
     #[test]
-    fn phong_at_a_known_point() {
-        // Floor point, normal +Y, light up and to the right at 45°, viewer straight above.
-        let normal = Vec3::Y;
-        let light_direction = Vec3::new(1.0, 1.0, 0.0).normalize();
-        let view = Vec3::Y;
-        let base = Vec3::new(1.0, 0.5, 0.0);
-        let radiance = Vec3::new(0.8, 0.8, 0.4);
-        let color = phong_light(base, normal, view, light_direction, radiance, &look(0.9, 0.1, 5.0));
-        // By hand: N·Ld = 1/√2 ≈ 0.70711. Rl = reflect(−Ld, N) = (−1, 1, 0)/√2, Rl·V = 0.70711,
-        // 0.70711^5 = 0.17678; specular = 0.1 · 0.17678 = 0.017678.
-        // diffuse = 0.9 · 0.70711 · K = 0.63640 · K.
-        // red   = 0.8 · (0.63640 · 1.0 + 0.017678) = 0.52326
-        // green = 0.8 · (0.63640 · 0.5 + 0.017678) = 0.26870
-        // blue  = 0.4 · (0.63640 · 0.0 + 0.017678) = 0.0070711
-        let expected = Vec3::new(0.52326, 0.26870, 0.0070711);
-        assert!((color - expected).abs().max_element() < 1e-4, "{color:?}");
-    }
-
-    #[test]
-    fn highlight_peaks_on_the_mirror_direction() {
-        let light_direction = Vec3::new(-1.0, 1.0, 0.0).normalize();
-        let view = Vec3::new(1.0, 1.0, 0.0).normalize();
-        let color = phong_light(
-            Vec3::ZERO,
-            Vec3::Y,
-            view,
-            light_direction,
-            Vec3::ONE,
-            &look(0.0, 0.5, 50.0),
-        );
-        assert!((color - Vec3::splat(0.5)).abs().max_element() < 1e-5, "{color:?}");
-    }
-
-    #[test]
-    fn light_behind_the_surface_gives_nothing() {
-        let color = phong_light(
-            Vec3::ONE,
-            Vec3::Y,
-            Vec3::Y,
-            Vec3::new(0.3, -1.0, 0.0).normalize(),
-            Vec3::ONE,
-            &look(0.9, 1.0, 1.0),
-        );
-        assert_eq!(color, Vec3::ZERO);
-    }
-
-    #[test]
-    fn reflect_and_face_towards() {
-        assert_eq!(reflect(Vec3::new(1.0, -1.0, 0.0), Vec3::Y), Vec3::new(1.0, 1.0, 0.0));
+    fn face_towards_turns_to_the_given_side() {
         assert_eq!(face_towards(Vec3::Y, Vec3::NEG_Y), Vec3::NEG_Y);
         assert_eq!(face_towards(Vec3::Y, Vec3::new(0.0, 0.1, 5.0)), Vec3::Y);
     }

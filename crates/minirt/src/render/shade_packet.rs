@@ -55,7 +55,7 @@ pub fn shade_packet(
         for (lane, (shadow, surface)) in shadows.iter().zip(&surfaces).enumerate() {
             if let (Some(shadow), Some(surface)) = (shadow, surface) {
                 if blocked & (1 << lane) == 0 {
-                    local[lane] += surface.lit_by(light, shadow);
+                    local[lane] += surface.lit_by(shadow);
                 }
             }
         }

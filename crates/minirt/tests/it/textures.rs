@@ -9,7 +9,7 @@
 
 use glam::{DVec3, Vec3};
 use minirt::diagnostic::{DiagnosticKind, Span};
-use minirt::geometry::{self, Hit, Ray};
+use minirt::geometry::{Hit, Ray};
 use minirt::render::texturing::Texturing;
 use minirt::render::{render, Film, NoProgress, PreparedScene, RenderSettings};
 use minirt::scene::{
@@ -184,7 +184,7 @@ fn base_colors(case: &Case, pipeline: Pipeline) -> Vec<Option<Vec3>> {
         Pipeline::SurfaceOnly => {
             let scene = hand_scene(case.texture);
             let texturing = Texturing::new(&scene);
-            let shape = geometry::Shape::from_scene(&case.shape);
+            let shape = minirt::render::prepared::shape_of(&case.shape);
             let mut colors = Vec::new();
             for y in 0..HEIGHT {
                 for x in 0..WIDTH {
@@ -704,7 +704,7 @@ fn bumped_normals(shape: &model::Shape, bump_image: Image) -> Vec<(Vec3, Vec3)> 
         strength: 3.0,
     });
     let texturing = Texturing::new(&scene);
-    let shape = geometry::Shape::from_scene(shape);
+    let shape = minirt::render::prepared::shape_of(shape);
     let eye = DVec3::new(0.5, 1.5, 4.0);
     let direction = DVec3::new(-0.1, -0.35, -1.0).normalize();
     let mut normals = Vec::new();
