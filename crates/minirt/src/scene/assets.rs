@@ -1,7 +1,10 @@
 //! Where texture and bump images come from. The resolver asks an
 //! [`AssetLoader`] for the bytes of each path a scene names; the file system
-//! loader implements FORMAT.md's lookup rule, a browser build supplies bytes.
+//! loader implements FORMAT.md's lookup rule; the in-memory loader serves
+//! bytes the caller already has (the browser's dropped files, Python's
+//! `assets=`, a cluster task's shipped files).
 
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// Supplies the bytes of the files a scene names.
@@ -81,9 +84,94 @@ impl AssetLoader for NoAssets {
     }
 }
 
+/// Assets held in memory under names: a path the scene writes is found
+/// when it equals a name (after removing a leading `./`), else when its
+/// file name equals a name that has no folder part — so `earth.png` serves
+/// both `TF e earth.png` and `TF e textures/earth.png`.
+#[derive(Debug, Clone, Default)]
+pub struct MemoryLoader {
+    files: BTreeMap<String, Vec<u8>>,
+}
+
+impl MemoryLoader {
+    /// A loader holding no file.
+    pub fn new() -> Self {
+        MemoryLoader::default()
+    }
+
+    /// Adds (or replaces) the file `name` with `bytes`.
+    pub fn insert(&mut self, name: impl Into<String>, bytes: impl Into<Vec<u8>>) -> &mut Self {
+        self.files.insert(normalized(&name.into()).to_string(), bytes.into());
+        self
+    }
+
+    /// The names held, in order.
+    pub fn names(&self) -> impl Iterator<Item = &str> {
+        self.files.keys().map(String::as_str)
+    }
+
+    /// The name and bytes that `path` (as a scene writes it) refers to.
+    fn find(&self, path: &str) -> Option<(&str, &[u8])> {
+        let path = normalized(path);
+        if let Some((name, bytes)) = self.files.get_key_value(path) {
+            return Some((name, bytes));
+        }
+        let file_name = Path::new(path).file_name()?.to_str()?;
+        self.files
+            .get_key_value(file_name)
+            .map(|(name, bytes)| (name.as_str(), bytes.as_slice()))
+    }
+}
+
+/// `path` without a leading `./`.
+fn normalized(path: &str) -> &str {
+    path.strip_prefix("./").unwrap_or(path)
+}
+
+impl AssetLoader for MemoryLoader {
+    fn load(&self, path: &str) -> Result<LoadedAsset, String> {
+        match self.find(path) {
+            Some((name, bytes)) => Ok(LoadedAsset {
+                resolved: name.to_string(),
+                bytes: bytes.to_vec(),
+            }),
+            None if self.files.is_empty() => Err("no files were supplied with the scene".to_string()),
+            None => {
+                let names: Vec<String> = self.files.keys().map(|name| format!("`{name}`")).collect();
+                Err(format!("not among the files supplied ({})", names.join(", ")))
+            }
+        }
+    }
+}
+
+impl<N: Into<String>, B: Into<Vec<u8>>> FromIterator<(N, B)> for MemoryLoader {
+    fn from_iter<I: IntoIterator<Item = (N, B)>>(files: I) -> Self {
+        let mut loader = MemoryLoader::new();
+        for (name, bytes) in files {
+            loader.insert(name, bytes);
+        }
+        loader
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn memory_files_are_found_by_path_or_by_file_name() {
+        let loader: MemoryLoader = [("earth.png", vec![1u8]), ("maps/relief.png", vec![2u8])]
+            .into_iter()
+            .collect();
+        assert_eq!(loader.load("earth.png").map(|a| a.bytes), Ok(vec![1]));
+        assert_eq!(loader.load("./earth.png").map(|a| a.bytes), Ok(vec![1]));
+        assert_eq!(loader.load("textures/earth.png").map(|a| a.bytes), Ok(vec![1]));
+        assert_eq!(loader.load("maps/relief.png").map(|a| a.bytes), Ok(vec![2]));
+        // A name with a folder part is only found by its whole path.
+        let missing = loader.load("relief.png").unwrap_err();
+        assert!(missing.contains("`earth.png`, `maps/relief.png`"), "{missing}");
+        assert!(MemoryLoader::new().load("a.png").unwrap_err().contains("no files"));
+    }
 
     #[test]
     fn a_scene_in_the_working_directory_looks_in_one_place() {

@@ -17,7 +17,7 @@ mod resolve;
 mod scene_wide;
 mod shapes;
 
-pub use assets::{AssetLoader, FileLoader, LoadedAsset, NoAssets};
+pub use assets::{AssetLoader, FileLoader, LoadedAsset, MemoryLoader, NoAssets};
 pub use images::{MAX_DECODER_BYTES, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE};
 pub use model::*;
 pub use names::{DEFAULT_BUMP_STRENGTH, DEFAULT_IMAGE_SCALE};
