@@ -148,9 +148,9 @@ fn resolve_camera(camera: &CameraDesc, diagnostics: &mut Diagnostics) -> Option<
             Diagnostic::warning(
                 DiagnosticKind::FovClamped,
                 Some(camera.fov.span),
-                "camera field of view 180 would make the image plane infinite; rendering with 179.9",
+                "camera field of view 180 would make the image plane infinite",
             )
-            .with_help("use a field of view below 180"),
+            .with_help("use a field of view below 180; without --strict, 179.9 is used"),
         );
         fov = Some(MAX_RENDERED_FOV);
     }
