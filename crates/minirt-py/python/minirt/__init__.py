@@ -1,0 +1,46 @@
+"""minirt: a fast, exact CPU ray tracer for ``.rt`` (42 miniRT) scenes.
+
+Scenes in, numpy pictures out, with the ``minirt`` command's exact bytes::
+
+    import minirt
+
+    scene = minirt.load("scenes/showcase.rt")
+    image = minirt.render(scene, width=480)      # (320, 480, 3) uint8
+    scene.camera = minirt.Camera((0, 2, -12), (0, 0, 1), 70)
+    linear = minirt.render(scene, width=480, dtype="float32")
+
+- :func:`load` reads a scene file (textures beside it, then in the working
+  directory); :func:`loads` reads scene text, with images from ``assets``.
+- :func:`render` returns a C-contiguous (height, width, 3) array: ``uint8``
+  equal to the PNG ``minirt render`` writes with the same settings, or
+  ``float32`` linear values; ``region`` renders part of the picture;
+  ``progress`` is called as it goes; Ctrl-C stops it. The GIL is released
+  while rendering.
+- A scene with errors raises :class:`SceneError`, whose ``diagnostics`` are
+  :class:`Diagnostic` values with ``severity``, ``file``, ``line``,
+  ``column``, ``message`` and ``help``.
+
+See ``docs/python.md`` in the repository for a tutorial.
+"""
+
+from ._minirt import (
+    Camera,
+    Diagnostic,
+    Scene,
+    SceneError,
+    __version__,
+    load,
+    loads,
+    render,
+)
+
+__all__ = [
+    "Camera",
+    "Diagnostic",
+    "Scene",
+    "SceneError",
+    "__version__",
+    "load",
+    "loads",
+    "render",
+]

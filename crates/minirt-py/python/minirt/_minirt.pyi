@@ -1,0 +1,159 @@
+"""Type stubs for minirt's compiled module (re-exported by ``minirt``)."""
+
+import os
+from typing import Callable, Literal, Mapping, Optional, Sequence, Tuple, Type, Union, final, overload
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+Vector = Union[Sequence[float], npt.NDArray[np.floating]]
+"""Three numbers (x, y, z): a tuple, a list or a numpy array."""
+
+class SceneError(Exception):
+    """A scene that cannot be loaded: a missing or unreadable file, or errors in it.
+
+    ``str(error)`` is the report of every problem, one
+    ``FILE:LINE:COLUMN: error: MESSAGE`` line each (with ``help:`` and
+    ``note:`` lines).
+    """
+
+    diagnostics: list[Diagnostic]
+    """Every problem found, errors and warnings, sorted by position."""
+    file: str
+    """The scene's name: the path given to ``load``, or ``loads``'s ``name``."""
+
+@final
+class Diagnostic:
+    """One problem found in a scene (``str(d)`` is ``FILE:LINE:COLUMN: SEVERITY: MESSAGE``)."""
+
+    @property
+    def severity(self) -> Literal["error", "warning"]:
+        """``"error"`` (the scene cannot be rendered) or ``"warning"`` (it renders anyway)."""
+    @property
+    def kind(self) -> str:
+        """The kind of problem in snake case: ``"unknown_identifier"``, ``"out_of_range"``, ``"asset"``, ``"io"``, …"""
+    @property
+    def file(self) -> str:
+        """The scene's name: the path given to ``load``, or ``loads``'s ``name``."""
+    @property
+    def line(self) -> Optional[int]:
+        """1-based line, or ``None`` for a problem of the whole file."""
+    @property
+    def column(self) -> Optional[int]:
+        """1-based column in characters, or ``None`` for a problem of the whole file."""
+    @property
+    def length(self) -> Optional[int]:
+        """Length in characters of the field pointed at (0: the end of the line), or ``None``."""
+    @property
+    def message(self) -> str:
+        """What is wrong, naming the element, the field and the value found."""
+    @property
+    def help(self) -> Optional[str]:
+        """A likely fix, or ``None``."""
+    @property
+    def notes(self) -> list[str]:
+        """Remarks pointing elsewhere (where a name is defined), as ``FILE:LINE:COLUMN: note: TEXT``."""
+    def __eq__(self, other: object) -> bool: ...
+
+@final
+class Camera:
+    """A camera, like a scene's ``C`` line: ``Camera(position, orientation, fov)``.
+
+    ``orientation`` is any non-zero vector (normalized as the scene format
+    does); ``fov`` is the horizontal field of view in degrees, 0 < fov < 180.
+    Up on the picture is world +Y. Cameras are immutable.
+    """
+
+    def __init__(self, position: Vector, orientation: Vector, fov: float) -> None: ...
+    @property
+    def position(self) -> Tuple[float, float, float]:
+        """The eye position (x, y, z)."""
+    @property
+    def orientation(self) -> Tuple[float, float, float]:
+        """The unit viewing direction (x, y, z)."""
+    @property
+    def fov(self) -> float:
+        """The horizontal field of view in degrees."""
+    def replace(
+        self,
+        *,
+        position: Optional[Vector] = None,
+        orientation: Optional[Vector] = None,
+        fov: Optional[float] = None,
+    ) -> Camera:
+        """A copy with the given fields changed."""
+    def __eq__(self, other: object) -> bool: ...
+
+@final
+class Scene:
+    """A loaded scene (from :func:`load` or :func:`loads`), ready for :func:`render`."""
+
+    @property
+    def width(self) -> int:
+        """Picture width in pixels: ``R``'s, or 1200."""
+    @property
+    def height(self) -> int:
+        """Picture height in pixels: ``R``'s, or 800."""
+    @property
+    def samples(self) -> int:
+        """Samples per pixel: the camera's, or 100."""
+    @property
+    def bounces(self) -> int:
+        """Mirror bounces: the camera's, or 3."""
+    @property
+    def threads(self) -> int:
+        """Render threads: the camera's, at most the CPUs available (all of them without)."""
+    @property
+    def name(self) -> str:
+        """The path given to ``load``, or ``loads``'s ``name``."""
+    @property
+    def warnings(self) -> list[Diagnostic]:
+        """Warnings found while loading (the scene renders anyway)."""
+    @property
+    def camera(self) -> Camera:
+        """The camera renders look through; assign a :class:`Camera` to move it
+        (the scene's samples, bounces and threads stay)."""
+    @camera.setter
+    def camera(self, camera: Camera) -> None: ...
+
+def load(path: Union[str, os.PathLike[str]]) -> Scene:
+    """Loads the scene file at ``path``; images are found beside it, then in the
+    working directory. Raises :class:`SceneError` when the file is missing or
+    unreadable or the scene has errors."""
+
+def loads(text: str, name: str = "inline.rt", assets: Optional[Mapping[str, Union[bytes, bytearray, memoryview]]] = None) -> Scene:
+    """Loads a scene from its text; ``name`` is used in messages; ``assets``
+    maps image file names to their bytes (``{"earth.png": data}`` also serves
+    ``textures/earth.png``). Nothing is read from disk. Raises
+    :class:`SceneError` when the scene has errors, including a missing image."""
+
+Region = Tuple[int, int, int, int]
+ProgressCallback = Callable[[int, int], object]
+
+@overload
+def render(
+    scene: Scene,
+    width: Optional[int] = None,
+    height: Optional[int] = None,
+    samples: Optional[int] = None,
+    bounces: Optional[int] = None,
+    threads: Optional[int] = None,
+    region: Optional[Region] = None,
+    dtype: Union[Literal["uint8"], Type[np.uint8]] = "uint8",
+    progress: Optional[ProgressCallback] = None,
+) -> npt.NDArray[np.uint8]: ...
+@overload
+def render(
+    scene: Scene,
+    width: Optional[int] = None,
+    height: Optional[int] = None,
+    samples: Optional[int] = None,
+    bounces: Optional[int] = None,
+    threads: Optional[int] = None,
+    region: Optional[Region] = None,
+    *,
+    dtype: Union[Literal["float32"], Type[np.float32]],
+    progress: Optional[ProgressCallback] = None,
+) -> npt.NDArray[np.float32]: ...

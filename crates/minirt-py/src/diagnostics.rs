@@ -1,0 +1,148 @@
+//! `minirt.Diagnostic` (one problem in a scene) and `minirt.SceneError`
+//! (the exception a scene that cannot be loaded raises).
+
+use minirt::{Diagnostic, DiagnosticKind, Severity};
+use pyo3::prelude::*;
+
+pyo3::create_exception!(
+    minirt,
+    SceneError,
+    pyo3::exceptions::PyException,
+    "A scene that cannot be loaded: a missing or unreadable file, or errors in it.\n\n\
+     `str(error)` is the report the `minirt` command prints; `error.diagnostics`\n\
+     lists every problem (errors and warnings, by position) as `minirt.Diagnostic`s;\n\
+     `error.file` is the scene's name."
+);
+
+/// The text of a `SceneError`: what `minirt check` prints for the scene.
+///
+/// The one place that formats it, so that it follows the command's format
+/// when the library offers the command's formatter.
+pub fn error_text(error: &minirt::SceneError) -> String {
+    error.to_string().trim_end().to_string()
+}
+
+/// The Python exception for a scene that failed to load.
+pub fn scene_error(py: Python<'_>, error: &minirt::SceneError) -> PyErr {
+    let exception = SceneError::new_err(error_text(error));
+    let diagnostics: Vec<PyDiagnostic> = error
+        .diagnostics
+        .iter()
+        .map(|diagnostic| PyDiagnostic::new(&error.file, diagnostic))
+        .collect();
+    let value = exception.value(py);
+    // Setting attributes on a fresh exception instance cannot fail short of
+    // running out of memory; the exception is raised either way.
+    let _ = value.setattr("diagnostics", diagnostics);
+    let _ = value.setattr("file", error.file.as_str());
+    exception
+}
+
+/// One problem found in a scene: an error (the scene cannot be rendered) or
+/// a warning (it renders, maybe not as meant).
+///
+/// `line` and `column` are 1-based (the column counts characters) and are
+/// `None` for problems of the whole file (a missing camera, an unreadable
+/// file). `str(d)` is `FILE:LINE:COLUMN: SEVERITY: MESSAGE`.
+#[pyclass(name = "Diagnostic", module = "minirt", frozen, get_all, eq)]
+#[derive(Debug, Clone, PartialEq)]
+pub struct PyDiagnostic {
+    /// `"error"` or `"warning"`.
+    severity: &'static str,
+    /// What kind of problem, in snake case (`"unknown_identifier"`, `"out_of_range"`, …).
+    kind: String,
+    /// The scene's name: the path given to `load`, or the `name` given to `loads`.
+    file: String,
+    /// 1-based line, or `None` for a problem of the whole file.
+    line: Option<u32>,
+    /// 1-based column in characters, or `None` for a problem of the whole file.
+    column: Option<u32>,
+    /// Length in characters of the field it points at (0: the end of the line), or `None`.
+    length: Option<u32>,
+    /// What is wrong, naming the element, the field and the value found.
+    message: String,
+    /// A likely fix (`"did you mean `sp`?"`), or `None`.
+    help: Option<String>,
+    /// Remarks pointing elsewhere (where a name is defined), each as `FILE:LINE:COLUMN: note: TEXT`.
+    notes: Vec<String>,
+}
+
+impl PyDiagnostic {
+    /// The Python value of `diagnostic`, found in `file`.
+    pub fn new(file: &str, diagnostic: &Diagnostic) -> PyDiagnostic {
+        let notes = diagnostic
+            .notes
+            .iter()
+            .map(|note| match note.span {
+                Some(span) => format!("{file}:{}:{}: note: {}", span.line, span.column, note.message),
+                None => format!("{file}: note: {}", note.message),
+            })
+            .collect();
+        PyDiagnostic {
+            severity: match diagnostic.severity {
+                Severity::Error => "error",
+                Severity::Warning => "warning",
+            },
+            kind: kind_name(diagnostic.kind),
+            file: file.to_string(),
+            line: diagnostic.span.map(|span| span.line),
+            column: diagnostic.span.map(|span| span.column),
+            length: diagnostic.span.map(|span| span.len),
+            message: diagnostic.message.clone(),
+            help: diagnostic.help.clone(),
+            notes,
+        }
+    }
+}
+
+#[pymethods]
+impl PyDiagnostic {
+    fn __str__(&self) -> String {
+        match (self.line, self.column) {
+            (Some(line), Some(column)) => {
+                format!("{}:{line}:{column}: {}: {}", self.file, self.severity, self.message)
+            }
+            _ => format!("{}: {}: {}", self.file, self.severity, self.message),
+        }
+    }
+
+    fn __repr__(&self) -> String {
+        let optional = |value: Option<u32>| value.map_or("None".to_string(), |v| v.to_string());
+        format!(
+            "minirt.Diagnostic(severity={:?}, kind={:?}, file={:?}, line={}, column={}, message={:?})",
+            self.severity,
+            self.kind,
+            self.file,
+            optional(self.line),
+            optional(self.column),
+            self.message
+        )
+    }
+}
+
+/// `UnknownIdentifier` → `"unknown_identifier"`.
+fn kind_name(kind: DiagnosticKind) -> String {
+    let mut name = String::new();
+    for (index, character) in format!("{kind:?}").chars().enumerate() {
+        if character.is_uppercase() {
+            if index > 0 {
+                name.push('_');
+            }
+            name.extend(character.to_lowercase());
+        } else {
+            name.push(character);
+        }
+    }
+    name
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kinds_are_snake_case() {
+        assert_eq!(kind_name(DiagnosticKind::UnknownIdentifier), "unknown_identifier");
+        assert_eq!(kind_name(DiagnosticKind::Io), "io");
+    }
+}

@@ -1,0 +1,37 @@
+//! `import minirt`: the Python package around the minirt library.
+//!
+//! A thin front end over the library's front door (`Scene::from_file`,
+//! `Scene::from_str_with` + `MemoryLoader`, `RenderSettings`,
+//! `PreparedScene`, `render_region`); it adds no rendering of its own, so
+//! its pictures are the `minirt` command's bytes.
+//!
+//! - `diagnostics.rs`: `minirt.Diagnostic` and `minirt.SceneError`.
+//! - `camera.rs`: `minirt.Camera` (position, orientation, fov).
+//! - `scene.rs`: `minirt.Scene`, `minirt.load`, `minirt.loads`.
+//! - `render.rs`: `minirt.render` (arguments, the GIL released, progress,
+//!   Ctrl-C, numpy arrays).
+//! - `arguments.rs`: turning Python values into checked Rust values, with a
+//!   `ValueError` naming the argument.
+
+mod arguments;
+mod camera;
+mod diagnostics;
+mod render;
+mod scene;
+
+use pyo3::prelude::*;
+
+/// The compiled half of the `minirt` package; import `minirt`, not this.
+#[pymodule]
+fn _minirt(module: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = module.py();
+    module.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    module.add("SceneError", py.get_type::<diagnostics::SceneError>())?;
+    module.add_class::<diagnostics::PyDiagnostic>()?;
+    module.add_class::<camera::PyCamera>()?;
+    module.add_class::<scene::PyScene>()?;
+    module.add_function(wrap_pyfunction!(scene::load, module)?)?;
+    module.add_function(wrap_pyfunction!(scene::loads, module)?)?;
+    module.add_function(wrap_pyfunction!(render::render, module)?)?;
+    Ok(())
+}
