@@ -3,6 +3,7 @@
 
 use minirt::{Diagnostic, DiagnosticKind, Severity};
 use pyo3::prelude::*;
+use pyo3::types::PyString;
 
 pyo3::create_exception!(
     minirt,
@@ -106,17 +107,18 @@ impl PyDiagnostic {
         }
     }
 
-    fn __repr__(&self) -> String {
-        let optional = |value: Option<u32>| value.map_or("None".to_string(), |v| v.to_string());
-        format!(
-            "minirt.Diagnostic(severity={:?}, kind={:?}, file={:?}, line={}, column={}, message={:?})",
-            self.severity,
-            self.kind,
-            self.file,
-            optional(self.line),
-            optional(self.column),
-            self.message
-        )
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let text = |value: &str| -> PyResult<String> { Ok(PyString::new(py, value).repr()?.to_string()) };
+        let number = |value: Option<u32>| value.map_or("None".to_string(), |v| v.to_string());
+        Ok(format!(
+            "minirt.Diagnostic(severity={}, kind={}, file={}, line={}, column={}, message={})",
+            text(self.severity)?,
+            text(&self.kind)?,
+            text(&self.file)?,
+            number(self.line),
+            number(self.column),
+            text(&self.message)?
+        ))
     }
 }
 
