@@ -9,12 +9,15 @@ Needs the package installed (`pip install ./crates/minirt-py`) and Pillow.
 For each run: the command's whole process (wall), its read + prepare +
 render stages (from `--stats`), and in this process `minirt.load` +
 `minirt.render` on a freshly loaded scene (so the BVH is built, as the
-command builds it), then a second `minirt.render` of the same scene.
+command builds it), then a second `minirt.render` of the same scene; and
+the CPU time (user + system, all threads) of the command's process and of
+the load + first render, which depends less on other processes' load.
 """
 
 import argparse
 import importlib.util
 import re
+import resource
 import statistics
 import subprocess
 import sys
@@ -57,24 +60,31 @@ def main() -> None:
     command = [args.minirt, "render", str(scene_path), "-o", str(png), "--stats", *flags]
 
     cli_wall, cli_stages, py_first, py_again = [], [], [], []
+    cli_cpu, py_cpu = [], []
     image = None
     for run in range(args.runs):
+        children = resource.getrusage(resource.RUSAGE_CHILDREN)
         started = time.perf_counter()
         done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, check=True)
         cli_wall.append(time.perf_counter() - started)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cli_cpu.append(after.ru_utime + after.ru_stime - children.ru_utime - children.ru_stime)
         stage = {name: float(seconds) for name, seconds in re.findall(r"^(read|prepare|render)\s+([\d.]+) s$", done.stdout, re.M)}
         cli_stages.append(stage["read"] + stage["prepare"] + stage["render"])
 
+        cpu = time.process_time()
         started = time.perf_counter()
         scene = minirt.load(scene_path)
         image = minirt.render(scene, **settings)
         py_first.append(time.perf_counter() - started)
+        py_cpu.append(time.process_time() - cpu)
         started = time.perf_counter()
         minirt.render(scene, **settings)
         py_again.append(time.perf_counter() - started)
         print(
-            f"run {run + 1}: minirt render {cli_wall[-1]:.3f} s (read+prepare+render {cli_stages[-1]:.3f} s) | "
-            f"minirt.load+render {py_first[-1]:.3f} s, render again {py_again[-1]:.3f} s",
+            f"run {run + 1}: minirt render {cli_wall[-1]:.3f} s (read+prepare+render {cli_stages[-1]:.3f} s, "
+            f"CPU {cli_cpu[-1]:.3f} s) | minirt.load+render {py_first[-1]:.3f} s (CPU {py_cpu[-1]:.3f} s), "
+            f"render again {py_again[-1]:.3f} s",
             flush=True,
         )
 
@@ -82,9 +92,10 @@ def main() -> None:
         same = image is not None and np.array_equal(np.asarray(written), image)
     median = statistics.median
     print(
-        f"median: minirt render {median(cli_wall):.3f} s (stages {median(cli_stages):.3f} s); "
-        f"minirt.load+render {median(py_first):.3f} s; render again {median(py_again):.3f} s; "
-        f"python / command stages = {median(py_first) / median(cli_stages):.3f}; same picture: {same}"
+        f"median: minirt render {median(cli_wall):.3f} s (stages {median(cli_stages):.3f} s, "
+        f"CPU {median(cli_cpu):.3f} s); minirt.load+render {median(py_first):.3f} s (CPU {median(py_cpu):.3f} s); "
+        f"render again {median(py_again):.3f} s; python / command: stages {median(py_first) / median(cli_stages):.3f}, "
+        f"CPU {median(py_cpu) / median(cli_cpu):.3f}; same picture: {same}"
     )
     if not same:
         sys.exit("the pictures differ")

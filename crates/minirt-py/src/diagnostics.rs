@@ -15,10 +15,12 @@ pyo3::create_exception!(
      `error.file` is the scene's name."
 );
 
-/// The text of a `SceneError`: what `minirt check` prints for the scene.
+/// The text of a `SceneError`: the library's plain report, one
+/// `FILE:LINE:COLUMN: error: MESSAGE` line per problem with its `help:` and
+/// `note:` lines — the command's lines without its source excerpts.
 ///
-/// The one place that formats it, so that it follows the command's format
-/// when the library offers the command's formatter.
+/// The one place that formats it: when the library offers the command's
+/// own formatter, this is the line to change.
 pub fn error_text(error: &minirt::SceneError) -> String {
     error.to_string().trim_end().to_string()
 }

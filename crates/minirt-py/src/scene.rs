@@ -184,7 +184,10 @@ pub fn load(py: Python<'_>, path: PathBuf) -> PyResult<PyScene> {
 /// from disk. Raises `minirt.SceneError` when the scene has errors
 /// (including an image it names that `assets` lacks).
 #[pyfunction]
-#[pyo3(signature = (text, name = "inline.rt".to_string(), assets = None))]
+#[pyo3(
+    signature = (text, name = "inline.rt".to_string(), assets = None),
+    text_signature = "(text, name='inline.rt', assets=None)"
+)]
 pub fn loads(py: Python<'_>, text: String, name: String, assets: Option<&Bound<'_, PyDict>>) -> PyResult<PyScene> {
     let mut loader = MemoryLoader::new();
     if let Some(assets) = assets {

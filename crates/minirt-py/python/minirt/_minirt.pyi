@@ -7,8 +7,9 @@ import numpy as np
 import numpy.typing as npt
 
 __version__: str
+__all__ = ["Camera", "Diagnostic", "Scene", "SceneError", "__version__", "load", "loads", "render"]
 
-Vector = Union[Sequence[float], npt.NDArray[np.floating]]
+_Vector = Union[Sequence[float], npt.NDArray[np.floating]]
 """Three numbers (x, y, z): a tuple, a list or a numpy array."""
 
 class SceneError(Exception):
@@ -55,7 +56,7 @@ class Diagnostic:
     @property
     def notes(self) -> list[str]:
         """Remarks pointing elsewhere (where a name is defined), as ``FILE:LINE:COLUMN: note: TEXT``."""
-    def __eq__(self, other: object) -> bool: ...
+    def __eq__(self, value: object, /) -> bool: ...
 
 @final
 class Camera:
@@ -66,7 +67,7 @@ class Camera:
     Up on the picture is world +Y. Cameras are immutable.
     """
 
-    def __init__(self, position: Vector, orientation: Vector, fov: float) -> None: ...
+    def __new__(cls, position: _Vector, orientation: _Vector, fov: float) -> Camera: ...
     @property
     def position(self) -> Tuple[float, float, float]:
         """The eye position (x, y, z)."""
@@ -79,12 +80,12 @@ class Camera:
     def replace(
         self,
         *,
-        position: Optional[Vector] = None,
-        orientation: Optional[Vector] = None,
+        position: Optional[_Vector] = None,
+        orientation: Optional[_Vector] = None,
         fov: Optional[float] = None,
     ) -> Camera:
         """A copy with the given fields changed."""
-    def __eq__(self, other: object) -> bool: ...
+    def __eq__(self, value: object, /) -> bool: ...
 
 @final
 class Scene:
@@ -129,8 +130,8 @@ def loads(text: str, name: str = "inline.rt", assets: Optional[Mapping[str, Unio
     ``textures/earth.png``). Nothing is read from disk. Raises
     :class:`SceneError` when the scene has errors, including a missing image."""
 
-Region = Tuple[int, int, int, int]
-ProgressCallback = Callable[[int, int], object]
+_Region = Tuple[int, int, int, int]
+_Progress = Callable[[int, int], object]
 
 @overload
 def render(
@@ -140,10 +141,23 @@ def render(
     samples: Optional[int] = None,
     bounces: Optional[int] = None,
     threads: Optional[int] = None,
-    region: Optional[Region] = None,
+    region: Optional[_Region] = None,
     dtype: Union[Literal["uint8"], Type[np.uint8]] = "uint8",
-    progress: Optional[ProgressCallback] = None,
-) -> npt.NDArray[np.uint8]: ...
+    progress: Optional[_Progress] = None,
+) -> npt.NDArray[np.uint8]:
+    """Renders ``scene`` to a C-contiguous (height, width, 3) array.
+
+    ``uint8`` is exactly the PNG ``minirt render`` writes with the same
+    settings; ``dtype="float32"`` gives the linear values before clamping
+    and quantisation. ``width``/``height`` (one alone keeps the aspect
+    ratio), ``samples`` (1-4096), ``bounces`` (0-64) and ``threads``
+    (1-32) default to the scene's. ``region=(x0, y0, x1, y1)`` renders that
+    part of the full picture (equal to ``full[y0:y1, x0:x1]``).
+    ``progress(done, total)`` is called from the calling thread as pixels
+    finish; an exception it raises stops the render and is re-raised.
+    The GIL is released while rendering; Ctrl-C raises KeyboardInterrupt
+    within a fraction of a second. A bad argument raises ValueError naming it.
+    """
 @overload
 def render(
     scene: Scene,
@@ -152,8 +166,8 @@ def render(
     samples: Optional[int] = None,
     bounces: Optional[int] = None,
     threads: Optional[int] = None,
-    region: Optional[Region] = None,
+    region: Optional[_Region] = None,
     *,
     dtype: Union[Literal["float32"], Type[np.float32]],
-    progress: Optional[ProgressCallback] = None,
+    progress: Optional[_Progress] = None,
 ) -> npt.NDArray[np.float32]: ...
