@@ -1,11 +1,12 @@
 """The GIL is released while rendering; progress is reported and can stop a
 render; Ctrl-C stops one within a fraction of a second."""
 
+import hashlib
 import os
 import signal
 import threading
 import time
-from typing import List, Tuple
+from typing import Callable, List, Tuple
 
 import numpy as np
 import pytest
@@ -21,37 +22,52 @@ def cpus() -> int:
         return os.cpu_count() or 1
 
 
-def timed_render(scene: minirt.Scene, **settings) -> float:
-    started = time.perf_counter()
-    minirt.render(scene, **settings)
-    return time.perf_counter() - started
-
-
 # About half a second on one core of the machines this was written on.
 ONE_THREAD = dict(width=320, samples=12, threads=1)
+
+
+def alone_and_together(work: Callable[[], object]) -> Tuple[float, float]:
+    """Seconds for `work()` once, then for two `work()`s in two threads."""
+    started = time.perf_counter()
+    work()
+    alone = time.perf_counter() - started
+    threads = [threading.Thread(target=work) for _ in range(2)]
+    started = time.perf_counter()
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    return alone, time.perf_counter() - started
+
+
+def hash_for_a_while() -> None:
+    """Work that releases the GIL (hashlib does for large buffers): what
+    two threads can do side by side on this machine right now."""
+    data = bytes(16 << 20)
+    for _ in range(36):  # about as long as a render
+        hashlib.sha256(data).digest()
 
 
 @pytest.mark.skipif(cpus() < 2, reason="needs two CPUs")
 def test_two_renders_in_two_threads_take_about_the_time_of_one() -> None:
     scene = minirt.load(SCENES / "showcase.rt")
+    results: List[np.ndarray] = []
     minirt.render(scene, **ONE_THREAD)  # prepared once, caches warm
-    ratios = []
-    # Other processes may share the machine: the best of five tries.
+    tries = []
+    # Other processes may share the machine: up to five tries, each beside
+    # a reference (two hashing threads), so that a busy machine, where
+    # nothing gets two cores, does not fail the test; whether the renders
+    # overlap at all is checked whatever the load, below.
     for _ in range(5):
-        alone = timed_render(scene, **ONE_THREAD)
-        results: List[np.ndarray] = []
-        threads = [threading.Thread(target=lambda: results.append(minirt.render(scene, **ONE_THREAD))) for _ in range(2)]
-        started = time.perf_counter()
-        for thread in threads:
-            thread.start()
-        for thread in threads:
-            thread.join()
-        together = time.perf_counter() - started
-        assert len(results) == 2 and np.array_equal(results[0], results[1])
-        ratios.append(together / alone)
-        if ratios[-1] < 1.6:
+        alone, together = alone_and_together(lambda: results.append(minirt.render(scene, **ONE_THREAD)))
+        reference_alone, reference_together = alone_and_together(hash_for_a_while)
+        ratio, reference = together / alone, reference_together / reference_alone
+        tries.append((round(ratio, 2), round(reference, 2)))
+        if ratio < 1.6 or ratio < 1.2 * reference:
             break
-    assert min(ratios) < 1.6, f"two renders took {ratios} times one (with the GIL held: 2)"
+    else:
+        pytest.fail(f"two renders took (ratio, hashing's ratio) {tries} times one (with the GIL held: 2)")
+    assert all(np.array_equal(results[0], result) for result in results)
 
 
 def test_renders_in_two_threads_overlap() -> None:
