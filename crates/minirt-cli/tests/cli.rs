@@ -729,7 +729,13 @@ fn the_fov_180_warning_is_true_when_strict_makes_it_an_error() {
     write_scene(dir.path(), "wide.rt", &SMALL_SCENE.replace(" 60 1 1", " 180 1 1"));
     let out = minirt(&["check", "--strict", "wide.rt"], dir.path());
     let text = stderr(&out);
-    assert!(text.contains("error: camera field of view 180 would make the image plane infinite"), "{text}");
-    assert!(!text.contains("rendering with"), "nothing renders under --strict: {text}");
+    assert!(
+        text.contains("error: camera field of view 180 would make the image plane infinite"),
+        "{text}"
+    );
+    assert!(
+        !text.contains("rendering with"),
+        "nothing renders under --strict: {text}"
+    );
     assert!(text.contains("without --strict, 179.9 is used"), "{text}");
 }

@@ -75,7 +75,7 @@ pub mod scene;
 pub use diagnostic::{Diagnostic, DiagnosticKind, Note, SceneError, Severity, Span};
 pub use io::{encode, ImageFormat};
 pub use render::{
-    render, render_block, render_region, Accumulator, Cancelled, Film, NoProgress, PreparedScene, Progress,
+    render, render_block, render_region, Accumulator, Cancelled, Film, NoProgress, PreparedScene, Progress, RenderJob,
     RenderSettings, RenderStats, TileRect, TraceContext,
 };
 pub use scene::{AssetLoader, Camera, FileLoader, LoadOptions, MemoryLoader, NoAssets, Scene, SizeOverride};

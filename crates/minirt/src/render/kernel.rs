@@ -67,24 +67,50 @@ impl TileRect {
     }
 }
 
+/// What every block of one picture shares: the prepared scene, the
+/// settings, and their sample pattern (worked out once).
+#[derive(Debug, Clone, Copy)]
+pub struct RenderJob<'a> {
+    /// The scene.
+    pub prepared: &'a PreparedScene,
+    /// The picture's size, samples and bounces.
+    pub settings: &'a RenderSettings,
+    /// `settings`' sample pattern.
+    pub pattern: SamplePattern,
+}
+
+impl<'a> RenderJob<'a> {
+    /// The job of rendering `prepared` with `settings`.
+    pub fn new(prepared: &'a PreparedScene, settings: &'a RenderSettings) -> RenderJob<'a> {
+        RenderJob {
+            prepared,
+            settings,
+            pattern: SamplePattern::new(settings.samples_per_pixel()),
+        }
+    }
+}
+
 /// Adds to `sums` (row-major, `rect.width × rect.height`, one entry per
 /// pixel of `rect`) the colors of sample indices `samples` of every pixel of
-/// `rect`, a rectangle inside the `settings.width × settings.height` image;
-/// each pixel's samples are added in index order. `pattern` is `settings`'
-/// sample pattern. Rays are counted in `context.stats`, camera rays included.
+/// `rect`, a rectangle inside the job's `settings.width × settings.height`
+/// image; each pixel's samples are added in index order. Rays are counted in
+/// `context.stats`, camera rays included.
 ///
 /// `Err(Cancelled)` when `progress` asked to stop (polled before each row of
 /// blocks); `sums` then hold a part of the work and must be thrown away.
 pub fn render_block(
-    prepared: &PreparedScene,
-    settings: &RenderSettings,
-    pattern: &SamplePattern,
+    job: &RenderJob<'_>,
     rect: TileRect,
     samples: Range<u32>,
     sums: &mut [Vec3],
     context: &mut TraceContext,
     progress: Option<&dyn Progress>,
 ) -> Result<(), Cancelled> {
+    let RenderJob {
+        prepared,
+        settings,
+        pattern,
+    } = job;
     debug_assert_eq!(sums.len() as u64, rect.pixel_count());
     for top in (0..rect.height).step_by(2) {
         if progress.is_some_and(|progress| progress.is_cancelled()) {

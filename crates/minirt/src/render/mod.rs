@@ -20,14 +20,14 @@ pub mod progressive;
 pub mod sampler;
 pub mod settings;
 pub mod shade;
-pub mod shade_packet;
+pub(crate) mod shade_packet;
 pub mod stats;
 pub mod texturing;
 pub mod tiles;
 
 pub use context::TraceContext;
 pub use film::Film;
-pub use kernel::{render_block, TileRect};
+pub use kernel::{render_block, RenderJob, TileRect};
 pub use prepared::PreparedScene;
 pub use progress::{Cancelled, NoProgress, Progress};
 pub use progressive::Accumulator;

@@ -8,11 +8,10 @@
 //! to the batch picture.
 
 use crate::render::film::Film;
-use crate::render::kernel::{render_block, TileRect};
+use crate::render::kernel::{render_block, RenderJob, TileRect};
 use crate::render::pool::{map_blocks, Threads};
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
-use crate::render::sampler::SamplePattern;
 use crate::render::settings::RenderSettings;
 use crate::render::stats::RenderStats;
 use crate::render::tiles::tiles;
@@ -63,24 +62,14 @@ impl Accumulator {
             return Ok(RenderStats::default());
         }
         let index = self.samples_done;
-        let pattern = SamplePattern::new(settings.samples_per_pixel());
+        let job = RenderJob::new(prepared, settings);
         let tiles = tiles(TileRect::whole(self.width, self.height));
         let passes = map_blocks(Threads::Current, &tiles, |context, rect| {
             if progress.is_cancelled() {
                 return None;
             }
             let mut samples = vec![Vec3::ZERO; rect.pixel_count() as usize];
-            render_block(
-                prepared,
-                settings,
-                &pattern,
-                *rect,
-                index..index + 1,
-                &mut samples,
-                context,
-                Some(progress),
-            )
-            .ok()?;
+            render_block(&job, *rect, index..index + 1, &mut samples, context, Some(progress)).ok()?;
             Some((samples, context.take_stats()))
         });
         let mut stats = RenderStats::default();

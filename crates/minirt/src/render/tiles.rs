@@ -8,11 +8,10 @@
 
 use crate::render::context::TraceContext;
 use crate::render::film::Film;
-use crate::render::kernel::{render_block, TileRect};
+use crate::render::kernel::{render_block, RenderJob, TileRect};
 use crate::render::pool::{map_blocks, Threads};
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
-use crate::render::sampler::SamplePattern;
 use crate::render::settings::RenderSettings;
 use crate::render::stats::RenderStats;
 use glam::Vec3;
@@ -66,7 +65,7 @@ pub fn render_region(
     let region = region.clipped_to(settings.width, settings.height);
     let tiles = tiles(region);
     let samples = settings.samples_per_pixel();
-    let pattern = SamplePattern::new(samples);
+    let job = RenderJob::new(prepared, settings);
     let total_pixels = region.pixel_count();
     let done_pixels = AtomicU64::new(0);
     // Each finished tile is pasted straight into the film (one short lock per
@@ -77,17 +76,7 @@ pub fn render_region(
             return None;
         }
         let mut sums = vec![Vec3::ZERO; rect.pixel_count() as usize];
-        render_block(
-            prepared,
-            settings,
-            &pattern,
-            *rect,
-            0..samples,
-            &mut sums,
-            context,
-            Some(progress),
-        )
-        .ok()?;
+        render_block(&job, *rect, 0..samples, &mut sums, context, Some(progress)).ok()?;
         let pixels: Vec<Vec3> = sums.into_iter().map(|sum| sum / samples as f32).collect();
         paste(
             &mut film.lock().unwrap_or_else(PoisonError::into_inner),
