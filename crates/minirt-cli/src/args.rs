@@ -4,7 +4,7 @@
 
 use crate::window_support::WindowSupport;
 use clap::{Args, Parser, Subcommand};
-use minirt::format::identifiers::edit_distance;
+use minirt::diagnostic::suggest;
 use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 
@@ -60,12 +60,7 @@ pub fn misspelt_command(args: &[OsString]) -> Option<(String, &'static str)> {
         return None;
     }
     let typed = first.to_ascii_lowercase();
-    COMMAND_NAMES
-        .iter()
-        .map(|&name| (edit_distance(&typed, name), name))
-        .filter(|&(distance, _)| distance <= MAX_MISSPELLING)
-        .min_by_key(|&(distance, _)| distance)
-        .map(|(_, name)| (first.to_string(), name))
+    suggest::closest(&typed, COMMAND_NAMES.iter().copied(), MAX_MISSPELLING).map(|name| (first.to_string(), name))
 }
 
 /// Flags only `render` knows: with one of them, a bare scene is always rendered to a file.

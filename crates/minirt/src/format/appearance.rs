@@ -2,10 +2,10 @@
 //! `TUC`, `B`. Each defines a name objects refer to (forward references
 //! are allowed; the resolver looks names up).
 
-use super::desc::{AdvancedMaterialDesc, MaterialDesc, SceneDesc, Spanned, TextureDesc, TextureDescKind};
+use super::desc::{AdvancedMaterialDesc, MaterialDesc, SceneDesc, TextureDesc, TextureDescKind};
 use super::reader::LineReader;
 use super::ElementResult;
-use crate::diagnostic::Span;
+use crate::diagnostic::{Span, Spanned};
 
 /// `M name rgb reflection` — a material with default diffuse 0.9, specular
 /// 0.1, shininess 5.

@@ -4,24 +4,8 @@
 //! Kept compact (1,000,000 triangles must fit comfortably in memory): names
 //! borrow the scene text, an object's optional names live in one shared list.
 
-use crate::diagnostic::Span;
-use crate::scene::Rgb;
-
-/// A value and where it was written.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Spanned<T> {
-    /// The value.
-    pub value: T,
-    /// The field it came from.
-    pub span: Span,
-}
-
-impl<T> Spanned<T> {
-    /// `value` written at `span`.
-    pub fn new(value: T, span: Span) -> Self {
-        Spanned { value, span }
-    }
-}
+use super::Rgb;
+use crate::diagnostic::{Span, Spanned};
 
 /// Every element of a scene file, grouped by kind, each group in file order.
 #[derive(Debug, Clone, Default)]

@@ -2,8 +2,8 @@
 //! RGB, Name and Path. Each reader turns one field's text into a value or a
 //! [`Problem`] that completes the sentence "<element> <field> …".
 
+use super::Rgb;
 use crate::diagnostic::DiagnosticKind;
-use crate::scene::Rgb;
 
 /// The longest name or path the format allows, in characters.
 pub const MAX_NAME_CHARS: usize = 50;

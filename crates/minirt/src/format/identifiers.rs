@@ -2,6 +2,8 @@
 //! and the "did you mean" suggestion for an unknown one (edit distance, case,
 //! and spelled-out words such as `sphere`).
 
+use crate::diagnostic::suggest;
+
 /// What an identifier introduces.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Element {
@@ -174,41 +176,16 @@ pub fn suggestion(text: &str) -> Option<&'static str> {
         return None;
     }
     let allowed = if length >= 4 { 2 } else { 1 };
-    IDENTIFIERS
+    let candidates = IDENTIFIERS
         .iter()
-        .filter(|known| known.text.len() >= 2)
-        .map(|known| (edit_distance(text, known.text), known.text))
-        .filter(|(distance, _)| *distance <= allowed)
-        .min_by_key(|(distance, _)| *distance)
-        .map(|(_, known)| known)
-}
-
-/// Levenshtein distance between two short strings (in characters).
-pub fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut previous: Vec<usize> = (0..=b.len()).collect();
-    let mut current = vec![0; b.len() + 1];
-    for (i, ca) in a.chars().enumerate() {
-        current[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let substitution = previous[j] + usize::from(ca != *cb);
-            current[j + 1] = substitution.min(previous[j + 1] + 1).min(current[j] + 1);
-        }
-        std::mem::swap(&mut previous, &mut current);
-    }
-    previous[b.len()]
+        .map(|known| known.text)
+        .filter(|known| known.len() >= 2);
+    suggest::closest(text, candidates, allowed)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn distance() {
-        assert_eq!(edit_distance("sph", "sp"), 1);
-        assert_eq!(edit_distance("kitten", "sitting"), 3);
-        assert_eq!(edit_distance("", "ab"), 2);
-    }
 
     #[test]
     fn suggestions() {

@@ -6,7 +6,20 @@
 //! - `reader`: reads one line's fields in order and reports what is wrong.
 //! - `scene_wide`, `objects`, `appearance`: one function per identifier,
 //!   each documenting its `.rt` line.
-//! - [`desc`]: the [`SceneDesc`] they fill.
+//! - [`desc`]: the [`SceneDesc`] they fill, with its [`Rgb`] colors.
+//!
+//! The stage stands alone: it imports only [`crate::diagnostic`], so a
+//! tool that wants the syntax of a scene and no more (an editor, a
+//! formatter) calls [`parse`] without resolving anything:
+//!
+//! ```
+//! use minirt::diagnostic::Diagnostics;
+//!
+//! let mut diagnostics = Diagnostics::new();
+//! let desc = minirt::format::parse("A 0.2 255,255,255\nsph 0,0,0 1 255,0,0\n", &mut diagnostics);
+//! assert_eq!(desc.ambients.len(), 1);
+//! assert_eq!(diagnostics.len(), 1, "the unknown identifier `sph`");
+//! ```
 
 pub mod desc;
 pub mod fields;
@@ -16,9 +29,13 @@ pub mod lexer;
 mod appearance;
 mod objects;
 mod reader;
+mod rgb;
 mod scene_wide;
 
-pub use desc::{SceneDesc, Spanned};
+/// The same type as [`crate::diagnostic::Spanned`], kept at its former path.
+pub use crate::diagnostic::Spanned;
+pub use desc::SceneDesc;
+pub use rgb::Rgb;
 
 use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics};
 use desc::Unreadable;

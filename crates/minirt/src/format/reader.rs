@@ -4,11 +4,11 @@
 //! An element function asks for its fields one by one and keeps the element
 //! only when all of them were readable.
 
-use super::desc::{NameRange, SceneDesc, Spanned};
+use super::desc::{NameRange, SceneDesc};
 use super::fields::{self, shown, Problem, ReadColor, BLANKS_AFTER_COMMAS};
 use super::lexer::{Field, Fields};
-use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span};
-use crate::scene::Rgb;
+use super::Rgb;
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span, Spanned};
 
 /// Cursor over the fields after an element's identifier.
 pub struct LineReader<'a, 'd> {

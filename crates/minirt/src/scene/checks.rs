@@ -1,8 +1,7 @@
 //! Range and direction checks shared by the resolver: each turns a written
 //! value into a valid one or an error naming the element, field and value.
 
-use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics};
-use crate::format::Spanned;
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Spanned};
 use glam::DVec3;
 
 /// The ranges number fields use (FORMAT.md §2).

@@ -17,6 +17,7 @@ mod resolve;
 mod scene_wide;
 mod shapes;
 
+pub use crate::format::Rgb;
 pub use assets::{AssetLoader, FileLoader, LoadedAsset, NoAssets};
 pub use images::{MAX_DECODER_BYTES, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE};
 pub use model::*;

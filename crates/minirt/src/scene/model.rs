@@ -3,21 +3,8 @@
 //! and what `PreparedScene::new` consumes. Positions are f64, as written.
 
 use crate::diagnostic::{Diagnostic, Span};
+use crate::format::Rgb;
 use glam::DVec3;
-
-/// A color as written in the file: three bytes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub struct Rgb(pub [u8; 3]);
-
-impl Rgb {
-    /// White, the default light color.
-    pub const WHITE: Rgb = Rgb([255, 255, 255]);
-
-    /// The color as linear values in [0, 1] (the file's values divided by 255).
-    pub fn to_unit(self) -> glam::Vec3 {
-        glam::Vec3::new(self.0[0] as f32, self.0[1] as f32, self.0[2] as f32) / 255.0
-    }
-}
 
 /// A fully resolved scene, ready to be prepared for rendering.
 #[derive(Debug, Clone)]

@@ -7,10 +7,8 @@
 use super::checks::{self, Rule};
 use super::images::{self, ImageCache};
 use super::model::{BumpId, BumpMap, Material, MaterialId, Texture, TextureId, TextureKind};
-use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span};
+use crate::diagnostic::{suggest, Diagnostic, DiagnosticKind, Diagnostics, Span, Spanned};
 use crate::format::desc::{MaterialDesc, SceneDesc, TextureDesc, TextureDescKind};
-use crate::format::identifiers::edit_distance;
-use crate::format::Spanned;
 use std::collections::HashMap;
 
 /// Default `TF` scale: world units one copy of the image spans on a plane.
@@ -316,13 +314,9 @@ impl<'a> Names<'a> {
             Some(name.span),
             format!("{element} {what} `{}` is not defined", name.value),
         );
-        let closest = defined
-            .iter()
-            .map(|known| (edit_distance(name.value, known), *known))
-            .filter(|(distance, _)| *distance <= 2)
-            .min_by_key(|(distance, _)| *distance);
+        let closest = suggest::closest(name.value, defined.iter().copied(), 2);
         let help = match (closest, defined.is_empty()) {
-            (Some((_, known)), _) => format!("did you mean `{known}`? defined {what}s: {}", listed(defined)),
+            (Some(known), _) => format!("did you mean `{known}`? defined {what}s: {}", listed(defined)),
             (None, false) => format!("defined {what}s: {}", listed(defined)),
             (None, true) if what == "material" => {
                 format!(

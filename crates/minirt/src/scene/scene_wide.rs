@@ -3,10 +3,11 @@
 //! warnings (FOV 180, threads above 32) and the caller's camera choice.
 
 use super::checks::{self, Rule};
-use super::model::{Ambient, Camera, Light, Resolution, Rgb};
+use super::model::{Ambient, Camera, Light, Resolution};
 use super::SizeOverride;
 use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span};
 use crate::format::desc::{AmbientDesc, CameraDesc, LightDesc, ResolutionDesc, SceneDesc};
+use crate::format::Rgb;
 
 /// The widest field of view rendered; 180 is clamped to it.
 pub const MAX_RENDERED_FOV: f64 = 179.9;
@@ -155,7 +156,7 @@ fn resolve_camera(camera: &CameraDesc, diagnostics: &mut Diagnostics) -> Option<
         fov = Some(MAX_RENDERED_FOV);
     }
     let mut ok = true;
-    let mut optional = |value: Option<crate::format::Spanned<i64>>, field: &str, min: i64, max: Option<i64>| {
+    let mut optional = |value: Option<crate::diagnostic::Spanned<i64>>, field: &str, min: i64, max: Option<i64>| {
         value.and_then(|v| {
             let checked = checks::integer(diagnostics, "camera", field, v, min, max);
             ok &= checked.is_some();

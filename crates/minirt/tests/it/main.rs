@@ -7,6 +7,7 @@ mod bvh_vs_linear;
 mod determinism;
 mod example_scenes;
 mod golden;
+mod layers;
 mod lights_on_surfaces;
 mod parse_errors;
 mod peer_scenes;

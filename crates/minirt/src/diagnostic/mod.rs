@@ -1,0 +1,164 @@
+//! Problems found in a scene: where they are ([`Span`]), how bad ([`Severity`]),
+//! what kind ([`DiagnosticKind`]) and what to tell the author ([`Diagnostic`]).
+//! Every stage reports through these types, so this module imports nothing
+//! else of the crate: it is the leaf the stages share.
+//!
+//! - [`span`](Span): [`Span`] and [`Spanned`], places in the scene text.
+//! - [`suggest`]: the edit distance behind "did you mean …?".
+//! - `list`: [`Diagnostics`], the bounded collection the stages fill.
+//! - `scene_error`: [`SceneError`], what reading a scene returns on failure.
+//!
+//! The library only builds these values; front ends present them (the CLI
+//! turns them into `FILE:LINE:COLUMN: error: MESSAGE` plus the source line
+//! and a caret).
+
+mod list;
+mod scene_error;
+mod span;
+pub mod suggest;
+
+pub use list::{Counts, Diagnostics, MAX_KEPT_DIAGNOSTICS, MAX_LISTED_DIAGNOSTICS};
+pub use scene_error::{source_line, SceneError};
+pub use span::{Span, Spanned};
+
+/// How serious a [`Diagnostic`] is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Severity {
+    /// The scene cannot be rendered.
+    Error,
+    /// The scene renders, but probably not as its author meant (`--strict` makes it an error).
+    Warning,
+}
+
+/// What went wrong, as a value tests and front ends can match on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum DiagnosticKind {
+    /// The file could not be read: missing, a directory, unreadable, or not UTF-8.
+    Io,
+    /// The file is empty or holds only blanks and comments.
+    EmptyFile,
+    /// A line starts with an identifier the format does not know (`sph`).
+    UnknownIdentifier,
+    /// A line stops before a required field.
+    MissingField,
+    /// A line has more fields than its element takes.
+    ExtraField,
+    /// A field that should be a number is not one (or is `nan`/`inf`/hex).
+    MalformedNumber,
+    /// A field that should be an integer has a fraction or exponent.
+    NotAnInteger,
+    /// A field that should be `x,y,z` is not (wrong count, blanks after commas, bad number).
+    MalformedVector,
+    /// A field that should be `r,g,b` is not (wrong count, fraction, out of 0..=255).
+    MalformedColor,
+    /// A number is outside the range its field allows.
+    OutOfRange,
+    /// A direction is all zeros or has a component outside [−1, 1].
+    BadDirection,
+    /// A triangle whose three vertices are on one line (zero area).
+    DegenerateTriangle,
+    /// A scene-wide element that may appear once appears again (`C`, `A`, `R`, or `C` with `c`).
+    DuplicateElement,
+    /// A required scene-wide element is absent (`C`/`c` or `A`).
+    MissingElement,
+    /// Two materials, or two textures/bump maps, share a name.
+    DuplicateName,
+    /// A material or texture name that nothing defines.
+    UndefinedName,
+    /// A defined name used in a slot of the wrong kind (a texture where a material goes).
+    WrongNameKind,
+    /// A name or path longer than 50 characters, or otherwise not a valid name.
+    BadName,
+    /// An object given two color textures or two bump maps.
+    DuplicateTexture,
+    /// A texture or bump image that is missing or cannot be decoded.
+    Asset,
+    /// `--camera N` names a camera the scene does not have.
+    NoSuchCamera,
+    /// Warning: FOV of 180 degrees, rendered as 179.9.
+    FovClamped,
+    /// Warning: more than 32 threads requested; clamped to 32.
+    ThreadsClamped,
+    /// Warning: the scene file's name does not end in `.rt`.
+    FileExtension,
+    /// Warning: a texture that has no effect on the object it is given to.
+    IneffectiveTexture,
+    /// Warning: a color component with a fraction (`127.5`) was rounded
+    /// (said once per file).
+    RoundedColor,
+    /// Warning: the scene has no object; the picture will be black.
+    NothingToRender,
+}
+
+/// A remark attached to a [`Diagnostic`] that points somewhere else in the
+/// scene (`FILE:LINE:COL: note: MESSAGE`), e.g. where a name is defined.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Note {
+    /// Where it points; `None` for a remark about the whole file.
+    pub span: Option<Span>,
+    /// What it says.
+    pub message: String,
+}
+
+/// One problem in a scene, with where it is and what to do about it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Diagnostic {
+    /// Error or warning.
+    pub severity: Severity,
+    /// The kind of problem.
+    pub kind: DiagnosticKind,
+    /// Where it is; `None` for problems of the whole file (missing `C`, I/O).
+    pub span: Option<Span>,
+    /// What is wrong, naming the element, the field and the value found.
+    pub message: String,
+    /// A likely fix (`did you mean `sp`?`), when there is one.
+    pub help: Option<String>,
+    /// Remarks pointing at other places (where a name is defined, …).
+    pub notes: Vec<Note>,
+}
+
+impl Diagnostic {
+    /// An error of `kind` at `span`.
+    pub fn error(kind: DiagnosticKind, span: Option<Span>, message: impl Into<String>) -> Self {
+        Diagnostic {
+            severity: Severity::Error,
+            kind,
+            span,
+            message: message.into(),
+            help: None,
+            notes: Vec::new(),
+        }
+    }
+
+    /// A warning of `kind` at `span`.
+    pub fn warning(kind: DiagnosticKind, span: Option<Span>, message: impl Into<String>) -> Self {
+        Diagnostic {
+            severity: Severity::Warning,
+            kind,
+            span,
+            message: message.into(),
+            help: None,
+            notes: Vec::new(),
+        }
+    }
+
+    /// The same diagnostic with a suggested fix.
+    pub fn with_help(mut self, help: impl Into<String>) -> Self {
+        self.help = Some(help.into());
+        self
+    }
+
+    /// The same diagnostic with a note pointing at `span`.
+    pub fn with_note(mut self, span: Option<Span>, message: impl Into<String>) -> Self {
+        self.notes.push(Note {
+            span,
+            message: message.into(),
+        });
+        self
+    }
+
+    /// True for errors.
+    pub fn is_error(&self) -> bool {
+        self.severity == Severity::Error
+    }
+}
