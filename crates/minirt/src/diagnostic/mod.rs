@@ -4,6 +4,11 @@
 //! else of the crate: it is the leaf the stages share.
 //!
 //! - [`span`](Span): [`Span`] and [`Spanned`], places in the scene text.
+//!   A span holds both the line and columns people read (`FILE:4:12`) and
+//!   the byte range programs slice with ([`Span::byte_range`]); the lexer
+//!   fills both. Spans compare equal by line and columns alone, so
+//!   `Span::new(4, 12, 12)` (no bytes) equals the lexer's span of that
+//!   field: within one text the columns decide the bytes.
 //! - [`suggest`]: the edit distance behind "did you mean …?".
 //! - `list`: [`Diagnostics`], the bounded collection the stages fill.
 //! - `scene_error`: [`SceneError`], what reading a scene returns on failure.

@@ -1,7 +1,8 @@
 //! The lexical layer of `.rt` files (FORMAT.md §1): splits the text into
 //! lines (`\n` or `\r\n`), each line into blank-separated fields (spaces and
 //! tabs), drops comments (a line starting with `#`, or a `#` after a blank),
-//! and gives every field its [`Span`] in characters. Nothing here allocates.
+//! and gives every field its [`Span`]: line and columns in characters, and
+//! its byte range in the whole text. Nothing here allocates.
 
 use crate::diagnostic::Span;
 
@@ -10,7 +11,8 @@ use crate::diagnostic::Span;
 pub struct Field<'a> {
     /// The field's text (never empty, never contains a blank).
     pub text: &'a str,
-    /// Where it is (line, 1-based character column, length in characters).
+    /// Where it is (line, 1-based character column, length in characters,
+    /// bytes in the scene text).
     pub span: Span,
 }
 
@@ -21,6 +23,8 @@ pub struct Line<'a> {
     pub number: u32,
     /// The line's text without its line ending.
     pub text: &'a str,
+    /// Byte offset of the line's start in the scene text.
+    pub offset: usize,
 }
 
 impl<'a> Line<'a> {
@@ -30,6 +34,7 @@ impl<'a> Line<'a> {
             text: self.text,
             position: 0,
             line: self.number,
+            line_offset: self.offset,
             ascii: self.text.is_ascii(),
             counted_bytes: 0,
             counted_chars: 0,
@@ -42,11 +47,17 @@ impl<'a> Line<'a> {
 pub struct Lines<'a> {
     rest: &'a str,
     number: u32,
+    /// Byte offset of `rest` in the text.
+    offset: usize,
 }
 
 /// The element-bearing lines of `text`, in order.
 pub fn lines(text: &str) -> Lines<'_> {
-    Lines { rest: text, number: 0 }
+    Lines {
+        rest: text,
+        number: 0,
+        offset: 0,
+    }
 }
 
 impl<'a> Iterator for Lines<'a> {
@@ -59,11 +70,14 @@ impl<'a> Iterator for Lines<'a> {
                 Some(end) => (&self.rest[..end], &self.rest[end + 1..]),
                 None => (self.rest, ""),
             };
+            let offset = self.offset;
+            self.offset += self.rest.len() - rest.len();
             self.rest = rest;
             let text = raw.strip_suffix('\r').unwrap_or(raw);
             let line = Line {
                 number: self.number,
                 text,
+                offset,
             };
             if line.fields().next().is_some() {
                 return Some(line);
@@ -84,6 +98,8 @@ pub struct Fields<'a> {
     text: &'a str,
     position: usize,
     line: u32,
+    /// Byte offset of the line in the scene text.
+    line_offset: usize,
     ascii: bool,
     /// For non-ASCII lines: characters counted in the first `counted_bytes`
     /// bytes (fields are visited left to right, so counting stays linear).
@@ -117,14 +133,15 @@ impl<'a> Fields<'a> {
             self.text[start..end].chars().count()
         };
         Span::new(self.line, column, u32::try_from(len).unwrap_or(u32::MAX))
+            .with_bytes(self.line_offset + start..self.line_offset + end)
     }
 
-    /// A zero-length span just after the last field read so far (where a
-    /// missing field would go).
+    /// A zero-length span just after `after`, the last field read so far
+    /// (where a missing field would go), or at the line's start.
     pub fn end_span(&self, after: Option<Span>) -> Span {
         match after {
-            Some(span) => Span::new(self.line, span.column.saturating_add(span.len), 0),
-            None => Span::new(self.line, 1, 0),
+            Some(span) => span.end(),
+            None => Span::new(self.line, 1, 0).with_bytes(self.line_offset..self.line_offset),
         }
     }
 
@@ -139,11 +156,7 @@ impl<'a> Fields<'a> {
         let end = self.offset_after(last);
         Field {
             text: &self.text[start..end],
-            span: Span::new(
-                self.line,
-                first.span.column,
-                last.span.column + last.span.len - first.span.column,
-            ),
+            span: first.span.to(last.span),
         }
     }
 }
@@ -179,7 +192,14 @@ mod tests {
     use super::*;
 
     fn texts(line: &str) -> Vec<&str> {
-        Line { number: 1, text: line }.fields().map(|f| f.text).collect()
+        Line {
+            number: 1,
+            text: line,
+            offset: 0,
+        }
+        .fields()
+        .map(|f| f.text)
+        .collect()
     }
 
     #[test]
@@ -199,12 +219,38 @@ mod tests {
         let fields: Vec<Field> = Line {
             number: 3,
             text: "é\tsp ü",
+            offset: 0,
         }
         .fields()
         .collect();
         assert_eq!(fields[0].span, Span::new(3, 1, 1));
         assert_eq!(fields[1].span, Span::new(3, 3, 2));
         assert_eq!(fields[2].span, Span::new(3, 6, 1));
+    }
+
+    #[test]
+    fn byte_ranges_slice_the_whole_text() {
+        let text = "A 1\r\n# c\n  é\tsp ü\n\nC 2,\t3 ";
+        let mut count = 0;
+        for line in lines(text) {
+            let fields = line.fields();
+            let mut last = None;
+            for field in fields.clone() {
+                let range = field.span.byte_range().expect("the lexer knows the bytes");
+                assert_eq!(&text[range], field.text, "{:?}", field.span);
+                last = Some(field);
+                count += 1;
+            }
+            let end = fields.end_span(last.map(|f| f.span)).byte_range();
+            let last = last.expect("a line has a field");
+            let after = last.span.byte_range().map(|r| r.end..r.end);
+            assert_eq!(end, after, "a missing field goes just after the last one");
+        }
+        assert_eq!(count, 8);
+        let line = lines(text).last().expect("the `C` line");
+        let all: Vec<Field> = line.fields().collect();
+        let joined = line.fields().joined(&all[1], &all[2]);
+        assert_eq!(joined.span.byte_range().map(|r| &text[r]), Some("2,\t3"));
     }
 
     #[test]
@@ -220,6 +266,7 @@ mod tests {
         let line = Line {
             number: 1,
             text: "sp 0, 0, 1 5",
+            offset: 0,
         };
         let fields: Vec<Field> = line.fields().collect();
         let joined = line.fields().joined(&fields[1], &fields[3]);

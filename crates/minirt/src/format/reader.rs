@@ -258,11 +258,7 @@ impl<'a, 'd> LineReader<'a, 'd> {
             before.push(next);
         };
         let last = before[before.len() - 1];
-        let span = Span::new(
-            first.span.line,
-            first.span.column,
-            last.span.column + last.span.len - first.span.column,
-        );
+        let span = first.span.to(last.span);
         let texts: Vec<&str> = before.iter().map(|field| field.text).collect();
         let count = before.len();
         self.failed = true;

@@ -3,7 +3,7 @@
 
 use super::checks::{self, Rule};
 use super::model::Shape;
-use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span};
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics};
 use crate::format::desc::ShapeDesc;
 use glam::DVec3;
 
@@ -63,7 +63,7 @@ pub fn shape(desc: &ShapeDesc, diagnostics: &mut Diagnostics) -> Option<Shape> {
             if is_flat(vertices) {
                 let first = vertex_spans[0];
                 let last = vertex_spans[2];
-                let covering = Span::new(first.line, first.column, last.column + last.len - first.column);
+                let covering = first.to(last);
                 d.push(
                     Diagnostic::error(
                         DiagnosticKind::DegenerateTriangle,

@@ -14,4 +14,5 @@ mod peer_scenes;
 mod progressive;
 mod reintersection;
 mod robustness;
+mod spans;
 mod textures;
