@@ -4,6 +4,7 @@
 //! Kept compact (1,000,000 triangles must fit comfortably in memory): names
 //! borrow the scene text, an object's optional names live in one shared list.
 
+use super::identifiers::Element;
 use super::Rgb;
 use crate::diagnostic::{Span, Spanned};
 
@@ -40,8 +41,8 @@ pub struct SceneDesc<'a> {
 /// A recognized line with errors in it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Unreadable<'a> {
-    /// Its identifier (`C`, `M`, …).
-    pub identifier: &'static str,
+    /// What its identifier introduces (`C` and `c` are told apart).
+    pub element: Element,
     /// The name it defines, when it is a material or texture line and the name was readable.
     pub name: Option<&'a str>,
 }

@@ -90,7 +90,7 @@ pub fn parse<'a>(text: &'a str, diagnostics: &mut Diagnostics) -> SceneDesc<'a> 
         };
         if let Err(name) = result {
             desc.unreadable.push(Unreadable {
-                identifier: identifier.text,
+                element: identifier.element,
                 name,
             });
         }

@@ -139,6 +139,12 @@ impl<'a, 'd> LineReader<'a, 'd> {
     /// (`0, 0, 1`): absorbs following fields while the text ends with a comma
     /// or the next field starts with one.
     fn joined(&mut self, first: Field<'a>) -> Field<'a> {
+        self.joined_pieces(first).0
+    }
+
+    /// [`LineReader::joined`], also saying whether blanks split the field
+    /// (it took more than one).
+    fn joined_pieces(&mut self, first: Field<'a>) -> (Field<'a>, Split) {
         let mut last = first;
         let mut commas = fields::comma_count(first.text);
         while commas < 2 || last.text.ends_with(',') {
@@ -153,9 +159,9 @@ impl<'a, 'd> LineReader<'a, 'd> {
             last = next;
         }
         if last.span == first.span {
-            first
+            (first, Split::Whole)
         } else {
-            self.fields.joined(&first, &last)
+            (self.fields.joined(&first, &last), Split::AtCommas)
         }
     }
 
@@ -313,7 +319,7 @@ impl<'a, 'd> LineReader<'a, 'd> {
     /// Returns true when the whole line was valid.
     pub fn finish(mut self) -> bool {
         if let Some(extra) = self.next() {
-            let extra = self.joined(extra);
+            let (extra, split) = self.joined_pieces(extra);
             let remaining = self.fields.clone().count();
             let more = match remaining {
                 0 => String::new(),
@@ -327,16 +333,26 @@ impl<'a, 'd> LineReader<'a, 'd> {
                     Some(extra.span),
                     format!("{} has an extra field `{}`{more}", self.element, shown(extra.text)),
                 )
-                .with_help(extra_help(self.syntax, extra.text)),
+                .with_help(extra_help(self.syntax, extra.text, split)),
             );
         }
         !self.failed
     }
 }
 
-/// Help for an extra field: the syntax, or the blank-after-comma hint.
-fn extra_help(syntax: &str, extra: &str) -> String {
-    if extra.starts_with(',') || extra.contains(", ") {
+/// Whether blanks split a comma-joined field into several.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Split {
+    /// One field as written.
+    Whole,
+    /// Several fields around commas (`0, 0, 1`), read as one.
+    AtCommas,
+}
+
+/// Help for an extra field: the syntax, or the blank-after-comma hint when
+/// blanks split it, or it starts with a comma (the blank came before it).
+fn extra_help(syntax: &str, extra: &str, split: Split) -> String {
+    if split == Split::AtCommas || extra.starts_with(',') {
         BLANKS_AFTER_COMMAS.to_string()
     } else {
         format!("the line reads `{syntax}`")

@@ -18,6 +18,25 @@ pub const DEFAULT_BUMP_STRENGTH: f64 = 1.0;
 /// The most defined names listed in a help message.
 const LISTED_NAMES: usize = 12;
 
+/// The two namespaces of names an object's slots look up.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Namespace {
+    /// `M` and `MA` names: an object's first slot.
+    Material,
+    /// `TF`, `TC`, `TUC` and `B` names: the slots after it.
+    Texture,
+}
+
+impl Namespace {
+    /// Its word in messages.
+    fn word(self) -> &'static str {
+        match self {
+            Namespace::Material => "material",
+            Namespace::Texture => "texture",
+        }
+    }
+}
+
 /// What a texture-namespace name refers to.
 #[derive(Debug, Clone, Copy)]
 enum TextureRef {
@@ -222,7 +241,7 @@ impl<'a> Names<'a> {
                         ),
                     );
                 } else if !self.unreadable.contains(&material.value) {
-                    diagnostics.push(self.undefined(element, "material", *material, &self.material_order));
+                    diagnostics.push(self.undefined(element, Namespace::Material, *material));
                 }
             }
         }
@@ -274,7 +293,7 @@ impl<'a> Names<'a> {
                             ),
                         );
                     } else if !self.unreadable.contains(&texture.value) {
-                        diagnostics.push(self.undefined(element, "texture", *texture, &self.texture_order));
+                        diagnostics.push(self.undefined(element, Namespace::Texture, *texture));
                     }
                 }
             }
@@ -308,7 +327,12 @@ impl<'a> Names<'a> {
     }
 
     /// An `UndefinedName` error with the defined names of that kind (and the closest one).
-    fn undefined(&self, element: &str, what: &str, name: Spanned<&str>, defined: &[&str]) -> Diagnostic {
+    fn undefined(&self, element: &str, namespace: Namespace, name: Spanned<&str>) -> Diagnostic {
+        let what = namespace.word();
+        let defined = match namespace {
+            Namespace::Material => &self.material_order,
+            Namespace::Texture => &self.texture_order,
+        };
         let diagnostic = Diagnostic::error(
             DiagnosticKind::UndefinedName,
             Some(name.span),
@@ -318,16 +342,16 @@ impl<'a> Names<'a> {
         let help = match (closest, defined.is_empty()) {
             (Some(known), _) => format!("did you mean `{known}`? defined {what}s: {}", listed(defined)),
             (None, false) => format!("defined {what}s: {}", listed(defined)),
-            (None, true) if what == "material" => {
-                format!(
+            (None, true) => match namespace {
+                Namespace::Material => format!(
                     "no material is defined; add a line such as `M {} 255,255,255 0`",
                     name.value
-                )
-            }
-            (None, true) => format!(
-                "no texture is defined; add a line such as `TC {} 255,255,255 0,0,0 1`",
-                name.value
-            ),
+                ),
+                Namespace::Texture => format!(
+                    "no texture is defined; add a line such as `TC {} 255,255,255 0,0,0 1`",
+                    name.value
+                ),
+            },
         };
         diagnostic.with_help(help)
     }

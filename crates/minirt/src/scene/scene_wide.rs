@@ -7,6 +7,7 @@ use super::model::{Ambient, Camera, Light, Resolution};
 use super::SizeOverride;
 use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span};
 use crate::format::desc::{AmbientDesc, CameraDesc, LightDesc, ResolutionDesc, SceneDesc};
+use crate::format::identifiers::Element;
 use crate::format::Rgb;
 
 /// The widest field of view rendered; 180 is clamped to it.
@@ -16,9 +17,9 @@ pub const MAX_THREADS: u32 = 32;
 /// The largest width or height `R` accepts.
 pub const MAX_RESOLUTION: i64 = 16384;
 
-/// True when `desc` holds a line with `identifier` that could not be read.
-fn unreadable(desc: &SceneDesc<'_>, identifiers: &[&str]) -> bool {
-    desc.unreadable.iter().any(|u| identifiers.contains(&u.identifier))
+/// True when `desc` holds a line introducing one of `elements` that could not be read.
+fn unreadable(desc: &SceneDesc<'_>, elements: &[Element]) -> bool {
+    desc.unreadable.iter().any(|u| elements.contains(&u.element))
 }
 
 /// A `DuplicateElement` error at `span` pointing back at the first definition.
@@ -34,7 +35,7 @@ fn duplicate(span: Span, what: &str, first: Span, rule: &str) -> Diagnostic {
 /// The ambient light: exactly one `A`.
 pub fn ambient(desc: &SceneDesc<'_>, diagnostics: &mut Diagnostics) -> Option<Ambient> {
     let Some(first) = desc.ambients.first() else {
-        if !unreadable(desc, &["A"]) {
+        if !unreadable(desc, &[Element::Ambient]) {
             diagnostics.push(
                 Diagnostic::error(DiagnosticKind::MissingElement, None, "the scene has no ambient light")
                     .with_help("add a line such as `A 0.2 255,255,255`"),
@@ -67,7 +68,7 @@ pub fn cameras(
     let upper: Vec<&CameraDesc> = desc.cameras.iter().filter(|c| !c.lowercase).collect();
     let lower: Vec<&CameraDesc> = desc.cameras.iter().filter(|c| c.lowercase).collect();
     if desc.cameras.is_empty() {
-        if !unreadable(desc, &["C", "c"]) {
+        if !unreadable(desc, &[Element::Camera, Element::OldCamera]) {
             diagnostics.push(
                 Diagnostic::error(DiagnosticKind::MissingElement, None, "the scene has no camera")
                     .with_help("add a line such as `C 0,0,-10 0,0,1 70`"),

@@ -78,6 +78,22 @@ fn extra_field_is_reported_on_it() {
 }
 
 #[test]
+fn an_extra_field_split_at_its_commas_by_a_tab_gets_the_blank_hint() {
+    // Once told by looking for ", " in the field's text, which a tab is not.
+    for line in ["L 0,0,0 0.5 255,255,255 1, 2,3", "L 0,0,0 0.5 255,255,255 1,\t2,3"] {
+        let d = only(line, DiagnosticKind::ExtraField);
+        at(&d, 25, 6);
+        assert_eq!(
+            d.help.as_deref(),
+            Some("remove the blanks after the commas"),
+            "{line:?}"
+        );
+    }
+    let d = only("L 0,0,0 0.5 255,255,255 1", DiagnosticKind::ExtraField);
+    assert_eq!(d.help.as_deref(), Some("the line reads `L position intensity [rgb]`"));
+}
+
+#[test]
 fn extra_name_after_two_textures() {
     let text = format!("{HEAD}sp 0,0,0 5 255,0,0 m t b x\nM m 1,2,3 0\nTC t 0,0,0 9,9,9 1\nB b b.png\n");
     let diagnostics = refused(&text);
