@@ -295,6 +295,20 @@ fn undefined_texture() {
 }
 
 #[test]
+fn an_undefined_name_with_nothing_defined_shows_a_line_to_add() {
+    let d = only("sp 0,0,0 1 255,0,0 shiny", DiagnosticKind::UndefinedName);
+    assert_eq!(
+        d.help.as_deref(),
+        Some("no material is defined; add a line such as `M shiny 255,255,255 0`")
+    );
+    let d = only("sp 0,0,0 1 255,0,0 m wood\nM m 1,2,3 0", DiagnosticKind::UndefinedName);
+    assert_eq!(
+        d.help.as_deref(),
+        Some("no texture is defined; add a line such as `TC wood 255,255,255 0,0,0 1`")
+    );
+}
+
+#[test]
 fn forward_references_are_fine() {
     let text = format!("{HEAD}sp 0,0,0 1 255,0,0 m check\nM m 1,2,3 0.5\nTC check 0,0,0 1,1,1 1\n");
     let scene = Scene::from_str(&text, "t.rt").unwrap();
