@@ -6,7 +6,8 @@ use crate::args::SceneArgs;
 use crate::exit::{Failure, SCENE_ERRORS};
 use crate::report;
 use minirt::scene::{FileLoader, LoadOptions, SizeOverride};
-use minirt::Scene;
+use minirt::{Scene, SceneError};
+use std::sync::Arc;
 
 /// Why a scene cannot be used: the report to print (`Error`, then every
 /// problem) and how many errors and warnings it lists (with `--strict`,
@@ -48,23 +49,24 @@ pub fn read_scene(args: &SceneArgs, size: SizeOverride) -> Result<Scene, ScenePr
             (counts.errors, counts.warnings)
         };
         SceneProblems {
-            report: report::format_failure(&error, args.strict),
+            report: report::failure(&error, args.strict),
             errors,
             warnings,
         }
     })?;
     if !scene.warnings.is_empty() {
         let file = args.scene.display().to_string();
+        // The scene does not keep its text; the excerpts come from the file as it is now.
         let source = std::fs::read_to_string(&args.scene).unwrap_or_default();
-        let text = report::format_diagnostics(&file, &source, &scene.warnings, args.strict);
         if args.strict {
+            let error = SceneError::new(file, Arc::from(source), scene.warnings);
             return Err(SceneProblems {
-                report: format!("Error\n{text}"),
-                errors: scene.warnings.len(),
+                report: report::failure(&error, true),
+                errors: error.diagnostics.len(),
                 warnings: 0,
             });
         }
-        eprint!("{text}");
+        eprint!("{}", report::warnings(&file, &source, &scene.warnings, false));
     }
     Ok(scene)
 }

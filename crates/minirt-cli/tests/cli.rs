@@ -722,3 +722,45 @@ fn a_name_in_the_wrong_slot_prints_a_note_at_its_definition() {
         "{text}"
     );
 }
+
+#[test]
+fn the_report_reads_exactly_as_format_md_shows_it() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene = format!("{SMALL_SCENE}sph 0,0,0 5 255,0,0\nsp 0,1,0 1 255,0,0 Check\nTC Check 0,0,0 255,255,255 1\n");
+    write_scene(dir.path(), "scene.rt", &scene);
+    let out = minirt(&["check", "scene.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(
+        stderr(&out),
+        "Error\n\
+         scene.rt:6:1: error: unknown identifier `sph`\n\
+         6 | sph 0,0,0 5 255,0,0\n\
+         \x20 | ^^^\n\
+         \x20 = help: did you mean `sp`?\n\
+         scene.rt:7:20: error: `Check` is a texture, not a material\n\
+         7 | sp 0,1,0 1 255,0,0 Check\n\
+         \x20 |                    ^^^^^\n\
+         \x20 = help: the first name after the color is the material; no material is defined: \
+         add a line such as `M shiny 255,255,255 0.5` and put one before it\n\
+         scene.rt:8:4: note: `Check` is defined here\n\
+         8 | TC Check 0,0,0 255,255,255 1\n\
+         \x20 |    ^^^^^\n\
+         scene.rt: 2 errors, 0 warnings\n"
+    );
+}
+
+#[test]
+fn warnings_are_printed_with_their_line_and_strict_makes_them_errors() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene = SMALL_SCENE.replace("0,0,1 60 1 1", "0,0,1 180 1 1");
+    write_scene(dir.path(), "wide.rt", &scene);
+    let out = minirt(&["check", "wide.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let warning = "wide.rt:2:16: warning: camera field of view 180 would make the image plane infinite; \
+                   rendering with 179.9\n2 | C 0,0,-5 0,0,1 180 1 1\n  |                ^^^\n  = help: use a field of view below 180\n";
+    assert_eq!(stderr(&out), warning);
+    let out = minirt(&["check", "--strict", "wide.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+    let as_error = warning.replace(": warning: ", ": error: ");
+    assert_eq!(stderr(&out), format!("Error\n{as_error}wide.rt: 1 error, 0 warnings\n"));
+}

@@ -12,18 +12,21 @@
 //! - [`suggest`]: the edit distance behind "did you mean …?".
 //! - `list`: [`Diagnostics`], the bounded collection the stages fill.
 //! - `scene_error`: [`SceneError`], what reading a scene returns on failure.
-//!
-//! The library only builds these values; front ends present them (the CLI
-//! turns them into `FILE:LINE:COLUMN: error: MESSAGE` plus the source line
-//! and a caret).
+//! - [`render`](render()): the one printer: diagnostics as text for people
+//!   (`FILE:LINE:COLUMN: error: MESSAGE`, the source line, a caret under
+//!   the field, the help, the notes), returned as a `String`, never
+//!   printed; `source_lines`: the lines it shows, found in one pass.
 
 mod list;
+mod render;
 mod scene_error;
+mod source_lines;
 mod span;
 pub mod suggest;
 
 pub use list::{Counts, Diagnostics, MAX_KEPT_DIAGNOSTICS, MAX_LISTED_DIAGNOSTICS};
-pub use scene_error::{source_line, SceneError};
+pub use render::{render, RenderOptions};
+pub use scene_error::SceneError;
 pub use span::{Span, Spanned};
 
 /// How serious a [`Diagnostic`] is.

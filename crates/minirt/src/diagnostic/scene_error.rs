@@ -1,8 +1,9 @@
 //! [`SceneError`]: everything wrong with one scene file, as reading it
 //! returns it: the file's name and text, the listed diagnostics in file
-//! order, and the count of those left out.
+//! order, and the count of those left out; and its report for people.
 
-use super::{Counts, Diagnostic, Severity};
+use super::render::{self, RenderOptions};
+use super::{Counts, Diagnostic};
 use std::fmt;
 use std::sync::Arc;
 
@@ -64,40 +65,26 @@ impl SceneError {
         }
     }
 
-    /// The text of 1-based `line` of the source, without its line ending.
-    pub fn source_line(&self, line: u32) -> Option<&str> {
-        source_line(&self.source, line)
+    /// The whole report for people: `Error` on its own line, then every
+    /// listed diagnostic with its source line and caret (see
+    /// [`render`](super::render())), then the count of the omitted ones.
+    pub fn render(&self, options: RenderOptions) -> String {
+        let mut out = render::error_line(options.color);
+        out.push_str(&render::render(&self.file, &self.source, &self.diagnostics, options));
+        if let Some(line) = self.omitted_line() {
+            out.push_str(&line);
+            out.push('\n');
+        }
+        out
     }
 }
 
-/// The text of 1-based `line` of `source`, without its line ending.
-pub fn source_line(source: &str, line: u32) -> Option<&str> {
-    let index = usize::try_from(line).ok()?.checked_sub(1)?;
-    source.split('\n').nth(index).map(|l| l.strip_suffix('\r').unwrap_or(l))
-}
-
 impl fmt::Display for SceneError {
-    /// Plain text: one `FILE:LINE:COLUMN: error: MESSAGE` line per diagnostic.
+    /// Plain text without source lines: each diagnostic's
+    /// `FILE:LINE:COLUMN: error: MESSAGE` line, its help and notes, then the
+    /// count of the omitted ones. [`SceneError::render`] is for people.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        for d in &self.diagnostics {
-            let level = match d.severity {
-                Severity::Error => "error",
-                Severity::Warning => "warning",
-            };
-            match d.span {
-                Some(s) => writeln!(f, "{}:{}:{}: {}: {}", self.file, s.line, s.column, level, d.message)?,
-                None => writeln!(f, "{}: {}: {}", self.file, level, d.message)?,
-            }
-            if let Some(help) = &d.help {
-                writeln!(f, "  help: {help}")?;
-            }
-            for note in &d.notes {
-                match note.span {
-                    Some(s) => writeln!(f, "{}:{}:{}: note: {}", self.file, s.line, s.column, note.message)?,
-                    None => writeln!(f, "{}: note: {}", self.file, note.message)?,
-                }
-            }
-        }
+        f.write_str(&render::headers_only(&self.file, &self.diagnostics))?;
         if let Some(line) = self.omitted_line() {
             writeln!(f, "{line}")?;
         }
