@@ -6,8 +6,10 @@
 //! - `resolve`: the orchestration; `scene_wide`, `shapes`, `names`, `images`,
 //!   `checks`: its parts.
 //! - [`read`](Scene::from_file_with): reading the file itself (I/O, UTF-8, empty file).
+//! - [`SceneBuilder`]: a scene built in code, for tests and examples.
 
 mod assets;
+mod builder;
 mod checks;
 mod images;
 mod model;
@@ -19,6 +21,7 @@ mod shapes;
 
 pub use crate::format::Rgb;
 pub use assets::{AssetLoader, FileLoader, LoadedAsset, NoAssets};
+pub use builder::SceneBuilder;
 pub use images::{MAX_DECODER_BYTES, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE};
 pub use model::*;
 pub use names::{DEFAULT_BUMP_STRENGTH, DEFAULT_IMAGE_SCALE};

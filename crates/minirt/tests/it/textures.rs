@@ -8,12 +8,13 @@
 //! of the surface point its center sees.
 
 use glam::{DVec3, Vec3};
-use minirt::diagnostic::{DiagnosticKind, Span};
+use minirt::diagnostic::DiagnosticKind;
 use minirt::geometry::{self, Hit, Ray};
 use minirt::render::texturing::Texturing;
 use minirt::render::{render, Film, NoProgress, PreparedScene, RenderSettings};
 use minirt::scene::{
-    self as model, AssetLoader, BumpId, Image, ImageId, LoadOptions, LoadedAsset, Rgb, TextureId, TextureKind,
+    self as model, AssetLoader, BumpId, Image, ImageId, LoadOptions, LoadedAsset, Rgb, SceneBuilder, TextureId,
+    TextureKind,
 };
 use minirt::Scene;
 use std::f64::consts::PI;
@@ -182,7 +183,7 @@ fn base_colors(case: &Case, pipeline: Pipeline) -> Vec<Option<Vec3>> {
             render_text(&text).pixels.into_iter().map(Some).collect()
         }
         Pipeline::SurfaceOnly => {
-            let scene = hand_scene(case.texture);
+            let scene = hand_scene(case.texture).build();
             let texturing = Texturing::new(&scene);
             let shape = geometry::Shape::from_scene(&case.shape);
             let mut colors = Vec::new();
@@ -206,75 +207,49 @@ fn base_colors(case: &Case, pipeline: Pipeline) -> Vec<Option<Vec3>> {
             colors
         }
         Pipeline::Rendered => {
-            let mut scene = hand_scene(case.texture);
-            scene.cameras[0].position = case.eye;
-            scene.cameras[0].direction = case.direction.normalize();
-            scene.resolution = Some(model::Resolution {
-                width: WIDTH,
-                height: HEIGHT,
-            });
-            scene.materials.push(model::Material {
-                name: "flat".into(),
-                color: Rgb::WHITE,
-                reflection: 0.0,
-                diffuse: model::Material::DEFAULT_DIFFUSE,
-                specular: model::Material::DEFAULT_SPECULAR,
-                shininess: model::Material::DEFAULT_SHININESS,
-            });
-            scene.objects.push(model::Object {
-                shape: case.shape,
-                color: Rgb::WHITE,
-                material: Some(model::MaterialId(0)),
-                texture: Some(TextureId(0)),
-                bump: None,
-                span: Span::default(),
-            });
+            let scene = hand_scene(case.texture)
+                .camera(case.eye, case.direction, FOV)
+                .resolution(WIDTH, HEIGHT)
+                .material(model::Material {
+                    name: "flat".into(),
+                    color: Rgb::WHITE,
+                    reflection: 0.0,
+                    diffuse: model::Material::DEFAULT_DIFFUSE,
+                    specular: model::Material::DEFAULT_SPECULAR,
+                    shininess: model::Material::DEFAULT_SHININESS,
+                })
+                .object(case.shape, Rgb::WHITE)
+                .with_material(model::MaterialId(0))
+                .with_texture(TextureId(0))
+                .build();
             render_scene(&scene).pixels.into_iter().map(Some).collect()
         }
     }
 }
 
-/// A resolved scene with one texture and the coordinate image as image 0.
-fn hand_scene(texture: TextureKind) -> Scene {
+/// A scene seen with one sample and no bounce under a white ambient light of
+/// ratio 1, with one texture and the coordinate image as image 0.
+fn hand_scene(texture: TextureKind) -> SceneBuilder {
     let mut texels = Vec::new();
     for y in 0..256 {
         for x in 0..256 {
             texels.push([x as f32 / 255.0, y as f32 / 255.0, 0.0]);
         }
     }
-    Scene {
-        name: "hand".into(),
-        cameras: vec![model::Camera {
-            position: DVec3::ZERO,
-            direction: DVec3::NEG_Z,
-            fov_degrees: FOV,
-            samples: Some(1),
-            bounces: Some(0),
-            threads: Some(1),
-            span: Span::default(),
-        }],
-        active_camera: 0,
-        ambient: model::Ambient {
-            ratio: 1.0,
-            color: Rgb::WHITE,
-        },
-        lights: vec![],
-        resolution: None,
-        objects: vec![],
-        materials: vec![],
-        textures: vec![model::Texture {
-            name: "texture".into(),
-            kind: texture,
-        }],
-        bumps: vec![],
-        images: vec![Image {
+    SceneBuilder::new()
+        .name("hand")
+        .camera(DVec3::ZERO, DVec3::NEG_Z, FOV)
+        .samples(1)
+        .bounces(0)
+        .threads(1)
+        .ambient(1.0, Rgb::WHITE)
+        .texture("texture", texture)
+        .image(Image {
             source: "coords".into(),
             width: 256,
             height: 256,
             texels,
-        }],
-        warnings: vec![],
-    }
+        })
 }
 
 /// Checks every 3rd pixel: `expected` gives, for a camera ray direction, the
@@ -696,13 +671,10 @@ fn model_shapes() -> Vec<model::Shape> {
 /// For every pixel of a 48×36 view that hits `shape`: the normal facing the
 /// viewer and the bumped one.
 fn bumped_normals(shape: &model::Shape, bump_image: Image) -> Vec<(Vec3, Vec3)> {
-    let mut scene = hand_scene(COORDS);
-    scene.images.push(bump_image);
-    scene.bumps.push(model::BumpMap {
-        name: "bump".into(),
-        image: ImageId(1),
-        strength: 3.0,
-    });
+    let scene = hand_scene(COORDS)
+        .image(bump_image)
+        .bump("bump", ImageId(1), 3.0)
+        .build();
     let texturing = Texturing::new(&scene);
     let shape = geometry::Shape::from_scene(shape);
     let eye = DVec3::new(0.5, 1.5, 4.0);
@@ -799,35 +771,20 @@ fn a_noisy_bump_image_tilts_every_shape_normal_and_keeps_it_unit() {
 
 /// `shape` lit by one light, rendered at 48×36, with the bump image or none.
 fn render_lit(shape: &model::Shape, bump_image: Option<Image>) -> Film {
-    let mut scene = hand_scene(COORDS);
-    scene.cameras[0].position = DVec3::new(0.5, 1.5, 4.0);
-    scene.cameras[0].direction = DVec3::new(-0.1, -0.35, -1.0).normalize();
-    scene.cameras[0].fov_degrees = 60.0;
-    scene.resolution = Some(model::Resolution { width: 48, height: 36 });
-    scene.ambient.ratio = 0.1;
-    scene.lights.push(model::Light {
-        position: DVec3::new(3.0, 4.0, 5.0),
-        intensity: 0.9,
-        color: Rgb::WHITE,
-    });
-    let bump = bump_image.map(|image| {
-        scene.images.push(image);
-        scene.bumps.push(model::BumpMap {
-            name: "bump".into(),
-            image: ImageId(1),
-            strength: 3.0,
-        });
-        BumpId(0)
-    });
-    scene.objects.push(model::Object {
-        shape: *shape,
-        color: Rgb([200, 180, 160]),
-        material: None,
-        texture: None,
-        bump,
-        span: Span::default(),
-    });
-    render_scene(&scene)
+    let scene = hand_scene(COORDS)
+        .camera(DVec3::new(0.5, 1.5, 4.0), DVec3::new(-0.1, -0.35, -1.0), 60.0)
+        .resolution(48, 36)
+        .ambient(0.1, Rgb::WHITE)
+        .light(DVec3::new(3.0, 4.0, 5.0), 0.9, Rgb::WHITE);
+    let scene = match bump_image {
+        Some(image) => scene
+            .image(image)
+            .bump("bump", ImageId(1), 3.0)
+            .object(*shape, Rgb([200, 180, 160]))
+            .with_bump(BumpId(0)),
+        None => scene.object(*shape, Rgb([200, 180, 160])),
+    };
+    render_scene(&scene.build())
 }
 
 #[test]
