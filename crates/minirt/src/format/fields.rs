@@ -1,6 +1,6 @@
 //! Typed field readers: the rules of FORMAT.md §1 for Number, integer, V3,
 //! RGB, Name and Path. Each reader turns one field's text into a value or a
-//! [`Problem`] that completes the sentence "<element> <field> …".
+//! [`Problem`] that completes the sentence "`<element> <field>` …".
 
 use super::Rgb;
 use crate::diagnostic::DiagnosticKind;
@@ -13,7 +13,7 @@ pub const MAX_NAME_CHARS: usize = 50;
 pub struct Problem {
     /// The diagnostic kind to report.
     pub kind: DiagnosticKind,
-    /// The rest of the message after "<element> <field> " (e.g. "must be a number, found `x`").
+    /// The rest of the message after "`<element> <field> `" (e.g. "must be a number, found `x`").
     pub detail: String,
     /// A likely fix, when there is one.
     pub help: Option<String>,

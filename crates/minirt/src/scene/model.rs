@@ -110,7 +110,7 @@ pub struct Object {
     pub shape: Shape,
     /// The object's own color (used when neither texture nor material gives one).
     pub color: Rgb,
-    /// Its material, if it names one (otherwise [`Material::DEFAULT`] parameters apply).
+    /// Its material, if it names one (otherwise the default parameters, [`Material::DEFAULT_DIFFUSE`] and the like, apply).
     pub material: Option<MaterialId>,
     /// Its color texture (`TF`, `TC`, `TUC`), if any.
     pub texture: Option<TextureId>,
