@@ -6,8 +6,7 @@ use crate::args::SceneArgs;
 use crate::exit::{Failure, SCENE_ERRORS};
 use crate::report;
 use minirt::scene::{FileLoader, LoadOptions, SizeOverride};
-use minirt::{Scene, SceneError};
-use std::sync::Arc;
+use minirt::Scene;
 
 /// Why a scene cannot be used: the report to print (`Error`, then every
 /// problem) and how many errors and warnings it lists (with `--strict`,
@@ -41,7 +40,7 @@ pub fn read_scene(args: &SceneArgs, size: SizeOverride) -> Result<Scene, ScenePr
         loader: &loader,
         size_override: size,
     };
-    let scene = Scene::from_file_with(&args.scene, options).map_err(|error| {
+    let loaded = Scene::from_file_with(&args.scene, options).map_err(|error| {
         let counts = error.counts();
         let (errors, warnings) = if args.strict {
             (counts.total(), 0)
@@ -54,19 +53,19 @@ pub fn read_scene(args: &SceneArgs, size: SizeOverride) -> Result<Scene, ScenePr
             warnings,
         }
     })?;
-    if !scene.warnings.is_empty() {
-        let file = args.scene.display().to_string();
-        // The scene does not keep its text; the excerpts come from the file as it is now.
-        let source = std::fs::read_to_string(&args.scene).unwrap_or_default();
+    if !loaded.warnings.is_empty() {
         if args.strict {
-            let error = SceneError::new(file, Arc::from(source), scene.warnings);
+            let error = loaded.warnings_as_error();
             return Err(SceneProblems {
                 report: report::failure(&error, true),
-                errors: error.diagnostics.len(),
+                errors: error.counts().total(),
                 warnings: 0,
             });
         }
-        eprint!("{}", report::warnings(&file, &source, &scene.warnings, false));
+        eprint!(
+            "{}",
+            report::warnings(&loaded.file, &loaded.source, &loaded.warnings, false)
+        );
     }
-    Ok(scene)
+    Ok(loaded.scene)
 }

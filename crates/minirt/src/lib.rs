@@ -13,9 +13,12 @@
 //!
 //! - **load**: [`Scene::from_file`] (images found beside the scene file, then
 //!   in the working directory), or [`Scene::from_str_with`] with an
-//!   [`AssetLoader`] such as [`MemoryLoader`] (bytes the caller has); both
-//!   give the [`Scene`] and its warnings, or a [`SceneError`] listing every
-//!   problem as a [`Diagnostic`] (kind, severity, span, message, help, notes).
+//!   [`AssetLoader`] such as [`MemoryLoader`] (bytes the caller has), or
+//!   [`Scene::from_file_with`]; both give a [`LoadedScene`] (the [`Scene`]
+//!   and its warnings), or a [`SceneError`] listing every problem as a
+//!   [`Diagnostic`] (kind, severity, span with line, column and byte range,
+//!   message, help, notes), printable with [`SceneError::render`] or
+//!   [`diagnostic::render`].
 //! - **settings**: [`RenderSettings::from_scene`] (`R`, the camera's samples,
 //!   bounces and threads), then override what the caller wants.
 //! - **prepare**: [`PreparedScene::new`] (BVH, f32 shapes), once per scene;
@@ -36,8 +39,9 @@
 //!             M m 255,255,255 0\nTC t 255,0,0 255,255,0 0.5\n";
 //! let assets = MemoryLoader::new(); // this scene names no image files
 //! let options = LoadOptions { loader: &assets, ..LoadOptions::default() };
-//! let scene = Scene::from_str_with(text, "ball.rt", options)?;
-//! assert!(scene.warnings.is_empty());
+//! let loaded = Scene::from_str_with(text, "ball.rt", options)?;
+//! assert!(loaded.warnings.is_empty());
+//! let scene = loaded.scene;
 //!
 //! let settings = RenderSettings { width: 64, height: 48, ..RenderSettings::from_scene(&scene) };
 //! let prepared = PreparedScene::new(&scene);
@@ -72,10 +76,13 @@ pub mod io;
 pub mod render;
 pub mod scene;
 
+pub use diagnostic::RenderOptions;
 pub use diagnostic::{Diagnostic, DiagnosticKind, Note, SceneError, Severity, Span};
 pub use io::{encode, ImageFormat};
 pub use render::{
     render, render_block, render_region, Accumulator, Cancelled, Film, NoProgress, PreparedScene, Progress, RenderJob,
     RenderSettings, RenderStats, TileRect, TraceContext,
 };
-pub use scene::{AssetLoader, Camera, FileLoader, LoadOptions, MemoryLoader, NoAssets, Scene, SizeOverride};
+pub use scene::{
+    AssetLoader, Camera, FileLoader, LoadOptions, LoadedScene, MemoryLoader, NoAssets, Scene, SizeOverride,
+};

@@ -281,7 +281,6 @@ mod tests {
                 textures: vec![],
                 bumps: vec![],
                 images: vec![],
-                warnings: vec![],
             }
         }
 

@@ -66,7 +66,6 @@ impl SceneBuilder {
                 textures: Vec::new(),
                 bumps: Vec::new(),
                 images: Vec::new(),
-                warnings: Vec::new(),
             },
         }
     }

@@ -25,6 +25,7 @@ pub use builder::SceneBuilder;
 pub use images::{MAX_DECODER_BYTES, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE};
 pub use model::*;
 pub use names::{DEFAULT_BUMP_STRENGTH, DEFAULT_IMAGE_SCALE};
+pub use read::LoadedScene;
 pub use scene_wide::{MAX_RENDERED_FOV, MAX_RESOLUTION, MAX_THREADS};
 
 use crate::diagnostic::SceneError;
@@ -76,38 +77,38 @@ impl SizeOverride {
 
 impl Scene {
     /// Reads, parses and resolves the scene file at `path` (images relative
-    /// to its folder, then to the working directory).
+    /// to its folder, then to the working directory). Its warnings are
+    /// dropped: front ends use [`Scene::from_file_with`], which returns them.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Scene, SceneError> {
         let path = path.as_ref();
         let loader = FileLoader::for_scene_file(path);
-        Scene::from_file_with(
-            path,
-            LoadOptions {
-                loader: &loader,
-                ..LoadOptions::default()
-            },
-        )
+        let options = LoadOptions {
+            loader: &loader,
+            ..LoadOptions::default()
+        };
+        Scene::from_file_with(path, options).map(|loaded| loaded.scene)
     }
 
-    /// Like [`Scene::from_file`], with the caller's camera choice and loader.
-    /// A file that is missing, a directory, unreadable or not UTF-8 gives an
-    /// `Io` error; an empty one `EmptyFile`; a name not ending in `.rt` a
-    /// `FileExtension` warning.
-    pub fn from_file_with(path: impl AsRef<Path>, options: LoadOptions<'_>) -> Result<Scene, SceneError> {
+    /// Reads the scene file at `path` with the caller's camera choice, loader
+    /// and size: the scene and its warnings, or every problem. A file that is
+    /// missing, a directory, unreadable or not UTF-8 gives an `Io` error; an
+    /// empty one `EmptyFile`; a name not ending in `.rt` a `FileExtension`
+    /// warning.
+    pub fn from_file_with(path: impl AsRef<Path>, options: LoadOptions<'_>) -> Result<LoadedScene, SceneError> {
         read::from_file(path.as_ref(), options)
     }
 
     /// Parses and resolves scene `text`; `name` is used in messages. Images
-    /// cannot be loaded (use [`Scene::from_str_with`] with a loader).
+    /// cannot be loaded and warnings are dropped (use [`Scene::from_str_with`]).
     #[allow(clippy::should_implement_trait)]
     pub fn from_str(text: &str, name: &str) -> Result<Scene, SceneError> {
-        Scene::from_str_with(text, name, LoadOptions::default())
+        Scene::from_str_with(text, name, LoadOptions::default()).map(|loaded| loaded.scene)
     }
 
-    /// Parses and resolves scene `text` with the caller's options. On
-    /// success the scene's warnings are in [`Scene::warnings`]; on failure
-    /// every error and warning is in the [`SceneError`], sorted by position.
-    pub fn from_str_with(text: &str, name: &str, options: LoadOptions<'_>) -> Result<Scene, SceneError> {
+    /// Parses and resolves scene `text` with the caller's options: the scene
+    /// and its warnings, or every error and warning in the [`SceneError`],
+    /// sorted by position.
+    pub fn from_str_with(text: &str, name: &str, options: LoadOptions<'_>) -> Result<LoadedScene, SceneError> {
         read::from_text(text, name, options, crate::diagnostic::Diagnostics::new())
     }
 }

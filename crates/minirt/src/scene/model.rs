@@ -2,7 +2,7 @@
 //! direction normalized, every image decoded. This is what `resolve` produces
 //! and what `PreparedScene::new` consumes. Positions are f64, as written.
 
-use crate::diagnostic::{Diagnostic, Span};
+use crate::diagnostic::Span;
 use crate::format::Rgb;
 use glam::DVec3;
 
@@ -31,8 +31,6 @@ pub struct Scene {
     pub bumps: Vec<BumpMap>,
     /// Decoded images, indexed by [`ImageId`]; each file is decoded once.
     pub images: Vec<Image>,
-    /// Warnings found while reading (the scene is still usable).
-    pub warnings: Vec<Diagnostic>,
 }
 
 impl Scene {

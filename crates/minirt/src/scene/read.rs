@@ -1,6 +1,7 @@
 //! Reading a scene: the file (missing, directory, unreadable, not UTF-8,
 //! wrong extension), then parse and resolve, then the outcome: a [`Scene`]
-//! with its warnings, or a [`SceneError`] with every diagnostic sorted by position.
+//! with its warnings ([`LoadedScene`]), or a [`SceneError`] with every
+//! diagnostic sorted by position.
 
 use super::model::Scene;
 use super::{resolve, LoadOptions};
@@ -15,7 +16,7 @@ fn file_error(file: &str, kind: DiagnosticKind, message: String) -> SceneError {
 }
 
 /// Reads and resolves the scene file at `path`.
-pub fn from_file(path: &Path, options: LoadOptions<'_>) -> Result<Scene, SceneError> {
+pub fn from_file(path: &Path, options: LoadOptions<'_>) -> Result<LoadedScene, SceneError> {
     let file = path.display().to_string();
     if path.is_dir() {
         return Err(file_error(
@@ -61,7 +62,7 @@ pub fn from_text(
     name: &str,
     options: LoadOptions<'_>,
     mut diagnostics: Diagnostics,
-) -> Result<Scene, SceneError> {
+) -> Result<LoadedScene, SceneError> {
     let desc = format::parse(text, &mut diagnostics);
     let scene = if desc.element_lines == 0 {
         diagnostics.push(
@@ -80,13 +81,48 @@ pub fn from_text(
     let failed = diagnostics.error_count() > 0;
     let (listed, omitted) = diagnostics.into_listed();
     match scene {
-        Some(mut scene) if !failed => {
-            scene.warnings = listed;
-            Ok(scene)
-        }
+        Some(scene) if !failed => Ok(LoadedScene {
+            scene,
+            warnings: listed,
+            omitted_warnings: omitted.warnings,
+            file: name.to_string(),
+            source: Arc::from(text),
+        }),
         _ => Err(SceneError {
             omitted,
             ..SceneError::new(name, Arc::from(text), listed)
         }),
+    }
+}
+
+/// A scene read without errors, with the warnings found on the way and the
+/// text they point into.
+#[derive(Debug, Clone)]
+pub struct LoadedScene {
+    /// The scene, ready to prepare.
+    pub scene: Scene,
+    /// The warnings, sorted by position (the first
+    /// [`MAX_LISTED_DIAGNOSTICS`](crate::diagnostic::MAX_LISTED_DIAGNOSTICS));
+    /// the scene renders, `--strict` makes them errors.
+    pub warnings: Vec<Diagnostic>,
+    /// Warnings found beyond those listed, only counted.
+    pub omitted_warnings: usize,
+    /// The scene's name in messages (the file name given by the caller).
+    pub file: String,
+    /// The scene text, for showing the warnings' lines.
+    pub source: Arc<str>,
+}
+
+impl LoadedScene {
+    /// The warnings as a [`SceneError`] (for `--strict`, under which they
+    /// stop the program).
+    pub fn warnings_as_error(&self) -> SceneError {
+        SceneError {
+            omitted: crate::diagnostic::Counts {
+                errors: 0,
+                warnings: self.omitted_warnings,
+            },
+            ..SceneError::new(self.file.clone(), self.source.clone(), self.warnings.clone())
+        }
     }
 }

@@ -55,7 +55,6 @@ pub fn resolve(
         textures: names.resolved_textures,
         bumps: names.resolved_bumps,
         images: images.images,
-        warnings: Vec::new(),
     })
 }
 

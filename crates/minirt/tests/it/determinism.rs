@@ -78,7 +78,6 @@ fn scene() -> Scene {
         textures: vec![],
         bumps: vec![],
         images: vec![],
-        warnings: vec![],
     }
 }
 

@@ -20,8 +20,15 @@ fn example_scenes_parse_and_render() {
         directory.display()
     );
     for path in paths {
-        let scene = Scene::from_file(&path).unwrap_or_else(|error| panic!("{}: {error:?}", path.display()));
-        assert!(scene.warnings.is_empty(), "{}: {:?}", path.display(), scene.warnings);
+        let loader = minirt::FileLoader::for_scene_file(&path);
+        let options = minirt::LoadOptions {
+            loader: &loader,
+            ..Default::default()
+        };
+        let loaded =
+            Scene::from_file_with(&path, options).unwrap_or_else(|error| panic!("{}: {error:?}", path.display()));
+        assert!(loaded.warnings.is_empty(), "{}: {:?}", path.display(), loaded.warnings);
+        let scene = loaded.scene;
         let settings = RenderSettings {
             width: 48,
             height: 30,

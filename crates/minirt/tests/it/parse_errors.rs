@@ -37,8 +37,8 @@ fn at(d: &Diagnostic, column: u32, len: u32) {
 
 /// The warnings of a scene that must be accepted.
 fn warnings(text: &str) -> Vec<Diagnostic> {
-    match Scene::from_str(text, "test.rt") {
-        Ok(scene) => scene.warnings,
+    match Scene::from_str_with(text, "test.rt", LoadOptions::default()) {
+        Ok(loaded) => loaded.warnings,
         Err(error) => panic!("scene should be accepted:\n{error}"),
     }
 }
@@ -360,7 +360,7 @@ fn bump_and_color_texture_in_either_order() {
         loader: &loader,
         ..Default::default()
     };
-    let scene = Scene::from_str_with(&text, "t.rt", options).unwrap();
+    let scene = Scene::from_str_with(&text, "t.rt", options).unwrap().scene;
     assert_eq!(scene.objects[0].bump, scene.objects[1].bump);
     assert!(scene.objects[0].bump.is_some() && scene.objects[0].texture.is_some());
     assert_eq!(scene.bumps[0].strength, 2.0);
@@ -397,7 +397,7 @@ fn each_image_is_decoded_once() {
         loader: &loader,
         ..Default::default()
     };
-    let scene = Scene::from_str_with(&text, "t.rt", options).unwrap();
+    let scene = Scene::from_str_with(&text, "t.rt", options).unwrap().scene;
     assert_eq!(scene.images.len(), 1);
     assert_eq!(scene.textures.len(), 2);
     assert_eq!((scene.images[0].width, scene.images[0].height), (2, 2));
@@ -417,7 +417,7 @@ fn no_such_camera() {
             },
         )
     };
-    assert_eq!(pick(1).unwrap().active_camera, 1);
+    assert_eq!(pick(1).unwrap().scene.active_camera, 1);
     let error = pick(2).unwrap_err();
     assert_eq!(error.diagnostics.len(), 1);
     assert_eq!(error.diagnostics[0].kind, DiagnosticKind::NoSuchCamera);
@@ -568,11 +568,14 @@ fn io_errors_have_no_span() {
 fn file_name_not_ending_in_rt_is_a_warning() {
     let text = format!("{HEAD}sp 0,0,0 1 255,0,0\n");
     let file = Scratch::new("scene.txt", text.as_bytes());
-    let scene = Scene::from_file(&file.0).unwrap();
-    assert_eq!(scene.warnings.len(), 1);
-    assert_eq!(scene.warnings[0].kind, DiagnosticKind::FileExtension);
+    let loaded = Scene::from_file_with(&file.0, LoadOptions::default()).unwrap();
+    assert_eq!(loaded.warnings.len(), 1);
+    assert_eq!(loaded.warnings[0].kind, DiagnosticKind::FileExtension);
     let good = Scratch::new("scene.rt", text.as_bytes());
-    assert!(Scene::from_file(&good.0).unwrap().warnings.is_empty());
+    assert!(Scene::from_file_with(&good.0, LoadOptions::default())
+        .unwrap()
+        .warnings
+        .is_empty());
 }
 
 /// Serves `bump.png` (a 2×2 gradient), `flat.png` (one grey) and
@@ -641,8 +644,8 @@ fn a_line_with_a_bad_color_still_has_its_shape_checked() {
 #[test]
 fn decimal_colors_near_integers_are_taken_silently() {
     let text = format!("{HEAD}sp 0,0,0 1 255.000000,183.000000,186.000000\npl 0,-1,0 0,1,0 234.000015,0.0,12\n");
+    assert!(warnings(&text).is_empty());
     let scene = Scene::from_str(&text, "test.rt").unwrap_or_else(|error| panic!("{error}"));
-    assert!(scene.warnings.is_empty(), "{:?}", scene.warnings);
     assert_eq!(scene.objects[0].color, minirt::scene::Rgb([255, 183, 186]));
     assert_eq!(scene.objects[1].color, minirt::scene::Rgb([234, 0, 12]));
 }

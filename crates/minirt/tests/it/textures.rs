@@ -88,6 +88,7 @@ fn load(text: &str) -> Result<Scene, minirt::SceneError> {
             ..Default::default()
         },
     )
+    .map(|loaded| loaded.scene)
 }
 
 fn render_text(text: &str) -> Film {

@@ -44,7 +44,6 @@ fn scene(textures: Vec<TextureKind>, bumps: Vec<(u32, f64)>, images: Vec<Image>)
             })
             .collect(),
         images,
-        warnings: vec![],
     }
 }
 
