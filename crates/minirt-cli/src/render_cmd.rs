@@ -6,9 +6,9 @@ use crate::exit::{Failure, INTERRUPTED, OUTPUT_ERROR, USAGE};
 use crate::load::load_scene_sized;
 use crate::output::PendingOutput;
 use crate::progress_bar::{interrupt_flag, TerminalProgress};
-use minirt::io::ImageFormat;
+use minirt::io::{render_to, ImageFormat, RenderToError};
 use minirt::render::settings::ThreadChoice;
-use minirt::render::{render, PreparedScene, RenderSettings, RenderStats};
+use minirt::render::{PreparedScene, RenderSettings, RenderStats};
 use minirt::scene::{SizeOverride, MAX_THREADS};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -47,18 +47,33 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
     let interrupted = interrupt_flag();
     let total_pixels = u64::from(settings.width) * u64::from(settings.height);
     let progress = TerminalProgress::new(!args.quiet, total_pixels, interrupted.clone());
+    // Rendered straight into the temporary file, band by band (PNG and PPM
+    // keep no whole-picture film); an interrupted render is never persisted.
     let render_started = Instant::now();
-    let result = render(&prepared, &settings, &progress);
-    progress.finish();
-    let (film, stats) = result.map_err(|_| Failure::new(INTERRUPTED, "interrupted: no picture written"))?;
-    let render_time = render_started.elapsed();
-
-    let write_started = Instant::now();
+    let mut rendered: Option<Result<RenderStats, RenderToError>> = None;
+    let mut render_time = Duration::ZERO;
     let written_path = output.path().to_path_buf();
-    output
-        .commit(|writer| minirt::io::encode(&film, format, writer))
-        .map_err(|m| Failure::new(OUTPUT_ERROR, format!("error: {m}")))?;
-    let write_time = write_started.elapsed();
+    let committed = output.commit(|writer| {
+        let result = render_to(&prepared, &settings, format, writer, &progress);
+        render_time = render_started.elapsed();
+        let written = match &result {
+            Ok(_) => Ok(()),
+            Err(RenderToError::Cancelled) => Err(std::io::Error::other("interrupted")),
+            Err(RenderToError::Io(error)) => Err(std::io::Error::new(error.kind(), error.to_string())),
+        };
+        rendered = Some(result);
+        written
+    });
+    progress.finish();
+    let write_time = render_started.elapsed().saturating_sub(render_time);
+    let stats = match rendered {
+        Some(Err(RenderToError::Cancelled)) => {
+            return Err(Failure::new(INTERRUPTED, "interrupted: no picture written"))
+        }
+        Some(Ok(stats)) => stats,
+        _ => RenderStats::default(),
+    };
+    committed.map_err(|m| Failure::new(OUTPUT_ERROR, format!("error: {m}")))?;
     if interrupted.load(std::sync::atomic::Ordering::Relaxed) {
         let _ = std::fs::remove_file(&written_path);
         return Err(Failure::new(INTERRUPTED, "interrupted: no picture written"));

@@ -5,6 +5,9 @@
 #[cfg(feature = "exr")]
 mod exr_file;
 mod ppm;
+mod streaming;
+
+pub use streaming::{render_to, RenderToError};
 
 use crate::render::Film;
 use std::io::Write;
