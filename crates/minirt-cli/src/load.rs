@@ -40,7 +40,7 @@ pub fn read_scene(args: &SceneArgs, size: SizeOverride) -> Result<Scene, ScenePr
         loader: &loader,
         size_override: size,
     };
-    let scene = Scene::from_file_with(&args.scene, options).map_err(|error| {
+    let loaded = Scene::from_file_with(&args.scene, options).map_err(|error| {
         let counts = error.counts();
         let (errors, warnings) = if args.strict {
             (counts.total(), 0)
@@ -48,23 +48,24 @@ pub fn read_scene(args: &SceneArgs, size: SizeOverride) -> Result<Scene, ScenePr
             (counts.errors, counts.warnings)
         };
         SceneProblems {
-            report: report::format_failure(&error, args.strict),
+            report: report::failure(&error, args.strict),
             errors,
             warnings,
         }
     })?;
-    if !scene.warnings.is_empty() {
-        let file = args.scene.display().to_string();
-        let source = std::fs::read_to_string(&args.scene).unwrap_or_default();
-        let text = report::format_diagnostics(&file, &source, &scene.warnings, args.strict);
+    if !loaded.warnings.is_empty() {
         if args.strict {
+            let error = loaded.warnings_as_error();
             return Err(SceneProblems {
-                report: format!("Error\n{text}"),
-                errors: scene.warnings.len(),
+                report: report::failure(&error, true),
+                errors: error.counts().total(),
                 warnings: 0,
             });
         }
-        eprint!("{text}");
+        eprint!(
+            "{}",
+            report::warnings(&loaded.file, &loaded.source, &loaded.warnings, false)
+        );
     }
-    Ok(scene)
+    Ok(loaded.scene)
 }

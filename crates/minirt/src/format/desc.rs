@@ -4,24 +4,9 @@
 //! Kept compact (1,000,000 triangles must fit comfortably in memory): names
 //! borrow the scene text, an object's optional names live in one shared list.
 
-use crate::diagnostic::Span;
-use crate::scene::Rgb;
-
-/// A value and where it was written.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Spanned<T> {
-    /// The value.
-    pub value: T,
-    /// The field it came from.
-    pub span: Span,
-}
-
-impl<T> Spanned<T> {
-    /// `value` written at `span`.
-    pub fn new(value: T, span: Span) -> Self {
-        Spanned { value, span }
-    }
-}
+use super::identifiers::Element;
+use super::Rgb;
+use crate::diagnostic::{Span, Spanned};
 
 /// Every element of a scene file, grouped by kind, each group in file order.
 #[derive(Debug, Clone, Default)]
@@ -56,8 +41,8 @@ pub struct SceneDesc<'a> {
 /// A recognized line with errors in it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Unreadable<'a> {
-    /// Its identifier (`C`, `M`, …).
-    pub identifier: &'static str,
+    /// What its identifier introduces (`C` and `c` are told apart).
+    pub element: Element,
     /// The name it defines, when it is a material or texture line and the name was readable.
     pub name: Option<&'a str>,
 }

@@ -4,11 +4,11 @@
 //! An element function asks for its fields one by one and keeps the element
 //! only when all of them were readable.
 
-use super::desc::{NameRange, SceneDesc, Spanned};
+use super::desc::{NameRange, SceneDesc};
 use super::fields::{self, shown, Problem, ReadColor, BLANKS_AFTER_COMMAS};
 use super::lexer::{Field, Fields};
-use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span};
-use crate::scene::Rgb;
+use super::Rgb;
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span, Spanned};
 
 /// Cursor over the fields after an element's identifier.
 pub struct LineReader<'a, 'd> {
@@ -139,6 +139,12 @@ impl<'a, 'd> LineReader<'a, 'd> {
     /// (`0, 0, 1`): absorbs following fields while the text ends with a comma
     /// or the next field starts with one.
     fn joined(&mut self, first: Field<'a>) -> Field<'a> {
+        self.joined_pieces(first).0
+    }
+
+    /// [`LineReader::joined`], also saying whether blanks split the field
+    /// (it took more than one).
+    fn joined_pieces(&mut self, first: Field<'a>) -> (Field<'a>, Split) {
         let mut last = first;
         let mut commas = fields::comma_count(first.text);
         while commas < 2 || last.text.ends_with(',') {
@@ -153,9 +159,9 @@ impl<'a, 'd> LineReader<'a, 'd> {
             last = next;
         }
         if last.span == first.span {
-            first
+            (first, Split::Whole)
         } else {
-            self.fields.joined(&first, &last)
+            (self.fields.joined(&first, &last), Split::AtCommas)
         }
     }
 
@@ -258,11 +264,7 @@ impl<'a, 'd> LineReader<'a, 'd> {
             before.push(next);
         };
         let last = before[before.len() - 1];
-        let span = Span::new(
-            first.span.line,
-            first.span.column,
-            last.span.column + last.span.len - first.span.column,
-        );
+        let span = first.span.to(last.span);
         let texts: Vec<&str> = before.iter().map(|field| field.text).collect();
         let count = before.len();
         self.failed = true;
@@ -317,7 +319,7 @@ impl<'a, 'd> LineReader<'a, 'd> {
     /// Returns true when the whole line was valid.
     pub fn finish(mut self) -> bool {
         if let Some(extra) = self.next() {
-            let extra = self.joined(extra);
+            let (extra, split) = self.joined_pieces(extra);
             let remaining = self.fields.clone().count();
             let more = match remaining {
                 0 => String::new(),
@@ -331,16 +333,26 @@ impl<'a, 'd> LineReader<'a, 'd> {
                     Some(extra.span),
                     format!("{} has an extra field `{}`{more}", self.element, shown(extra.text)),
                 )
-                .with_help(extra_help(self.syntax, extra.text)),
+                .with_help(extra_help(self.syntax, extra.text, split)),
             );
         }
         !self.failed
     }
 }
 
-/// Help for an extra field: the syntax, or the blank-after-comma hint.
-fn extra_help(syntax: &str, extra: &str) -> String {
-    if extra.starts_with(',') || extra.contains(", ") {
+/// Whether blanks split a comma-joined field into several.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Split {
+    /// One field as written.
+    Whole,
+    /// Several fields around commas (`0, 0, 1`), read as one.
+    AtCommas,
+}
+
+/// Help for an extra field: the syntax, or the blank-after-comma hint when
+/// blanks split it, or it starts with a comma (the blank came before it).
+fn extra_help(syntax: &str, extra: &str, split: Split) -> String {
+    if split == Split::AtCommas || extra.starts_with(',') {
         BLANKS_AFTER_COMMAS.to_string()
     } else {
         format!("the line reads `{syntax}`")

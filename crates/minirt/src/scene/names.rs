@@ -7,10 +7,8 @@
 use super::checks::{self, Rule};
 use super::images::{self, ImageCache};
 use super::model::{BumpId, BumpMap, Material, MaterialId, Texture, TextureId, TextureKind};
-use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span};
+use crate::diagnostic::{suggest, Diagnostic, DiagnosticKind, Diagnostics, Span, Spanned};
 use crate::format::desc::{MaterialDesc, SceneDesc, TextureDesc, TextureDescKind};
-use crate::format::identifiers::edit_distance;
-use crate::format::Spanned;
 use std::collections::HashMap;
 
 /// Default `TF` scale: world units one copy of the image spans on a plane.
@@ -19,6 +17,25 @@ pub const DEFAULT_IMAGE_SCALE: f64 = 10.0;
 pub const DEFAULT_BUMP_STRENGTH: f64 = 1.0;
 /// The most defined names listed in a help message.
 const LISTED_NAMES: usize = 12;
+
+/// The two namespaces of names an object's slots look up.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Namespace {
+    /// `M` and `MA` names: an object's first slot.
+    Material,
+    /// `TF`, `TC`, `TUC` and `B` names: the slots after it.
+    Texture,
+}
+
+impl Namespace {
+    /// Its word in messages.
+    fn word(self) -> &'static str {
+        match self {
+            Namespace::Material => "material",
+            Namespace::Texture => "texture",
+        }
+    }
+}
 
 /// What a texture-namespace name refers to.
 #[derive(Debug, Clone, Copy)]
@@ -224,7 +241,7 @@ impl<'a> Names<'a> {
                         ),
                     );
                 } else if !self.unreadable.contains(&material.value) {
-                    diagnostics.push(self.undefined(element, "material", *material, &self.material_order));
+                    diagnostics.push(self.undefined(element, Namespace::Material, *material));
                 }
             }
         }
@@ -276,7 +293,7 @@ impl<'a> Names<'a> {
                             ),
                         );
                     } else if !self.unreadable.contains(&texture.value) {
-                        diagnostics.push(self.undefined(element, "texture", *texture, &self.texture_order));
+                        diagnostics.push(self.undefined(element, Namespace::Texture, *texture));
                     }
                 }
             }
@@ -310,30 +327,31 @@ impl<'a> Names<'a> {
     }
 
     /// An `UndefinedName` error with the defined names of that kind (and the closest one).
-    fn undefined(&self, element: &str, what: &str, name: Spanned<&str>, defined: &[&str]) -> Diagnostic {
+    fn undefined(&self, element: &str, namespace: Namespace, name: Spanned<&str>) -> Diagnostic {
+        let what = namespace.word();
+        let defined = match namespace {
+            Namespace::Material => &self.material_order,
+            Namespace::Texture => &self.texture_order,
+        };
         let diagnostic = Diagnostic::error(
             DiagnosticKind::UndefinedName,
             Some(name.span),
             format!("{element} {what} `{}` is not defined", name.value),
         );
-        let closest = defined
-            .iter()
-            .map(|known| (edit_distance(name.value, known), *known))
-            .filter(|(distance, _)| *distance <= 2)
-            .min_by_key(|(distance, _)| *distance);
+        let closest = suggest::closest(name.value, defined.iter().copied(), 2);
         let help = match (closest, defined.is_empty()) {
-            (Some((_, known)), _) => format!("did you mean `{known}`? defined {what}s: {}", listed(defined)),
+            (Some(known), _) => format!("did you mean `{known}`? defined {what}s: {}", listed(defined)),
             (None, false) => format!("defined {what}s: {}", listed(defined)),
-            (None, true) if what == "material" => {
-                format!(
+            (None, true) => match namespace {
+                Namespace::Material => format!(
                     "no material is defined; add a line such as `M {} 255,255,255 0`",
                     name.value
-                )
-            }
-            (None, true) => format!(
-                "no texture is defined; add a line such as `TC {} 255,255,255 0,0,0 1`",
-                name.value
-            ),
+                ),
+                Namespace::Texture => format!(
+                    "no texture is defined; add a line such as `TC {} 255,255,255 0,0,0 1`",
+                    name.value
+                ),
+            },
         };
         diagnostic.with_help(help)
     }

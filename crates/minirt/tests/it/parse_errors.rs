@@ -37,8 +37,8 @@ fn at(d: &Diagnostic, column: u32, len: u32) {
 
 /// The warnings of a scene that must be accepted.
 fn warnings(text: &str) -> Vec<Diagnostic> {
-    match Scene::from_str(text, "test.rt") {
-        Ok(scene) => scene.warnings,
+    match Scene::from_str_with(text, "test.rt", LoadOptions::default()) {
+        Ok(loaded) => loaded.warnings,
         Err(error) => panic!("scene should be accepted:\n{error}"),
     }
 }
@@ -75,6 +75,22 @@ fn extra_field_is_reported_on_it() {
         d.message
     );
     // Line 4 has a second A too, but an unreadable line is not counted as a duplicate.
+}
+
+#[test]
+fn an_extra_field_split_at_its_commas_by_a_tab_gets_the_blank_hint() {
+    // Once told by looking for ", " in the field's text, which a tab is not.
+    for line in ["L 0,0,0 0.5 255,255,255 1, 2,3", "L 0,0,0 0.5 255,255,255 1,\t2,3"] {
+        let d = only(line, DiagnosticKind::ExtraField);
+        at(&d, 25, 6);
+        assert_eq!(
+            d.help.as_deref(),
+            Some("remove the blanks after the commas"),
+            "{line:?}"
+        );
+    }
+    let d = only("L 0,0,0 0.5 255,255,255 1", DiagnosticKind::ExtraField);
+    assert_eq!(d.help.as_deref(), Some("the line reads `L position intensity [rgb]`"));
 }
 
 #[test]
@@ -279,6 +295,20 @@ fn undefined_texture() {
 }
 
 #[test]
+fn an_undefined_name_with_nothing_defined_shows_a_line_to_add() {
+    let d = only("sp 0,0,0 1 255,0,0 shiny", DiagnosticKind::UndefinedName);
+    assert_eq!(
+        d.help.as_deref(),
+        Some("no material is defined; add a line such as `M shiny 255,255,255 0`")
+    );
+    let d = only("sp 0,0,0 1 255,0,0 m wood\nM m 1,2,3 0", DiagnosticKind::UndefinedName);
+    assert_eq!(
+        d.help.as_deref(),
+        Some("no texture is defined; add a line such as `TC wood 255,255,255 0,0,0 1`")
+    );
+}
+
+#[test]
 fn forward_references_are_fine() {
     let text = format!("{HEAD}sp 0,0,0 1 255,0,0 m check\nM m 1,2,3 0.5\nTC check 0,0,0 1,1,1 1\n");
     let scene = Scene::from_str(&text, "t.rt").unwrap();
@@ -330,7 +360,7 @@ fn bump_and_color_texture_in_either_order() {
         loader: &loader,
         ..Default::default()
     };
-    let scene = Scene::from_str_with(&text, "t.rt", options).unwrap();
+    let scene = Scene::from_str_with(&text, "t.rt", options).unwrap().scene;
     assert_eq!(scene.objects[0].bump, scene.objects[1].bump);
     assert!(scene.objects[0].bump.is_some() && scene.objects[0].texture.is_some());
     assert_eq!(scene.bumps[0].strength, 2.0);
@@ -367,7 +397,7 @@ fn each_image_is_decoded_once() {
         loader: &loader,
         ..Default::default()
     };
-    let scene = Scene::from_str_with(&text, "t.rt", options).unwrap();
+    let scene = Scene::from_str_with(&text, "t.rt", options).unwrap().scene;
     assert_eq!(scene.images.len(), 1);
     assert_eq!(scene.textures.len(), 2);
     assert_eq!((scene.images[0].width, scene.images[0].height), (2, 2));
@@ -387,7 +417,7 @@ fn no_such_camera() {
             },
         )
     };
-    assert_eq!(pick(1).unwrap().active_camera, 1);
+    assert_eq!(pick(1).unwrap().scene.active_camera, 1);
     let error = pick(2).unwrap_err();
     assert_eq!(error.diagnostics.len(), 1);
     assert_eq!(error.diagnostics[0].kind, DiagnosticKind::NoSuchCamera);
@@ -538,11 +568,14 @@ fn io_errors_have_no_span() {
 fn file_name_not_ending_in_rt_is_a_warning() {
     let text = format!("{HEAD}sp 0,0,0 1 255,0,0\n");
     let file = Scratch::new("scene.txt", text.as_bytes());
-    let scene = Scene::from_file(&file.0).unwrap();
-    assert_eq!(scene.warnings.len(), 1);
-    assert_eq!(scene.warnings[0].kind, DiagnosticKind::FileExtension);
+    let loaded = Scene::from_file_with(&file.0, LoadOptions::default()).unwrap();
+    assert_eq!(loaded.warnings.len(), 1);
+    assert_eq!(loaded.warnings[0].kind, DiagnosticKind::FileExtension);
     let good = Scratch::new("scene.rt", text.as_bytes());
-    assert!(Scene::from_file(&good.0).unwrap().warnings.is_empty());
+    assert!(Scene::from_file_with(&good.0, LoadOptions::default())
+        .unwrap()
+        .warnings
+        .is_empty());
 }
 
 /// Serves `bump.png` (a 2×2 gradient), `flat.png` (one grey) and
@@ -611,8 +644,8 @@ fn a_line_with_a_bad_color_still_has_its_shape_checked() {
 #[test]
 fn decimal_colors_near_integers_are_taken_silently() {
     let text = format!("{HEAD}sp 0,0,0 1 255.000000,183.000000,186.000000\npl 0,-1,0 0,1,0 234.000015,0.0,12\n");
+    assert!(warnings(&text).is_empty());
     let scene = Scene::from_str(&text, "test.rt").unwrap_or_else(|error| panic!("{error}"));
-    assert!(scene.warnings.is_empty(), "{:?}", scene.warnings);
     assert_eq!(scene.objects[0].color, minirt::scene::Rgb([255, 183, 186]));
     assert_eq!(scene.objects[1].color, minirt::scene::Rgb([234, 0, 12]));
 }
