@@ -1,7 +1,7 @@
 //! `minirt.Diagnostic` (one problem in a scene) and `minirt.SceneError`
 //! (the exception a scene that cannot be loaded raises).
 
-use minirt::{Diagnostic, DiagnosticKind, Severity};
+use minirt::{Diagnostic, DiagnosticKind, RenderOptions, Severity};
 use pyo3::prelude::*;
 use pyo3::types::PyString;
 
@@ -15,14 +15,12 @@ pyo3::create_exception!(
      `error.file` is the scene's name."
 );
 
-/// The text of a `SceneError`: the library's plain report, one
-/// `FILE:LINE:COLUMN: error: MESSAGE` line per problem with its `help:` and
-/// `note:` lines — the command's lines without its source excerpts.
-///
-/// The one place that formats it: when the library offers the command's
-/// own formatter, this is the line to change.
+/// The text of a `SceneError`: the report the `minirt` command prints for
+/// the scene (`Error`, then each problem as `FILE:LINE:COLUMN: error:
+/// MESSAGE` with its source line, a caret under the field, its help and
+/// notes), through the library's one printer, without colors.
 pub fn error_text(error: &minirt::SceneError) -> String {
-    error.to_string().trim_end().to_string()
+    error.render(RenderOptions::default()).trim_end().to_string()
 }
 
 /// The Python exception for a scene that failed to load.

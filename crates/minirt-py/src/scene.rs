@@ -3,7 +3,10 @@
 use crate::arguments::shown;
 use crate::camera::PyCamera;
 use crate::diagnostics::{scene_error, PyDiagnostic};
-use minirt::{Diagnostic, LoadOptions, MemoryLoader, PreparedScene, RenderSettings, Scene, SceneError, SizeOverride};
+use minirt::{
+    Diagnostic, FileLoader, LoadOptions, LoadedScene, MemoryLoader, PreparedScene, RenderSettings, Scene, SceneError,
+    SizeOverride,
+};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::pybacked::PyBackedBytes;
@@ -33,8 +36,8 @@ pub struct PyScene {
 }
 
 impl PyScene {
-    fn new(scene: Scene, warnings: Vec<Diagnostic>) -> PyScene {
-        let warnings = warnings.iter().map(|w| PyDiagnostic::new(&scene.name, w)).collect();
+    fn new(scene: Scene, file: &str, warnings: &[Diagnostic]) -> PyScene {
+        let warnings = warnings.iter().map(|w| PyDiagnostic::new(file, w)).collect();
         PyScene {
             camera: Mutex::new(scene.camera().clone()),
             scene,
@@ -81,13 +84,10 @@ fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
     mutex.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
-/// A scene and its warnings from a load's result: the one place that reads
-/// where the library puts the warnings.
-fn loaded(result: Result<Scene, SceneError>) -> Result<(Scene, Vec<Diagnostic>), SceneError> {
-    result.map(|mut scene| {
-        let warnings = std::mem::take(&mut scene.warnings);
-        (scene, warnings)
-    })
+/// The Python scene of a load's result: the one place that reads where the
+/// library puts the scene's warnings and name.
+fn loaded(result: Result<LoadedScene, SceneError>) -> Result<PyScene, SceneError> {
+    result.map(|loaded| PyScene::new(loaded.scene, &loaded.file, &loaded.warnings))
 }
 
 #[pymethods]
@@ -168,10 +168,15 @@ impl PyScene {
 /// scene has errors; warnings are in `scene.warnings`.
 #[pyfunction]
 pub fn load(py: Python<'_>, path: PathBuf) -> PyResult<PyScene> {
-    let result = py.detach(|| loaded(Scene::from_file(&path)));
-    result
-        .map(|(scene, warnings)| PyScene::new(scene, warnings))
-        .map_err(|error| scene_error(py, &error))
+    let result = py.detach(|| {
+        let loader = FileLoader::for_scene_file(&path);
+        let options = LoadOptions {
+            loader: &loader,
+            ..LoadOptions::default()
+        };
+        loaded(Scene::from_file_with(&path, options))
+    });
+    result.map_err(|error| scene_error(py, &error))
 }
 
 /// Loads a scene from its text.
@@ -206,9 +211,7 @@ pub fn loads(py: Python<'_>, text: String, name: String, assets: Option<&Bound<'
         };
         loaded(Scene::from_str_with(&text, &name, options))
     });
-    result
-        .map(|(scene, warnings)| PyScene::new(scene, warnings))
-        .map_err(|error| scene_error(py, &error))
+    result.map_err(|error| scene_error(py, &error))
 }
 
 /// The bytes of `assets[file]`: `bytes`, `bytearray` or a `memoryview`.

@@ -1,6 +1,8 @@
 """Scenes with problems raise `minirt.SceneError` with every diagnostic where
 the command puts it; bad arguments raise `ValueError` naming the argument."""
 
+import os
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -50,15 +52,21 @@ def test_a_broken_scene_lists_every_error_with_its_line_and_column() -> None:
         minirt.loads(BROKEN, name="broken.rt")
     check_broken(raised.value, "broken.rt")
     assert isinstance(raised.value, Exception)
-    assert str(raised.value).startswith("broken.rt:3:1: error: unknown identifier `sph`")
+    assert str(raised.value).startswith(
+        "Error\nbroken.rt:3:1: error: unknown identifier `sph`\n3 | sph 0,0,0 2 255,0,0\n  | ^^^\n  = help: did you mean `sp`?\n"
+    )
 
 
-def test_a_broken_scene_file_says_the_same(tmp_path: Path) -> None:
+def test_a_broken_scene_file_says_what_the_command_prints(tmp_path: Path, cli: Path) -> None:
     path = tmp_path / "broken.rt"
     path.write_text(BROKEN)
     with pytest.raises(minirt.SceneError) as raised:
         minirt.load(path)
     check_broken(raised.value, str(path))
+    command = [str(cli), "render", str(path), "-o", str(tmp_path / "never.png")]
+    done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env={**os.environ, "NO_COLOR": "1"})
+    assert done.returncode == 1
+    assert str(raised.value) + "\n" == done.stderr
 
 
 def test_a_missing_file() -> None:
@@ -68,7 +76,7 @@ def test_a_missing_file() -> None:
     assert (diagnostic.severity, diagnostic.kind, diagnostic.file) == ("error", "io", "no/such/scene.rt")
     assert (diagnostic.line, diagnostic.column) == (None, None)
     assert "no such file" in diagnostic.message
-    assert str(raised.value) == "no/such/scene.rt: error: cannot read `no/such/scene.rt`: no such file"
+    assert str(raised.value) == "Error\nno/such/scene.rt: error: cannot read `no/such/scene.rt`: no such file"
 
 
 def test_a_directory_is_no_scene(tmp_path: Path) -> None:
@@ -116,7 +124,7 @@ def test_loads_says_which_texture_assets_lack() -> None:
     (diagnostic,) = raised.value.diagnostics
     assert (diagnostic.kind, diagnostic.line, diagnostic.column) == ("asset", 10, 16)
     assert "earth_relief.jpg" in diagnostic.message
-    assert str(raised.value).startswith("earth.rt:10:16: error: bump map `earth_relief`")
+    assert str(raised.value).startswith("Error\nearth.rt:10:16: error: bump map `earth_relief`")
     # Nothing is read from disk, even where the file exists.
     with pytest.raises(minirt.SceneError) as raised:
         minirt.loads(text, name=str(folder / "earth.rt"))

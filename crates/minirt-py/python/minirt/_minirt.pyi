@@ -15,9 +15,9 @@ _Vector = Union[Sequence[float], npt.NDArray[np.floating]]
 class SceneError(Exception):
     """A scene that cannot be loaded: a missing or unreadable file, or errors in it.
 
-    ``str(error)`` is the report of every problem, one
-    ``FILE:LINE:COLUMN: error: MESSAGE`` line each (with ``help:`` and
-    ``note:`` lines).
+    ``str(error)`` is the report the ``minirt`` command prints: ``Error``,
+    then each problem as ``FILE:LINE:COLUMN: error: MESSAGE`` with its source
+    line, a caret under the field, its help and notes.
     """
 
     diagnostics: list[Diagnostic]
