@@ -2,11 +2,14 @@
 //! on its own thread while the calling thread, without the GIL, waits; it
 //! takes the GIL back every [`POLL`] to report progress and to run Python's
 //! signal handlers (Ctrl-C), and cancels the render when either raises.
+//! An 8-bit picture is rendered in bands of rows, each quantised when done
+//! (no float copy of the whole picture); a float32 one whole.
 
 use crate::arguments::{integer_in, shown};
 use crate::scene::PyScene;
+use minirt::render::tiles::TILE_SIZE;
 use minirt::scene::{MAX_RESOLUTION, MAX_THREADS};
-use minirt::{Cancelled, Progress, SizeOverride, TileRect};
+use minirt::{Cancelled, PreparedScene, Progress, RenderSettings, SizeOverride, TileRect};
 use numpy::ndarray::Array3;
 use numpy::IntoPyArray;
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
@@ -122,10 +125,11 @@ pub fn render<'py>(
         let worker = threads.spawn(|| {
             let _finished = FinishOnDrop(&shared);
             let prepared = scene.prepared_for(&camera);
-            minirt::render_region(&prepared, &settings, rect, &shared).map(|(film, _stats)| match pixels {
-                Pixels::Rgb8 => Picture::Rgb8(film.to_rgb8()),
-                Pixels::Float32 => Picture::Float32(film.pixels.iter().flat_map(|pixel| pixel.to_array()).collect()),
-            })
+            match pixels {
+                Pixels::Rgb8 => render_rgb8(&prepared, &settings, rect, &shared).map(Picture::Rgb8),
+                Pixels::Float32 => minirt::render_region(&prepared, &settings, rect, &shared)
+                    .map(|(film, _stats)| Picture::Float32(film.pixels.iter().flat_map(|p| p.to_array()).collect())),
+            }
         });
         let failure = watch(py, &shared, progress);
         (worker.join(), failure)
@@ -146,6 +150,53 @@ pub fn render<'py>(
         }
     };
     array.map_err(|error| PyRuntimeError::new_err(format!("picture of the wrong size: {error}")))
+}
+
+/// The 8-bit pixels of `rect`, rendered in bands of whole rows, each
+/// quantised as soon as it is done (as `minirt render` streams a PNG): the
+/// memory of the bytes and one band's floats, not of a float picture
+/// (3 GB at 16384×16384).
+fn render_rgb8(
+    prepared: &PreparedScene,
+    settings: &RenderSettings,
+    rect: TileRect,
+    shared: &Shared,
+) -> Result<Vec<u8>, Cancelled> {
+    let band_rows = (BAND_PIXELS / rect.width.max(1)).max(1).div_ceil(TILE_SIZE) * TILE_SIZE;
+    let mut bytes = Vec::with_capacity(rect.pixel_count() as usize * 3);
+    for top in (0..rect.height).step_by(band_rows as usize) {
+        let band = TileRect {
+            y: rect.y + top,
+            height: band_rows.min(rect.height - top),
+            ..rect
+        };
+        let progress = BandProgress {
+            shared,
+            before: u64::from(rect.width) * u64::from(top),
+        };
+        let (film, _stats) = minirt::render_region(prepared, settings, band, &progress)?;
+        bytes.extend_from_slice(&film.to_rgb8());
+    }
+    Ok(bytes)
+}
+
+/// Pixels per band, about (3 MB of floats), rounded up to whole rows of tiles.
+const BAND_PIXELS: u32 = 262_144;
+
+/// A band's progress as progress over the whole picture or region.
+struct BandProgress<'a> {
+    shared: &'a Shared,
+    before: u64,
+}
+
+impl Progress for BandProgress<'_> {
+    fn advance(&self, done_pixels: u64, _band_pixels: u64) {
+        self.shared.advance(self.before + done_pixels, self.shared.total);
+    }
+
+    fn is_cancelled(&self) -> bool {
+        self.shared.is_cancelled()
+    }
 }
 
 /// Waits for the render to finish, without the GIL except every [`POLL`]:

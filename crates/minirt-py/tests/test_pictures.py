@@ -145,3 +145,20 @@ def test_cameras_are_values() -> None:
 def test_the_readme_command_works() -> None:
     image = minirt.render(minirt.load(ROOT / "scenes" / "showcase.rt"), width=64, samples=1)
     assert image.shape == (36, 64, 3)
+
+
+def test_a_picture_of_several_bands_is_the_whole_picture(cli_render: CliRender) -> None:
+    # 8-bit pictures are rendered in bands of about 262,144 pixels (224 rows
+    # at width 1200): these cover several, a region starting mid-band too.
+    scene = minirt.load(SCENES / "shapes.rt")
+    settings = dict(width=1200, height=600, samples=1, bounces=1)
+    calls = []
+    image = minirt.render(scene, **settings, progress=lambda done, total: calls.append((done, total)))
+    linear = minirt.render(scene, **settings, dtype="float32")
+    assert np.array_equal(image, quantise(linear))
+    flags = [text for name, value in settings.items() for text in (f"--{name}", str(value))]
+    assert np.array_equal(image, cli_render(SCENES / "shapes.rt", *flags))
+    part = minirt.render(scene, **settings, region=(100, 150, 1100, 530))
+    assert np.array_equal(part, image[150:530, 100:1100])
+    dones = [done for done, _ in calls]
+    assert dones == sorted(dones) and calls[-1] == (1200 * 600, 1200 * 600)
