@@ -2,14 +2,15 @@
 //! on its own thread while the calling thread, without the GIL, waits; it
 //! takes the GIL back every [`POLL`] to report progress and to run Python's
 //! signal handlers (Ctrl-C), and cancels the render when either raises.
-//! An 8-bit picture is rendered in bands of rows, each quantised when done
-//! (no float copy of the whole picture); a float32 one whole.
+//! The picture is rendered in bands of rows, each copied into the result
+//! (quantised for uint8) when done, so no float film of the whole picture
+//! is kept beside the result.
 
 use crate::arguments::{integer_in, shown};
 use crate::scene::PyScene;
 use minirt::render::tiles::TILE_SIZE;
 use minirt::scene::{MAX_RESOLUTION, MAX_THREADS};
-use minirt::{Cancelled, PreparedScene, Progress, RenderSettings, SizeOverride, TileRect};
+use minirt::{Cancelled, Film, PreparedScene, Progress, RenderSettings, SizeOverride, TileRect};
 use numpy::ndarray::Array3;
 use numpy::IntoPyArray;
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
@@ -126,9 +127,14 @@ pub fn render<'py>(
             let _finished = FinishOnDrop(&shared);
             let prepared = scene.prepared_for(&camera);
             match pixels {
-                Pixels::Rgb8 => render_rgb8(&prepared, &settings, rect, &shared).map(Picture::Rgb8),
-                Pixels::Float32 => minirt::render_region(&prepared, &settings, rect, &shared)
-                    .map(|(film, _stats)| Picture::Float32(film.pixels.iter().flat_map(|p| p.to_array()).collect())),
+                Pixels::Rgb8 => render_in_bands(&prepared, &settings, rect, &shared, |film, bytes| {
+                    bytes.extend_from_slice(&film.to_rgb8());
+                })
+                .map(Picture::Rgb8),
+                Pixels::Float32 => render_in_bands(&prepared, &settings, rect, &shared, |film, values| {
+                    values.extend(film.pixels.iter().flat_map(|pixel| pixel.to_array()));
+                })
+                .map(Picture::Float32),
             }
         });
         let failure = watch(py, &shared, progress);
@@ -152,18 +158,19 @@ pub fn render<'py>(
     array.map_err(|error| PyRuntimeError::new_err(format!("picture of the wrong size: {error}")))
 }
 
-/// The 8-bit pixels of `rect`, rendered in bands of whole rows, each
-/// quantised as soon as it is done (as `minirt render` streams a PNG): the
-/// memory of the bytes and one band's floats, not of a float picture
-/// (3 GB at 16384×16384).
-fn render_rgb8(
+/// The pixels of `rect`, three values each, rendered in bands of whole rows
+/// (as `minirt render` streams its PNG), each band's film handed to
+/// `append` as soon as it is done: the memory of the result and one band's
+/// floats, never a float copy of the whole picture beside the result.
+fn render_in_bands<T>(
     prepared: &PreparedScene,
     settings: &RenderSettings,
     rect: TileRect,
     shared: &Shared,
-) -> Result<Vec<u8>, Cancelled> {
+    mut append: impl FnMut(&Film, &mut Vec<T>),
+) -> Result<Vec<T>, Cancelled> {
     let band_rows = (BAND_PIXELS / rect.width.max(1)).max(1).div_ceil(TILE_SIZE) * TILE_SIZE;
-    let mut bytes = Vec::with_capacity(rect.pixel_count() as usize * 3);
+    let mut values = Vec::with_capacity(rect.pixel_count() as usize * 3);
     for top in (0..rect.height).step_by(band_rows as usize) {
         let band = TileRect {
             y: rect.y + top,
@@ -175,9 +182,9 @@ fn render_rgb8(
             before: u64::from(rect.width) * u64::from(top),
         };
         let (film, _stats) = minirt::render_region(prepared, settings, band, &progress)?;
-        bytes.extend_from_slice(&film.to_rgb8());
+        append(&film, &mut values);
     }
-    Ok(bytes)
+    Ok(values)
 }
 
 /// Pixels per band, about (3 MB of floats), rounded up to whole rows of tiles.
