@@ -122,27 +122,18 @@ pub fn render<'py>(
     let camera = scene.current_camera();
 
     let shared = Shared::new(rect.pixel_count());
-    let (outcome, failure) = std::thread::scope(|threads| {
-        let worker = threads.spawn(|| {
-            let _finished = FinishOnDrop(&shared);
-            let prepared = scene.prepared_for(&camera);
-            match pixels {
-                Pixels::Rgb8 => render_in_bands(&prepared, &settings, rect, &shared, |film, bytes| {
-                    bytes.extend_from_slice(&film.to_rgb8());
-                })
-                .map(Picture::Rgb8),
-                Pixels::Float32 => render_in_bands(&prepared, &settings, rect, &shared, |film, values| {
-                    values.extend(film.pixels.iter().flat_map(|pixel| pixel.to_array()));
-                })
-                .map(Picture::Float32),
-            }
-        });
+    let outcome = std::thread::scope(|threads| {
+        let worker = std::thread::Builder::new()
+            .name("minirt-render".into())
+            .spawn_scoped(threads, || {
+                let _finished = FinishOnDrop(&shared);
+                picture_of(scene, &camera, &settings, rect, pixels, &shared)
+            })
+            .map_err(|error| PyRuntimeError::new_err(format!("cannot start a thread to render: {error}")))?;
         let failure = watch(py, &shared, progress);
-        (worker.join(), failure)
-    });
-    if let Some(error) = failure {
-        return Err(error);
-    }
+        let joined = worker.join();
+        failure.map_or(Ok(joined), Err)
+    })?;
     let picture = match outcome {
         Ok(Ok(picture)) => picture,
         Ok(Err(Cancelled)) => return Err(PyRuntimeError::new_err("render cancelled")),
@@ -156,6 +147,28 @@ pub fn render<'py>(
         }
     };
     array.map_err(|error| PyRuntimeError::new_err(format!("picture of the wrong size: {error}")))
+}
+
+/// The picture of `rect` through `camera` (on the render thread).
+fn picture_of(
+    scene: &PyScene,
+    camera: &minirt::Camera,
+    settings: &RenderSettings,
+    rect: TileRect,
+    pixels: Pixels,
+    shared: &Shared,
+) -> Result<Picture, Cancelled> {
+    let prepared = scene.prepared_for(camera);
+    match pixels {
+        Pixels::Rgb8 => render_in_bands(&prepared, settings, rect, shared, |film, bytes| {
+            bytes.extend_from_slice(&film.to_rgb8());
+        })
+        .map(Picture::Rgb8),
+        Pixels::Float32 => render_in_bands(&prepared, settings, rect, shared, |film, values| {
+            values.extend(film.pixels.iter().flat_map(|pixel| pixel.to_array()));
+        })
+        .map(Picture::Float32),
+    }
 }
 
 /// The pixels of `rect`, three values each, rendered in bands of whole rows
