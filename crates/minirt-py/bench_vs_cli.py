@@ -16,7 +16,9 @@ pays for fresh memory and threads that later ones do not:
   the whole process's wall and CPU time. The PPM run does the work
   `minirt.render` does (render, quantise to bytes); the PNG run adds the
   compression a user of the command also waits for;
-- a Python process that times, inside itself, `minirt.load` + `minirt.render`
+- a Python process that times, inside itself (half a second after
+  `import numpy`, whose OpenBLAS threads spin for a while after import),
+  `minirt.load` + `minirt.render`
   (the first render builds the BVH, as the command does), then a second
   `minirt.render` of the same scene; and its CPU time for load + first render.
 """
@@ -44,6 +46,9 @@ CHILD = """
 import json, sys, time
 import numpy as np
 import minirt
+# numpy's bundled OpenBLAS starts a thread per CPU on import, which spins
+# for about 0.1 s (50 ms of CPU here): let it settle before timing.
+time.sleep(0.5)
 path, out, width, height, samples, threads = sys.argv[1:]
 settings = dict(width=int(width), height=int(height), samples=int(samples), threads=int(threads))
 cpu, started = time.process_time(), time.perf_counter()
