@@ -218,70 +218,49 @@ mod tests {
 
     mod whole_scene {
         use super::super::*;
-        use crate::diagnostic::Span;
         use crate::render::camera::CameraBasis;
-        use crate::scene::{Ambient, Camera, Light, Material, MaterialId, Object, Rgb, Scene, Shape};
+        use crate::scene::{Material, MaterialId, Rgb, Scene, SceneBuilder};
         use glam::DVec3;
 
-        fn sphere(center: DVec3, radius: f64, color: [u8; 3], material: Option<MaterialId>) -> Object {
-            Object {
-                shape: Shape::Sphere { center, radius },
-                color: Rgb(color),
-                material,
-                texture: None,
-                bump: None,
-                span: Span::default(),
+        /// A sphere to add to a scene: center, radius, color.
+        type Extra = (DVec3, f64, [u8; 3]);
+
+        /// A unit sphere at the origin seen from +Z, color (255, 0, 255) or,
+        /// with a reflection, the red "mirror" material; ambient 0.2 white;
+        /// `lights` as (position, intensity) in white; `extra` spheres.
+        fn scene(lights: Vec<(DVec3, f64)>, extra: Vec<Extra>, reflection: Option<f64>) -> Scene {
+            let mut builder = SceneBuilder::new()
+                .name("unit")
+                .camera(DVec3::new(0.0, 0.0, 5.0), DVec3::NEG_Z, 60.0)
+                .ambient(0.2, Rgb::WHITE)
+                .sphere(DVec3::ZERO, 1.0, Rgb([255, 0, 255]));
+            if let Some(reflection) = reflection {
+                builder = builder
+                    .material(Material {
+                        name: "mirror".into(),
+                        color: Rgb([255, 0, 0]),
+                        reflection,
+                        diffuse: 0.9,
+                        specular: 0.1,
+                        shininess: 5.0,
+                    })
+                    .with_material(MaterialId(0));
             }
+            for (position, intensity) in lights {
+                builder = builder.light(position, intensity, Rgb::WHITE);
+            }
+            for (center, radius, color) in extra {
+                builder = builder.sphere(center, radius, Rgb(color));
+            }
+            builder.build()
         }
 
-        fn light(position: DVec3, intensity: f64) -> Light {
-            Light {
-                position,
-                intensity,
-                color: Rgb::WHITE,
-            }
+        fn light(position: DVec3, intensity: f64) -> (DVec3, f64) {
+            (position, intensity)
         }
 
-        /// A unit sphere at the origin seen from +Z; color (255, 127.5, 0)-ish, ambient 0.2 white.
-        fn scene(lights: Vec<Light>, extra: Vec<Object>, reflection: Option<f64>) -> Scene {
-            let materials = reflection
-                .map(|reflection| Material {
-                    name: "mirror".into(),
-                    color: Rgb([255, 0, 0]),
-                    reflection,
-                    diffuse: 0.9,
-                    specular: 0.1,
-                    shininess: 5.0,
-                })
-                .into_iter()
-                .collect::<Vec<_>>();
-            let material = reflection.map(|_| MaterialId(0));
-            let mut objects = vec![sphere(DVec3::ZERO, 1.0, [255, 0, 255], material)];
-            objects.extend(extra);
-            Scene {
-                name: "unit".into(),
-                cameras: vec![Camera {
-                    position: DVec3::new(0.0, 0.0, 5.0),
-                    direction: DVec3::NEG_Z,
-                    fov_degrees: 60.0,
-                    samples: None,
-                    bounces: None,
-                    threads: None,
-                    span: Span::default(),
-                }],
-                active_camera: 0,
-                ambient: Ambient {
-                    ratio: 0.2,
-                    color: Rgb::WHITE,
-                },
-                lights,
-                resolution: None,
-                objects,
-                materials,
-                textures: vec![],
-                bumps: vec![],
-                images: vec![],
-            }
+        fn sphere(center: DVec3, radius: f64, color: [u8; 3]) -> Extra {
+            (center, radius, color)
         }
 
         fn center_color(scene: &Scene, bounces: u32) -> (Vec3, crate::render::RenderStats) {
@@ -319,9 +298,9 @@ mod tests {
         #[test]
         fn blocked_light_is_in_shadow_but_blockers_beyond_the_light_are_not() {
             // Light at (0,5,5); a small sphere halfway between P = (0,0,1) and it blocks it.
-            let blocker = sphere(DVec3::new(0.0, 2.5, 3.0), 0.3, [0, 255, 0], None);
+            let blocker = sphere(DVec3::new(0.0, 2.5, 3.0), 0.3, [0, 255, 0]);
             let lit = scene(vec![light(DVec3::new(0.0, 5.0, 5.0), 1.0)], vec![], None);
-            let shadowed = scene(vec![light(DVec3::new(0.0, 5.0, 5.0), 1.0)], vec![blocker.clone()], None);
+            let shadowed = scene(vec![light(DVec3::new(0.0, 5.0, 5.0), 1.0)], vec![blocker], None);
             let (lit_color, _) = center_color(&lit, 0);
             let (shadowed_color, stats) = center_color(&shadowed, 0);
             assert!(lit_color.x > 0.5);
@@ -345,7 +324,7 @@ mod tests {
             assert_close(one_bounce, Vec3::new(0.1, 0.0, 0.0));
             assert_eq!(stats.reflection_rays, 1);
             // A green sphere behind the camera is seen in the mirror: 0.5·local + 0.5·(0.2·green).
-            let behind = sphere(DVec3::new(0.0, 0.0, 20.0), 3.0, [0, 255, 0], None);
+            let behind = sphere(DVec3::new(0.0, 0.0, 20.0), 3.0, [0, 255, 0]);
             let mirror = scene(vec![], vec![behind], Some(0.5));
             let (reflected, _) = center_color(&mirror, 1);
             assert_close(reflected, Vec3::new(0.1, 0.1, 0.0));

@@ -5,80 +5,32 @@
 
 use glam::DVec3;
 use minirt::render::{render, render_region, NoProgress, PreparedScene, RenderSettings, TileRect};
-use minirt::scene::{Ambient, Camera, Light, Material, MaterialId, Object, Rgb, Scene, Shape};
-use minirt::Span;
-
-fn object(shape: Shape, color: [u8; 3], material: Option<MaterialId>) -> Object {
-    Object {
-        shape,
-        color: Rgb(color),
-        material,
-        texture: None,
-        bump: None,
-        span: Span::default(),
-    }
-}
+use minirt::scene::{Material, MaterialId, Rgb, Scene, SceneBuilder};
 
 /// Spheres on a floor, one mirror sphere, two colored lights.
 fn scene() -> Scene {
-    let sphere = |x: f64, y: f64, z: f64, radius: f64| Shape::Sphere {
-        center: DVec3::new(x, y, z),
-        radius,
-    };
-    Scene {
-        name: "determinism".into(),
-        cameras: vec![Camera {
-            position: DVec3::new(0.0, 1.5, 6.0),
-            direction: DVec3::new(0.0, -0.2, -1.0).normalize(),
-            fov_degrees: 70.0,
-            samples: Some(4),
-            bounces: Some(2),
-            threads: None,
-            span: Span::default(),
-        }],
-        active_camera: 0,
-        ambient: Ambient {
-            ratio: 0.15,
-            color: Rgb([255, 255, 255]),
-        },
-        lights: vec![
-            Light {
-                position: DVec3::new(-4.0, 6.0, 4.0),
-                intensity: 0.7,
-                color: Rgb([255, 220, 200]),
-            },
-            Light {
-                position: DVec3::new(5.0, 3.0, 2.0),
-                intensity: 0.4,
-                color: Rgb([120, 160, 255]),
-            },
-        ],
-        resolution: None,
-        objects: vec![
-            object(
-                Shape::Plane {
-                    point: DVec3::ZERO,
-                    normal: DVec3::Y,
-                },
-                [200, 200, 200],
-                None,
-            ),
-            object(sphere(-1.5, 1.0, 0.0, 1.0), [230, 60, 50], None),
-            object(sphere(1.2, 0.8, -0.5, 0.8), [255, 255, 255], Some(MaterialId(0))),
-            object(sphere(0.2, 0.4, 1.5, 0.4), [60, 200, 90], None),
-        ],
-        materials: vec![Material {
+    SceneBuilder::new()
+        .name("determinism")
+        .camera(DVec3::new(0.0, 1.5, 6.0), DVec3::new(0.0, -0.2, -1.0), 70.0)
+        .samples(4)
+        .bounces(2)
+        .ambient(0.15, Rgb([255, 255, 255]))
+        .light(DVec3::new(-4.0, 6.0, 4.0), 0.7, Rgb([255, 220, 200]))
+        .light(DVec3::new(5.0, 3.0, 2.0), 0.4, Rgb([120, 160, 255]))
+        .plane(DVec3::ZERO, DVec3::Y, Rgb([200, 200, 200]))
+        .sphere(DVec3::new(-1.5, 1.0, 0.0), 1.0, Rgb([230, 60, 50]))
+        .sphere(DVec3::new(1.2, 0.8, -0.5), 0.8, Rgb([255, 255, 255]))
+        .with_material(MaterialId(0))
+        .sphere(DVec3::new(0.2, 0.4, 1.5), 0.4, Rgb([60, 200, 90]))
+        .material(Material {
             name: "mirror".into(),
             color: Rgb([240, 240, 255]),
             reflection: 0.6,
             diffuse: 0.5,
             specular: 0.8,
             shininess: 40.0,
-        }],
-        textures: vec![],
-        bumps: vec![],
-        images: vec![],
-    }
+        })
+        .build()
 }
 
 fn settings(threads: usize) -> RenderSettings {

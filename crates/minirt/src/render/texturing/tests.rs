@@ -1,50 +1,20 @@
 //! Unit tests of [`Texturing`] on hand-built scenes and surface points.
 
 use super::*;
-use crate::diagnostic::Span;
-use crate::scene::{Ambient, BumpMap, Camera, Image, Rgb, Texture, TextureId};
-use glam::DVec3;
+use crate::scene::{Image, Rgb, SceneBuilder, TextureId};
 
 fn scene(textures: Vec<TextureKind>, bumps: Vec<(u32, f64)>, images: Vec<Image>) -> Scene {
-    Scene {
-        name: "test".into(),
-        cameras: vec![Camera {
-            position: DVec3::ZERO,
-            direction: DVec3::NEG_Z,
-            fov_degrees: 60.0,
-            samples: None,
-            bounces: None,
-            threads: None,
-            span: Span::default(),
-        }],
-        active_camera: 0,
-        ambient: Ambient {
-            ratio: 1.0,
-            color: Rgb::WHITE,
-        },
-        lights: vec![],
-        resolution: None,
-        objects: vec![],
-        materials: vec![],
-        textures: textures
-            .into_iter()
-            .enumerate()
-            .map(|(i, kind)| Texture {
-                name: format!("t{i}"),
-                kind,
-            })
-            .collect(),
-        bumps: bumps
-            .into_iter()
-            .enumerate()
-            .map(|(i, (image, strength))| BumpMap {
-                name: format!("b{i}"),
-                image: ImageId(image),
-                strength,
-            })
-            .collect(),
-        images,
+    let mut builder = SceneBuilder::new().name("test").ambient(1.0, Rgb::WHITE);
+    for (i, kind) in textures.into_iter().enumerate() {
+        builder = builder.texture(format!("t{i}"), kind);
     }
+    for (i, (image, strength)) in bumps.into_iter().enumerate() {
+        builder = builder.bump(format!("b{i}"), ImageId(image), strength);
+    }
+    for image in images {
+        builder = builder.image(image);
+    }
+    builder.build()
 }
 
 /// A `size`×`size` image with red = x/255 and green = y/255.
