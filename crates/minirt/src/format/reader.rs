@@ -130,6 +130,14 @@ impl<'a, 'd> LineReader<'a, 'd> {
         None
     }
 
+    /// True when the field after the next one starts with a comma (so
+    /// [`LineReader::joined`] would take it into the next field).
+    fn continues_after_next(&self) -> bool {
+        let mut look = self.fields.clone();
+        look.next();
+        look.next().is_some_and(|field| field.text.starts_with(','))
+    }
+
     /// True when another field follows.
     fn has_more(&self) -> bool {
         self.fields.clone().next().is_some()
@@ -244,17 +252,14 @@ impl<'a, 'd> LineReader<'a, 'd> {
         }
     }
 
-    /// When the next field is not a color but a later one on the line is
+    /// When the next field, `first`, is not a color but a later one on the line is
     /// (`pl 0,0,0 0,1,0 32 0.7 0 38,18,83`, another project's bonus syntax
     /// with numbers before the color), reports that once — the fields before
     /// the color and what the line should look like — skips the rest of the
     /// line and returns true.
-    fn misplaced_color(&mut self) -> bool {
+    fn misplaced_color(&mut self, first: Field<'a>) -> bool {
         let mut look = self.fields.clone();
-        let Some(first) = look.next() else { return false };
-        if fields::color(first.text).is_ok() {
-            return false;
-        }
+        look.next();
         let mut before = vec![first];
         let color = loop {
             let Some(next) = look.next() else { return false };
@@ -293,10 +298,21 @@ impl<'a, 'd> LineReader<'a, 'd> {
     /// An object's `rgb [material] [texture] [texture]`: the color, and the
     /// names appended to `desc.object_names`.
     pub fn appearance(&mut self, desc: &mut SceneDesc<'a>) -> Option<(Spanned<Rgb>, NameRange)> {
-        if self.misplaced_color() {
-            return None;
-        }
-        let color = self.color("color");
+        // The color field is read once when it is a color on its own (the
+        // usual line); only a field that is not one is looked at again.
+        let color = match self.fields.clone().next() {
+            Some(first) => match fields::color(first.text) {
+                Ok(read) if !self.continues_after_next() => {
+                    self.next();
+                    self.rounded_colors.record(first.span, first.text, read);
+                    Some(Spanned::new(read.rgb, first.span))
+                }
+                Ok(_) => self.color("color"),
+                Err(_) if self.misplaced_color(first) => return None,
+                Err(_) => self.color("color"),
+            },
+            None => self.color("color"),
+        };
         let start = desc.object_names.len();
         let mut count = 0u8;
         const SLOTS: [&str; 3] = ["material", "texture", "second texture"];
