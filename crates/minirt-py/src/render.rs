@@ -8,7 +8,6 @@
 
 use crate::arguments::{integer_in, shown};
 use crate::scene::PyScene;
-use minirt::render::tiles::TILE_SIZE;
 use minirt::scene::{MAX_RESOLUTION, MAX_THREADS};
 use minirt::{Cancelled, Film, PreparedScene, Progress, RenderSettings, SizeOverride, TileRect};
 use numpy::ndarray::Array3;
@@ -172,9 +171,10 @@ fn picture_of(
 }
 
 /// The pixels of `rect`, three values each, rendered in bands of whole rows
-/// (as `minirt render` streams its PNG), each band's film handed to
-/// `append` as soon as it is done: the memory of the result and one band's
-/// floats, never a float copy of the whole picture beside the result.
+/// (`minirt::render_bands`, as `minirt render` streams its PNG), each band's
+/// film handed to `append` as soon as it is done: the memory of the result
+/// and one band's floats, never a float copy of the whole picture beside the
+/// result. `shared` sees the progress over the whole of `rect`.
 fn render_in_bands<T>(
     prepared: &PreparedScene,
     settings: &RenderSettings,
@@ -182,41 +182,12 @@ fn render_in_bands<T>(
     shared: &Shared,
     mut append: impl FnMut(&Film, &mut Vec<T>),
 ) -> Result<Vec<T>, Cancelled> {
-    let band_rows = (BAND_PIXELS / rect.width.max(1)).max(1).div_ceil(TILE_SIZE) * TILE_SIZE;
     let mut values = Vec::with_capacity(rect.pixel_count() as usize * 3);
-    for top in (0..rect.height).step_by(band_rows as usize) {
-        let band = TileRect {
-            y: rect.y + top,
-            height: band_rows.min(rect.height - top),
-            ..rect
-        };
-        let progress = BandProgress {
-            shared,
-            before: u64::from(rect.width) * u64::from(top),
-        };
-        let (film, _stats) = minirt::render_region(prepared, settings, band, &progress)?;
-        append(&film, &mut values);
-    }
+    minirt::render_bands(prepared, settings, rect, shared, |film, _| {
+        append(film, &mut values);
+        Ok::<(), Cancelled>(())
+    })?;
     Ok(values)
-}
-
-/// Pixels per band, about (3 MB of floats), rounded up to whole rows of tiles.
-const BAND_PIXELS: u32 = 262_144;
-
-/// A band's progress as progress over the whole picture or region.
-struct BandProgress<'a> {
-    shared: &'a Shared,
-    before: u64,
-}
-
-impl Progress for BandProgress<'_> {
-    fn advance(&self, done_pixels: u64, _band_pixels: u64) {
-        self.shared.advance(self.before + done_pixels, self.shared.total);
-    }
-
-    fn is_cancelled(&self) -> bool {
-        self.shared.is_cancelled()
-    }
 }
 
 /// Waits for the render to finish, without the GIL except every [`POLL`]:

@@ -25,7 +25,9 @@
 //!   [`PreparedScene::set_camera`] replaces the camera without rebuilding.
 //! - **render**: [`render`] (the whole picture over a thread pool),
 //!   [`render_region`] (a rectangle of it, the same pixels), or
-//!   [`Accumulator`] (one sample per pass, for live views); all report to a
+//!   [`render_bands`] (a region in bands of rows, each handed on when done,
+//!   for pictures too big to hold in f32), or [`Accumulator`] (one sample
+//!   per pass, for live views); all report to a
 //!   [`Progress`] that can cancel. One kernel, [`render_block`], makes every
 //!   pixel, so every front end gives the same bytes for the same settings,
 //!   whatever the threads or the cut into regions.
@@ -80,8 +82,8 @@ pub use diagnostic::RenderOptions;
 pub use diagnostic::{Diagnostic, DiagnosticKind, Note, SceneError, Severity, Span};
 pub use io::{encode, ImageFormat};
 pub use render::{
-    render, render_block, render_region, Accumulator, Cancelled, Film, NoProgress, PreparedScene, Progress, RenderJob,
-    RenderSettings, RenderStats, TileRect, TraceContext,
+    render, render_bands, render_block, render_region, Accumulator, Cancelled, Film, NoProgress, PreparedScene,
+    Progress, RenderJob, RenderSettings, RenderStats, TileRect, TraceContext,
 };
 pub use scene::{
     AssetLoader, Camera, FileLoader, LoadOptions, LoadedScene, MemoryLoader, NoAssets, Scene, SizeOverride,

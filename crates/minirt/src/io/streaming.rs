@@ -1,19 +1,15 @@
 //! Rendering straight into an 8-bit file: the picture is rendered in bands of
-//! whole rows (each through `render_region`, so the pixels are the whole
-//! render's), and each band is quantised and written as soon as it is done
-//! — PNG through the `png` crate's stream writer, PPM as raw rows. No
+//! whole rows ([`render_bands`], so the pixels are the whole render's), and
+//! each band is quantised and written as soon as it is done — PNG through
+//! the `png` crate's stream writer, PPM as raw rows. No
 //! whole-picture f32 film is kept, so a 16384×16384 render needs memory for
 //! one band and the encoder, not 3 GB. EXR keeps linear floats of the whole
 //! picture and is rendered whole.
 
 use crate::io::ImageFormat;
-use crate::render::{render, render_region, Cancelled, PreparedScene, Progress, RenderSettings, RenderStats, TileRect};
+use crate::render::{render, render_bands, Cancelled, PreparedScene, Progress, RenderSettings, RenderStats, TileRect};
 use std::fmt;
 use std::io::Write;
-
-/// Pixels per band, about: 3 MB of f32 film, and enough 32×32 tiles for
-/// every thread (a band is at least one tile row, rounded up to whole tile rows).
-const BAND_PIXELS: u32 = 262_144;
 
 /// Why [`render_to`] stopped.
 #[derive(Debug)]
@@ -67,7 +63,7 @@ pub fn render_to(
         }
         ImageFormat::Ppm => {
             write!(out, "P6\n{width} {height}\n255\n")?;
-            let stats = render_bands(prepared, settings, progress, |rows| out.write_all(rows))?;
+            let stats = render_rows(prepared, settings, progress, |rows| out.write_all(rows))?;
             out.flush()?;
             Ok(stats)
         }
@@ -77,7 +73,7 @@ pub fn render_to(
             encoder.set_depth(png::BitDepth::Eight);
             let mut writer = encoder.write_header().map_err(std::io::Error::other)?;
             let mut stream = writer.stream_writer().map_err(std::io::Error::other)?;
-            let stats = render_bands(prepared, settings, progress, |rows| stream.write_all(rows))?;
+            let stats = render_rows(prepared, settings, progress, |rows| stream.write_all(rows))?;
             stream.finish().map_err(std::io::Error::other)?;
             writer.finish().map_err(std::io::Error::other)?;
             Ok(stats)
@@ -87,51 +83,16 @@ pub fn render_to(
 
 /// Renders the picture band by band from the top, handing each band's
 /// quantised rows (interleaved 8-bit RGB) to `write` as soon as it is done.
-fn render_bands(
+fn render_rows(
     prepared: &PreparedScene,
     settings: &RenderSettings,
     progress: &dyn Progress,
     mut write: impl FnMut(&[u8]) -> std::io::Result<()>,
 ) -> Result<RenderStats, RenderToError> {
-    let (width, height) = (settings.width, settings.height);
-    let tile = crate::render::tiles::TILE_SIZE;
-    let band_rows = (BAND_PIXELS / width.max(1)).max(1).div_ceil(tile) * tile;
-    let total = u64::from(width) * u64::from(height);
-    let mut stats = RenderStats::default();
-    for top in (0..height).step_by(band_rows as usize) {
-        let band = TileRect {
-            x: 0,
-            y: top,
-            width,
-            height: band_rows.min(height - top),
-        };
-        let offset = OffsetProgress {
-            inner: progress,
-            before: u64::from(width) * u64::from(top),
-            total,
-        };
-        let (film, band_stats) = render_region(prepared, settings, band, &offset)?;
-        stats.add(&band_stats);
-        write(&film.to_rgb8())?;
-    }
-    Ok(stats)
-}
-
-/// A band's progress as progress over the whole picture.
-struct OffsetProgress<'a> {
-    inner: &'a dyn Progress,
-    before: u64,
-    total: u64,
-}
-
-impl Progress for OffsetProgress<'_> {
-    fn advance(&self, done_pixels: u64, _band_pixels: u64) {
-        self.inner.advance(self.before + done_pixels, self.total);
-    }
-
-    fn is_cancelled(&self) -> bool {
-        self.inner.is_cancelled()
-    }
+    let whole = TileRect::whole(settings.width, settings.height);
+    render_bands(prepared, settings, whole, progress, |film, _| {
+        write(&film.to_rgb8()).map_err(RenderToError::Io)
+    })
 }
 
 #[cfg(test)]
@@ -152,7 +113,7 @@ mod tests {
     fn streamed_files_hold_the_whole_renders_pixels() {
         let scene = scene();
         let prepared = PreparedScene::new(&scene);
-        // Wide enough for several bands (BAND_PIXELS / 3000 → 96 rows a band).
+        // Wide enough for several bands (262144 / 3000 → 96 rows a band).
         let settings = RenderSettings {
             width: 3000,
             height: 250,

@@ -7,6 +7,7 @@
 //! schedule its blocks. Each pixel is a pure function of (scene, settings,
 //! x, y, sample).
 
+pub mod bands;
 pub mod camera;
 pub mod context;
 pub mod film;
@@ -25,6 +26,7 @@ pub mod stats;
 pub mod texturing;
 pub mod tiles;
 
+pub use bands::render_bands;
 pub use context::TraceContext;
 pub use film::Film;
 pub use kernel::{render_block, RenderJob, TileRect};

@@ -6,19 +6,43 @@
 
 use crate::render::context::TraceContext;
 
-/// How many threads to run the blocks on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Threads {
-    /// A pool of this many threads, started for the call.
-    Exactly(usize),
-    /// The pool the caller is running in (rayon's global pool otherwise).
+/// Threads started once and used for many calls (a picture's bands).
+pub struct Pool {
+    #[cfg(feature = "parallel")]
+    pool: Option<rayon::ThreadPool>,
+}
+
+impl Pool {
+    /// A pool of `count` threads (at least 1); with no threads to be had (or
+    /// without the `parallel` feature) the calling thread does the work.
+    pub fn new(count: usize) -> Pool {
+        #[cfg(feature = "parallel")]
+        {
+            Pool {
+                pool: rayon::ThreadPoolBuilder::new().num_threads(count.max(1)).build().ok(),
+            }
+        }
+        #[cfg(not(feature = "parallel"))]
+        {
+            let _ = count;
+            Pool {}
+        }
+    }
+}
+
+/// Where to run the blocks.
+#[derive(Clone, Copy)]
+pub enum Threads<'a> {
+    /// On this pool.
+    Pool(#[cfg_attr(not(feature = "parallel"), allow(dead_code))] &'a Pool),
+    /// On the pool the caller is running in (rayon's global pool otherwise).
     Current,
 }
 
-/// `work(context, block)` for every block, in any order on `threads`
-/// threads; the results in block order.
+/// `work(context, block)` for every block, in any order on `threads`; the
+/// results in block order.
 #[cfg(feature = "parallel")]
-pub fn map_blocks<B, R, F>(threads: Threads, blocks: &[B], work: F) -> Vec<R>
+pub fn map_blocks<B, R, F>(threads: Threads<'_>, blocks: &[B], work: F) -> Vec<R>
 where
     B: Sync,
     R: Send,
@@ -34,17 +58,15 @@ where
     };
     match threads {
         Threads::Current => run(),
-        Threads::Exactly(count) => match rayon::ThreadPoolBuilder::new().num_threads(count.max(1)).build() {
-            Ok(pool) => pool.install(run),
-            // No threads could be started: the calling thread does it all (same pixels).
-            Err(_) => sequential(blocks, work),
-        },
+        Threads::Pool(Pool { pool: Some(pool) }) => pool.install(run),
+        // No threads could be started: the calling thread does it all (same pixels).
+        Threads::Pool(Pool { pool: None }) => sequential(blocks, work),
     }
 }
 
 /// `work(context, block)` for every block, on the calling thread.
 #[cfg(not(feature = "parallel"))]
-pub fn map_blocks<B, R, F>(_threads: Threads, blocks: &[B], work: F) -> Vec<R>
+pub fn map_blocks<B, R, F>(_threads: Threads<'_>, blocks: &[B], work: F) -> Vec<R>
 where
     F: Fn(&mut TraceContext, &B) -> R,
 {

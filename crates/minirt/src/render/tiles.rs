@@ -9,7 +9,7 @@
 use crate::render::context::TraceContext;
 use crate::render::film::Film;
 use crate::render::kernel::{render_block, RenderJob, TileRect};
-use crate::render::pool::{map_blocks, Threads};
+use crate::render::pool::{map_blocks, Pool, Threads};
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
 use crate::render::settings::RenderSettings;
@@ -62,6 +62,23 @@ pub fn render_region(
     region: TileRect,
     progress: &dyn Progress,
 ) -> Result<(Film, RenderStats), Cancelled> {
+    render_region_on(
+        Threads::Pool(&Pool::new(settings.worker_threads())),
+        prepared,
+        settings,
+        region,
+        progress,
+    )
+}
+
+/// [`render_region`] on `threads`.
+pub(crate) fn render_region_on(
+    threads: Threads<'_>,
+    prepared: &PreparedScene,
+    settings: &RenderSettings,
+    region: TileRect,
+    progress: &dyn Progress,
+) -> Result<(Film, RenderStats), Cancelled> {
     let region = region.clipped_to(settings.width, settings.height);
     let tiles = tiles(region);
     let samples = settings.samples_per_pixel();
@@ -88,7 +105,7 @@ pub fn render_region(
         progress.advance(done, total_pixels);
         Some(context.take_stats())
     };
-    let tile_stats = map_blocks(Threads::Exactly(settings.worker_threads()), &tiles, render_tile);
+    let tile_stats = map_blocks(threads, &tiles, render_tile);
     // Summed in tile order (integers, so any order would give the same totals).
     let mut stats = RenderStats::default();
     for tile in tile_stats {
