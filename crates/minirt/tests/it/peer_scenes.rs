@@ -46,11 +46,18 @@ fn peer_root() -> Option<PathBuf> {
         "the peer scenes are missing: expected them at {} (MINIRT_REQUIRE_PEER_SCENES is set)",
         root.display()
     );
-    eprintln!(
-        "skipped: the peer scenes are not at {} (the shared folder beside the repository); \
-         set MINIRT_REQUIRE_PEER_SCENES=1 to make this a failure",
-        root.display()
-    );
+    // Once for all the peer-scene tests, and straight to stderr: the test
+    // harness would hide an `eprintln!` of a passing test.
+    static SAID: std::sync::Once = std::sync::Once::new();
+    SAID.call_once(|| {
+        use std::io::Write as _;
+        let _ = writeln!(
+            std::io::stderr(),
+            "skipped: the peer-scene tests, because the peer scenes are not at {} (the shared folder \
+             beside the repository); set MINIRT_REQUIRE_PEER_SCENES=1 to make this a failure",
+            root.display()
+        );
+    });
     None
 }
 
