@@ -24,6 +24,18 @@ impl Film {
         }
     }
 
+    /// The picture of running sums (row-major, `width × height`): each
+    /// pixel is its sum of `samples` samples divided by `samples` (at least
+    /// 1). Every scheduler (tiles, the progressive passes, the browser's
+    /// workers) turns sums into pixels here, so they give the same bytes.
+    pub fn from_sums(width: u32, height: u32, sums: &[Vec3], samples: u32) -> Film {
+        Film {
+            width,
+            height,
+            pixels: sums.iter().map(|&sum| average(sum, samples)).collect(),
+        }
+    }
+
     /// The pixel at column `x`, row `y` (row 0 at the top); panics when out of range.
     pub fn pixel(&self, x: u32, y: u32) -> Vec3 {
         self.pixels[y as usize * self.width as usize + x as usize]
@@ -38,6 +50,11 @@ impl Film {
             .map(channel_to_u8)
             .collect()
     }
+}
+
+/// A pixel's color from the sum of its `samples` samples (at least 1).
+pub fn average(sum: Vec3, samples: u32) -> Vec3 {
+    sum / samples.max(1) as f32
 }
 
 /// One linear channel value to a byte: clamp to [0, 1], ×255, round to nearest.

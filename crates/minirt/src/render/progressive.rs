@@ -97,11 +97,6 @@ impl Accumulator {
     /// The picture so far: each pixel's sum divided by `samples_done`
     /// (black before the first pass).
     pub fn film(&self) -> Film {
-        let count = self.samples_done.max(1) as f32;
-        Film {
-            width: self.width,
-            height: self.height,
-            pixels: self.sums.iter().map(|sum| *sum / count).collect(),
-        }
+        Film::from_sums(self.width, self.height, &self.sums, self.samples_done)
     }
 }

@@ -94,12 +94,12 @@ pub(crate) fn render_region_on(
         }
         let mut sums = vec![Vec3::ZERO; rect.pixel_count() as usize];
         render_block(&job, *rect, 0..samples, &mut sums, context, Some(progress)).ok()?;
-        let pixels: Vec<Vec3> = sums.into_iter().map(|sum| sum / samples as f32).collect();
+        let tile = Film::from_sums(rect.width, rect.height, &sums, samples);
         paste(
             &mut film.lock().unwrap_or_else(PoisonError::into_inner),
             region,
             rect,
-            &pixels,
+            &tile.pixels,
         );
         let done = done_pixels.fetch_add(rect.pixel_count(), Ordering::Relaxed) + rect.pixel_count();
         progress.advance(done, total_pixels);
