@@ -75,6 +75,7 @@ pub mod diagnostic;
 pub mod format;
 pub mod geometry;
 pub mod io;
+pub mod maths;
 pub mod render;
 pub mod scene;
 

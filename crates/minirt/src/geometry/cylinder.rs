@@ -17,6 +17,7 @@ use super::frame::{tangent_frame, turn_fraction};
 use super::plane::{planar_surface, project_onto_plane};
 use super::quadratic::{first_root_in, quadratic_roots};
 use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping};
+use crate::maths;
 use glam::{Vec2, Vec3};
 
 /// Part number of the curved side.
@@ -155,7 +156,7 @@ impl Cylinder {
 
 /// Half the extent, per world axis, of a disc of `radius` with unit `normal`.
 pub(crate) fn disc_reach(normal: Vec3, radius: f32) -> Vec3 {
-    (Vec3::ONE - normal * normal).max(Vec3::ZERO).powf(0.5) * radius
+    maths::powf_vec((Vec3::ONE - normal * normal).max(Vec3::ZERO), 0.5) * radius
 }
 
 #[cfg(test)]

@@ -2,6 +2,7 @@
 //! squares, cylinder and cone caps, and the angle origin around cylinder and
 //! cone axes.
 
+use crate::maths;
 use glam::Vec3;
 
 /// Below this squared length of `reference × normal` the normal counts as
@@ -36,7 +37,7 @@ pub fn tangent_frame(normal: Vec3) -> (Vec3, Vec3) {
 /// angle grows counter-clockwise seen from the tip of `axis`.
 pub fn turn_fraction(axis: Vec3, radial: Vec3) -> f32 {
     let (reference, quarter) = tangent_frame(axis);
-    let fraction = radial.dot(quarter).atan2(radial.dot(reference)) / std::f32::consts::TAU;
+    let fraction = maths::atan2(radial.dot(quarter), radial.dot(reference)) / std::f32::consts::TAU;
     let wrapped = if fraction < 0.0 { fraction + 1.0 } else { fraction };
     if wrapped >= 1.0 {
         0.0

@@ -8,6 +8,7 @@
 
 use super::quadratic::{first_root_in, quadratic_roots};
 use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping};
+use crate::maths;
 use glam::{Vec2, Vec3};
 use std::f32::consts::PI;
 
@@ -43,8 +44,8 @@ impl Sphere {
     /// Surface information at `hit`; the point is projected back onto the sphere.
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
         let (point, normal) = self.point_and_normal(ray, hit);
-        let u = 0.5 - normal.z.atan2(normal.x) / (2.0 * PI);
-        let v = normal.y.clamp(-1.0, 1.0).acos() / PI;
+        let u = 0.5 - maths::atan2(normal.z, normal.x) / (2.0 * PI);
+        let v = maths::acos(normal.y.clamp(-1.0, 1.0)) / PI;
         let tangent = Vec3::new(normal.z, 0.0, -normal.x).try_normalize().unwrap_or(Vec3::X);
         let bitangent = tangent.cross(normal).normalize();
         SurfacePoint {

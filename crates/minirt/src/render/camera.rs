@@ -4,6 +4,7 @@
 //! field of view. Pixel (x, y) has y growing downwards.
 
 use crate::geometry::Ray;
+use crate::maths;
 use crate::render::sampler::SamplePattern;
 use crate::render::settings::RenderSettings;
 use crate::scene::Camera;
@@ -34,7 +35,7 @@ impl CameraBasis {
             forward: forward.as_vec3(),
             right: right.as_vec3(),
             up: up.as_vec3(),
-            half_width: (camera.fov_degrees.to_radians() * 0.5).tan() as f32,
+            half_width: maths::tan(camera.fov_degrees.to_radians() * 0.5) as f32,
         }
     }
 

@@ -5,6 +5,7 @@
 //! variant with its own `light`. Mirror reflection is not part of it: it is
 //! the same mix for every model (`SurfaceLook::reflection`).
 
+use crate::maths;
 use glam::Vec3;
 
 /// How a surface reflects the light of the scene's lights.
@@ -52,7 +53,7 @@ impl Phong {
         let mirrored_light = reflect(-light_direction, normal);
         let highlight = mirrored_light.dot(view).max(0.0);
         let specular = if self.specular > 0.0 && highlight > 0.0 {
-            self.specular * highlight.powf(self.shininess)
+            self.specular * maths::powf(highlight, self.shininess)
         } else {
             0.0
         };

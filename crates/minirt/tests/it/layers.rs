@@ -83,3 +83,29 @@ fn scene_rgb_is_the_same_type_as_format_rgb() {
     let written: minirt::format::Rgb = minirt::scene::Rgb::WHITE;
     assert_eq!(written, minirt::scene::Rgb([255, 255, 255]));
 }
+
+/// The methods that call the platform's maths library, whose last bit
+/// differs between glibc and the browser build's (see `src/maths.rs`).
+const PLATFORM_MATHS: [&str; 14] = [
+    ".atan2(", ".atan(", ".acos(", ".asin(", ".powf(", ".tan(", ".sin(", ".cos(", ".sin_cos(", ".exp(", ".ln(",
+    ".log(", ".cbrt(", ".hypot(",
+];
+
+#[test]
+fn the_render_path_calls_transcendental_functions_through_maths_only() {
+    let mut wrong = Vec::new();
+    for module in ["geometry", "render", "scene", "format", "io"] {
+        for path in sources(module) {
+            let text = std::fs::read_to_string(&path).expect("readable source");
+            // Unit tests (at the end of a file, after `#[cfg(test)]`) may use std.
+            let code = text.split("#[cfg(test)]\nmod tests").next().unwrap_or("");
+            for (number, line) in code.lines().enumerate() {
+                let line = line.split("//").next().unwrap_or("");
+                if PLATFORM_MATHS.iter().any(|call| line.contains(call)) {
+                    wrong.push(format!("{}:{}: {}", path.display(), number + 1, line.trim()));
+                }
+            }
+        }
+    }
+    assert_eq!(wrong, Vec::<String>::new(), "use minirt::maths (one implementation on every target)");
+}
