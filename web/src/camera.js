@@ -73,7 +73,9 @@ export function cLine(camera, fields = {}) {
   const parts = ['C', vector(camera.position), vector(normalize(camera.direction)), number(camera.fov)];
   const optional = [fields.samples, fields.bounces, fields.threads];
   const given = optional.reduce((last, value, index) => (value == null ? last : index + 1), 0);
-  // A later field given means the earlier ones were written too.
-  for (let index = 0; index < given; index += 1) parts.push(String(optional[index]));
+  // A later field needs the earlier ones written: those absent get the
+  // format's defaults (samples 100, bounces 3; threads 1).
+  const defaults = [100, 3, 1];
+  for (let index = 0; index < given; index += 1) parts.push(String(optional[index] ?? defaults[index]));
   return parts.join(' ');
 }

@@ -37,6 +37,8 @@ function setStatus() {
     status = 'done';
   }
   document.body.dataset.status = status;
+  // The last render's time in ms, for the speed measurement (web/bench/speed.mjs).
+  if (status === 'done') document.body.dataset.renderMs = String(Math.round(state.progress.elapsed));
   document.body.dataset.stopped = String(state.progress?.state === 'stopped');
   $('progress').textContent = formatProgress(state.progress, state.report);
   $('stop').disabled = status !== 'rendering' || !state.progress;
