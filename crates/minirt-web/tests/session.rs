@@ -22,7 +22,10 @@ fn blocks_added_pass_by_pass_give_the_batch_bytes() {
     assert!(session.load(SCENE).ok);
     let (width, height) = session.size().expect("loaded");
     let blocks: Vec<TileRect> = minirt::render::tiles::tiles(TileRect::whole(width, height));
-    let mut sums: Vec<Vec<Vec3>> = blocks.iter().map(|b| vec![Vec3::ZERO; b.pixel_count() as usize]).collect();
+    let mut sums: Vec<Vec<Vec3>> = blocks
+        .iter()
+        .map(|b| vec![Vec3::ZERO; b.pixel_count() as usize])
+        .collect();
     // Sample ranges 0..1, 1..3, 3..5, blocks in reverse order each pass.
     for samples in [0..1, 1..3, 3..5] {
         for (block, sums) in blocks.iter().zip(&mut sums).rev() {
@@ -35,11 +38,17 @@ fn blocks_added_pass_by_pass_give_the_batch_bytes() {
         for row in 0..block.height {
             let from = (row * block.width * 4) as usize;
             let to = (((block.y + row) * width + block.x) * 4) as usize;
-            picture[to..to + (block.width * 4) as usize].copy_from_slice(&rgba[from..from + (block.width * 4) as usize]);
+            picture[to..to + (block.width * 4) as usize]
+                .copy_from_slice(&rgba[from..from + (block.width * 4) as usize]);
         }
     }
     let scene = Scene::from_str(SCENE, "scene.rt").expect("valid");
-    let (film, _) = render(&PreparedScene::new(&scene), &RenderSettings::from_scene(&scene), &NoProgress).expect("done");
+    let (film, _) = render(
+        &PreparedScene::new(&scene),
+        &RenderSettings::from_scene(&scene),
+        &NoProgress,
+    )
+    .expect("done");
     let rgb: Vec<u8> = picture.chunks(4).flat_map(|pixel| pixel[..3].to_vec()).collect();
     assert!(rgb == film.to_rgb8(), "the session's blocks differ from minirt::render");
 }
@@ -52,7 +61,11 @@ fn reports_carry_the_library_diagnostics() {
     let marker = &report.diagnostics[0];
     assert_eq!((marker.line, marker.column, marker.from, marker.to), (3, 1, 35, 38));
     assert_eq!(marker.kind, "UnknownIdentifier");
-    assert!(marker.help.as_deref().is_some_and(|help| help.contains("`sp`")), "{:?}", marker.help);
+    assert!(
+        marker.help.as_deref().is_some_and(|help| help.contains("`sp`")),
+        "{:?}",
+        marker.help
+    );
     assert!(report.text.starts_with("scene.rt:3:1: error: "), "{}", report.text);
 }
 
@@ -67,10 +80,23 @@ fn a_failed_load_keeps_the_previous_scene() {
 #[test]
 fn bad_calls_are_refused_with_a_message() {
     let mut session = Session::new();
-    let block = TileRect { x: 0, y: 0, width: 2, height: 2 };
-    assert_eq!(session.render_block(block, 0..1, &mut [Vec3::ZERO; 4]), Err("no scene is loaded".into()));
+    let block = TileRect {
+        x: 0,
+        y: 0,
+        width: 2,
+        height: 2,
+    };
+    assert_eq!(
+        session.render_block(block, 0..1, &mut [Vec3::ZERO; 4]),
+        Err("no scene is loaded".into())
+    );
     assert!(session.load(SCENE).ok);
-    let outside = TileRect { x: 49, y: 0, width: 2, height: 2 };
+    let outside = TileRect {
+        x: 49,
+        y: 0,
+        width: 2,
+        height: 2,
+    };
     assert!(session.render_block(outside, 0..1, &mut [Vec3::ZERO; 4]).is_err());
     assert!(session.render_block(block, 4..6, &mut [Vec3::ZERO; 4]).is_err());
     assert!(session.render_block(block, 0..1, &mut [Vec3::ZERO; 3]).is_err());

@@ -87,8 +87,20 @@ fn scene_rgb_is_the_same_type_as_format_rgb() {
 /// The methods that call the platform's maths library, whose last bit
 /// differs between glibc and the browser build's (see `src/maths.rs`).
 const PLATFORM_MATHS: [&str; 14] = [
-    ".atan2(", ".atan(", ".acos(", ".asin(", ".powf(", ".tan(", ".sin(", ".cos(", ".sin_cos(", ".exp(", ".ln(",
-    ".log(", ".cbrt(", ".hypot(",
+    ".atan2(",
+    ".atan(",
+    ".acos(",
+    ".asin(",
+    ".powf(",
+    ".tan(",
+    ".sin(",
+    ".cos(",
+    ".sin_cos(",
+    ".exp(",
+    ".ln(",
+    ".log(",
+    ".cbrt(",
+    ".hypot(",
 ];
 
 #[test]
@@ -107,5 +119,9 @@ fn the_render_path_calls_transcendental_functions_through_maths_only() {
             }
         }
     }
-    assert_eq!(wrong, Vec::<String>::new(), "use minirt::maths (one implementation on every target)");
+    assert_eq!(
+        wrong,
+        Vec::<String>::new(),
+        "use minirt::maths (one implementation on every target)"
+    );
 }
