@@ -1,8 +1,8 @@
 // The scene editor: CodeMirror 6 with `.rt` highlighting, line numbers, undo,
 // search, and the library's diagnostics as lint markers (underlines at the
 // field, a gutter mark on the line, the message and help on hover; F8 and
-// Ctrl-Shift-M reach them from the keyboard). Tab is left to move the focus
-// on, so the page stays usable without a mouse.
+// Ctrl-Shift-M reach them from the keyboard); long lines wrap. Tab is left
+// to move the focus on, so the page stays usable without a mouse.
 
 import { minimalSetup } from 'codemirror';
 import { EditorView, keymap, lineNumbers, highlightActiveLineGutter } from '@codemirror/view';
@@ -21,6 +21,7 @@ export function createEditor(parent, text, onChange) {
       rtLanguage,
       lintGutter(),
       keymap.of(lintKeymap),
+      EditorView.lineWrapping,
       EditorView.contentAttributes.of({ 'aria-label': 'Scene (.rt)' }),
       EditorView.updateListener.of((update) => {
         if (update.docChanged) onChange(update.state.doc.toString());

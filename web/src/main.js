@@ -95,8 +95,10 @@ async function start() {
     timer = setTimeout(check, DEBOUNCE_MS);
   };
 
-  const editor = createEditor($('editor'), await initialText(examples), edited);
-  fillExamples(examples, async (scene) => {
+  const initial = await initialScene(examples);
+  if (initial.example) state.name = initial.example.file;
+  const editor = createEditor($('editor'), initial.text, edited);
+  fillExamples(examples, initial.example, async (scene) => {
     state.name = scene.file;
     setEditorText(editor, await exampleText(examples, scene));
   });
@@ -171,22 +173,28 @@ async function start() {
   check();
 }
 
-/** The scene to start with: the link's, else the autosaved one, else the first example. */
-async function initialText(examples) {
+/**
+ * The scene to start with, {text, example}: the link's, else the autosaved
+ * one, else the first example (then `example` is its manifest entry).
+ */
+async function initialScene(examples) {
   const linked = sceneFromHash(location.hash);
-  if (linked !== null) return linked;
+  if (linked !== null) return { text: linked, example: null };
   const saved = restore(localStorage);
-  if (saved) return saved;
+  if (saved) return { text: saved, example: null };
   const first = examples.scenes.find((scene) => scene.file === FIRST_EXAMPLE) ?? examples.scenes[0];
-  return first ? exampleText(examples, first) : '';
+  return first ? { text: await exampleText(examples, first), example: first } : { text: '', example: null };
 }
 
-function fillExamples(examples, pick) {
+/** Lists the examples in the picker (`shown` selected) and loads the one picked. */
+function fillExamples(examples, shown, pick) {
   const select = $('examples');
   for (const [index, scene] of examples.scenes.entries()) {
     const option = document.createElement('option');
     option.value = String(index);
     option.textContent = scene.path.replace(/^scenes\//, '');
+    option.title = scene.title;
+    option.selected = scene === shown;
     select.append(option);
   }
   select.addEventListener('change', () => {
