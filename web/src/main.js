@@ -20,6 +20,14 @@ const FIRST_EXAMPLE = 'showcase.rt';
 
 const $ = (id) => document.getElementById(id);
 const canvas = $('view');
+/** The browser's storage, or null where even asking for it is refused. */
+const storage = (() => {
+  try {
+    return window.localStorage;
+  } catch {
+    return null;
+  }
+})();
 
 const state = {
   report: null, // the report on the editor's text (null while checking)
@@ -90,7 +98,7 @@ async function start() {
     setStatus();
   };
   const edited = (text) => {
-    autosave(localStorage, text);
+    autosave(storage, text);
     clearTimeout(timer);
     timer = setTimeout(check, DEBOUNCE_MS);
   };
@@ -180,7 +188,7 @@ async function start() {
 async function initialScene(examples) {
   const linked = sceneFromHash(location.hash);
   if (linked !== null) return { text: linked, example: null };
-  const saved = restore(localStorage);
+  const saved = restore(storage);
   if (saved) return { text: saved, example: null };
   const first = examples.scenes.find((scene) => scene.file === FIRST_EXAMPLE) ?? examples.scenes[0];
   return first ? { text: await exampleText(examples, first), example: first } : { text: '', example: null };

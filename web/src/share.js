@@ -35,19 +35,19 @@ export function hashOf(text) {
   return `#scene=${encodeScene(text)}`;
 }
 
-/** Keeps `text` as the last scene (quietly does nothing where storage is refused). */
+/** Keeps `text` as the last scene in `storage` (quietly does nothing where storage is null or refused). */
 export function autosave(storage, text) {
   try {
-    storage.setItem(STORAGE_KEY, text);
+    storage?.setItem(STORAGE_KEY, text);
   } catch {
     // Private windows and full storage refuse; the page works without it.
   }
 }
 
-/** The last scene kept, or null. */
+/** The last scene kept in `storage` (which may be null), or null. */
 export function restore(storage) {
   try {
-    return storage.getItem(STORAGE_KEY);
+    return storage?.getItem(STORAGE_KEY) ?? null;
   } catch {
     return null;
   }

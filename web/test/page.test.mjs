@@ -1,6 +1,6 @@
 // The page in real headless Chromium (Debian's, through playwright-core),
 // served by scripts/serve-web.sh from web/dist: a scene from the link
-// renders to the bytes of `minirt render`; an error is marked on its line
+// renders to the bytes of `minirt render` (and downloads as them); an error is marked on its line
 // with the library's message and the picture stays; a texture comes in
 // through the file input; Stop stops; an example renders with its
 // textures; the mouse and the keys move the camera, which is copied as a
@@ -13,7 +13,7 @@ import { readFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { canvasPixels, launch, openPage, repo, serve, waitForStatus } from './browser.mjs';
-import { differingPixels, renderNative, wasmBytes } from './native.mjs';
+import { decodePng, differingPixels, renderNative, wasmBytes } from './native.mjs';
 import { Engine } from '../src/engine.js';
 import { hashOf, sceneFromHash } from '../src/share.js';
 
@@ -70,6 +70,12 @@ test('a scene in the link renders to the bytes of minirt render', async () => {
   assert.deepEqual([shown.width, shown.height], [native.width, native.height]);
   assert.equal(differingPixels(shown.rgb, native.rgb), 0, 'the canvas differs from minirt render');
   assert.match(await page.textContent('#progress'), /Done: 4\/4 samples in \d+\.\d s/);
+  const [png] = await Promise.all([page.waitForEvent('download'), page.click('#download-png')]);
+  const downloaded = decodePng(readFileSync(await png.path()));
+  assert.equal(differingPixels(downloaded.rgb, native.rgb), 0, 'the downloaded PNG differs from minirt render');
+  const [rt] = await Promise.all([page.waitForEvent('download'), page.click('#download-rt')]);
+  assert.equal(rt.suggestedFilename(), 'scene.rt');
+  assert.equal(readFileSync(await rt.path(), 'utf8'), SMALL);
   assertNoProblems(page);
   await page.close();
 });
