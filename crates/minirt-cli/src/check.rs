@@ -5,7 +5,7 @@
 use crate::args::CheckArgs;
 use crate::exit::{Failure, SCENE_ERRORS};
 use crate::load::read_scene;
-use minirt::scene::{Scene, Shape, SizeOverride};
+use minirt::scene::{MeshKind, Scene, Shape, SizeOverride};
 
 /// Runs `minirt check`.
 pub fn run(args: &CheckArgs) -> Result<(), Failure> {
@@ -27,7 +27,8 @@ fn problem_counts(errors: usize, warnings: usize) -> String {
     )
 }
 
-/// "1 camera, 2 lights, 5 objects (3 spheres, 1 plane, 1 cylinder), 2 materials, 1 texture, 0 bump maps".
+/// "1 camera, 2 lights, 5 objects (3 spheres, 1 plane, 1 cylinder), 2 materials, 1 texture, 0 bump maps";
+/// a `mesh` line is one object, "1 mesh of 69,451 triangles".
 pub fn summary(scene: &Scene) -> String {
     let mut kinds: Vec<(&str, &str, usize)> = vec![
         ("sphere", "spheres", 0),
@@ -36,24 +37,38 @@ pub fn summary(scene: &Scene) -> String {
         ("cone", "cones", 0),
         ("triangle", "triangles", 0),
         ("square", "squares", 0),
+        ("mesh", "meshes", 0),
     ];
+    let mut mesh_triangles = 0;
     for object in &scene.objects {
-        let index = match object.shape {
-            Shape::Sphere { .. } => 0,
-            Shape::Plane { .. } => 1,
-            Shape::Cylinder { .. } => 2,
-            Shape::Cone { .. } => 3,
-            Shape::Triangle { .. } => 4,
-            Shape::Square { .. } => 5,
+        let (index, lines) = match object.shape {
+            Shape::Sphere { .. } => (0, 1),
+            Shape::Plane { .. } => (1, 1),
+            Shape::Cylinder { .. } => (2, 1),
+            Shape::Cone { .. } => (3, 1),
+            Shape::Square { .. } => (5, 1),
+            Shape::Mesh { mesh, kind } => {
+                let triangles = scene.meshes.get(mesh.0 as usize).map_or(0, |m| m.triangle_count());
+                match kind {
+                    MeshKind::Triangles => (4, triangles),
+                    MeshKind::Model => {
+                        mesh_triangles += triangles;
+                        (6, 1)
+                    }
+                }
+            }
         };
-        kinds[index].2 += 1;
+        kinds[index].2 += lines;
     }
     let by_kind: Vec<String> = kinds
         .iter()
         .filter(|k| k.2 > 0)
-        .map(|&(one, many, n)| count(n, one, many))
+        .map(|&(one, many, n)| match one {
+            "mesh" => format!("{} of {}", count(n, one, many), count(mesh_triangles, "triangle", "triangles")),
+            _ => count(n, one, many),
+        })
         .collect();
-    let objects = count(scene.objects.len(), "object", "objects");
+    let objects = count(kinds.iter().map(|k| k.2).sum(), "object", "objects");
     let objects = if by_kind.is_empty() {
         objects
     } else {

@@ -75,6 +75,7 @@ pub mod diagnostic;
 pub mod format;
 pub mod geometry;
 pub mod io;
+pub mod mesh;
 pub mod render;
 pub mod scene;
 

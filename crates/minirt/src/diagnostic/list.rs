@@ -97,7 +97,7 @@ impl Diagnostics {
     /// The first [`MAX_LISTED_DIAGNOSTICS`] by position (file-wide ones
     /// first), and the counts of all the others.
     pub fn into_listed(mut self) -> (Vec<Diagnostic>, Counts) {
-        self.kept.sort_by_key(|d| d.span.map(|s| (s.line, s.column)));
+        self.kept.sort_by_key(Diagnostic::scene_position);
         let mut omitted = self.dropped;
         if self.kept.len() > MAX_LISTED_DIAGNOSTICS {
             for diagnostic in self.kept.drain(MAX_LISTED_DIAGNOSTICS..) {

@@ -96,6 +96,12 @@ pub enum DiagnosticKind {
     RoundedColor,
     /// Warning: the scene has no object; the picture will be black.
     NothingToRender,
+    /// An element line written in another miniRT project's syntax (their `mesh` lines).
+    ForeignSyntax,
+    /// A model file (OBJ) that cannot be read: the diagnostic points into it ([`Diagnostic::file`]).
+    MalformedModel,
+    /// Warning: a model's faces without area were left out (said once per `mesh` line).
+    DegenerateFaces,
 }
 
 /// A remark attached to a [`Diagnostic`] that points somewhere else in the
@@ -106,6 +112,16 @@ pub struct Note {
     pub span: Option<Span>,
     /// What it says.
     pub message: String,
+}
+
+/// A file other than the scene that a diagnostic points into (the OBJ
+/// model of a `mesh` line), with the text of the line it points at.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OtherFile {
+    /// The file's name as found (`models/bunny.obj`).
+    pub name: String,
+    /// The text of the line the span is on.
+    pub line_text: String,
 }
 
 /// One problem in a scene, with where it is and what to do about it.
@@ -123,6 +139,9 @@ pub struct Diagnostic {
     pub help: Option<String>,
     /// Remarks pointing at other places (where a name is defined, …).
     pub notes: Vec<Note>,
+    /// When the span points into another file than the scene (a model), that
+    /// file; the notes still point into the scene (the `mesh` line).
+    pub file: Option<Box<OtherFile>>,
 }
 
 impl Diagnostic {
@@ -135,6 +154,7 @@ impl Diagnostic {
             message: message.into(),
             help: None,
             notes: Vec::new(),
+            file: None,
         }
     }
 
@@ -147,6 +167,7 @@ impl Diagnostic {
             message: message.into(),
             help: None,
             notes: Vec::new(),
+            file: None,
         }
     }
 
@@ -163,6 +184,22 @@ impl Diagnostic {
             message: message.into(),
         });
         self
+    }
+
+    /// The same diagnostic, its span pointing into `file` instead of the scene.
+    pub fn in_file(mut self, file: OtherFile) -> Self {
+        self.file = Some(Box::new(file));
+        self
+    }
+
+    /// Where the diagnostic is in the scene, for sorting: its span, or for
+    /// one in another file the first note's (the line that reads that file).
+    pub fn scene_position(&self) -> Option<(u32, u32)> {
+        let span = match self.file {
+            Some(_) => self.notes.first().and_then(|note| note.span),
+            None => self.span,
+        };
+        span.map(|s| (s.line, s.column))
     }
 
     /// True for errors.

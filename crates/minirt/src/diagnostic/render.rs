@@ -20,7 +20,7 @@
 //! ([`SourceLines`]). Colors (ANSI) only when asked for.
 
 use super::source_lines::{SourceLine, SourceLines};
-use super::{Diagnostic, Severity, Span};
+use super::{Diagnostic, OtherFile, Severity, Span};
 use anstyle::{AnsiColor, Style};
 use std::fmt::Write as _;
 use unicode_width::UnicodeWidthChar;
@@ -40,7 +40,10 @@ pub struct RenderOptions {
 pub fn render(file: &str, source: &str, diagnostics: &[Diagnostic], options: RenderOptions) -> String {
     let wanted = diagnostics
         .iter()
-        .flat_map(|d| d.span.into_iter().chain(d.notes.iter().filter_map(|n| n.span)))
+        .flat_map(|d| {
+            let own = d.span.filter(|_| d.file.is_none());
+            own.into_iter().chain(d.notes.iter().filter_map(|n| n.span))
+        })
         .map(|span| span.line);
     let lines = SourceLines::new(source, wanted);
     let printer = Printer {
@@ -128,7 +131,10 @@ impl Printer<'_> {
             Severity::Warning if !self.warnings_as_errors => ("warning", self.palette.warning),
             _ => ("error", self.palette.error),
         };
-        self.located(out, diagnostic.span, label, style, &diagnostic.message);
+        match &diagnostic.file {
+            Some(other) => self.elsewhere(out, other, diagnostic.span, label, style, &diagnostic.message),
+            None => self.located(out, diagnostic.span, label, style, &diagnostic.message),
+        }
         if let Some(help) = &diagnostic.help {
             let (gutter, help_style) = (self.palette.gutter, self.palette.help);
             let _ = writeln!(out, "  {gutter}={gutter:#} {help_style}help{help_style:#}: {help}");
@@ -150,6 +156,25 @@ impl Printer<'_> {
         let _ = writeln!(out, "{style}{label}{style:#}{emphasis}: {message}{emphasis:#}");
         let excerpt = span.and_then(|span| Some((span, self.lines?.get(span.line)?)));
         if let Some((span, line)) = excerpt {
+            self.excerpt(out, span, line, style);
+        }
+    }
+
+    /// [`Printer::located`] for a span in another file, whose line text the
+    /// diagnostic carries.
+    fn elsewhere(&self, out: &mut String, other: &OtherFile, span: Option<Span>, label: &str, style: Style, message: &str) {
+        let emphasis = self.palette.emphasis;
+        let name = &other.name;
+        let _ = match span {
+            Some(s) => write!(out, "{emphasis}{name}:{}:{}:{emphasis:#} ", s.line, s.column),
+            None => write!(out, "{emphasis}{name}:{emphasis:#} "),
+        };
+        let _ = writeln!(out, "{style}{label}{style:#}{emphasis}: {message}{emphasis:#}");
+        if let (Some(span), Some(_)) = (span, self.lines) {
+            let line = SourceLine {
+                offset: 0,
+                text: &other.line_text,
+            };
             self.excerpt(out, span, line, style);
         }
     }

@@ -19,8 +19,15 @@ pub struct SceneDesc<'a> {
     pub lights: Vec<LightDesc>,
     /// `R` lines.
     pub resolutions: Vec<ResolutionDesc>,
-    /// Object lines (`sp pl cy co tr sq`).
+    /// Object lines (`sp pl cy co sq mesh`, and runs of `tr` lines).
     pub objects: Vec<ObjectDesc>,
+    /// The vertices of every readable `tr` line, in file order, rounded to
+    /// f32 (the precision they render in) once the zero-area check has
+    /// passed on the written f64 values; a [`ShapeDesc::Triangles`] run owns
+    /// a range of them. 36 bytes a triangle, so a million of them fit.
+    pub triangles: Vec<[[f32; 3]; 3]>,
+    /// The model paths of `mesh` lines ([`ShapeDesc::Mesh`] indexes them).
+    pub mesh_paths: Vec<Spanned<&'a str>>,
     /// The names written after objects' colors; each object owns a [`NameRange`] of it.
     pub object_names: Vec<Spanned<&'a str>>,
     /// `M` and `MA` lines.
@@ -36,6 +43,40 @@ pub struct SceneDesc<'a> {
     pub partial_shapes: Vec<ShapeDesc>,
     /// Number of lines holding an element (readable or not); 0 means an empty scene.
     pub element_lines: usize,
+}
+
+impl SceneDesc<'_> {
+    /// Stores one valid `tr` line: its vertices, and either a longer run
+    /// (when the last object is a run of `tr` lines just before it with the
+    /// same color and names, whose copy of the names is then dropped) or a
+    /// new run of one.
+    pub fn push_triangle(&mut self, span: Span, vertices: [[f64; 3]; 3], color: Spanned<Rgb>, names: NameRange) {
+        let Ok(index) = u32::try_from(self.triangles.len()) else {
+            return;
+        };
+        self.triangles.push(vertices.map(|v| v.map(|c| c as f32)));
+        if let Some(last) = self.objects.last() {
+            if let ShapeDesc::Triangles { first, count } = last.shape {
+                let same_names = || {
+                    let texts = |range: NameRange| range.of(self).iter().map(|name| name.value).collect::<Vec<_>>();
+                    texts(last.names) == texts(names)
+                };
+                if first + count == index && last.color.value == color.value && same_names() {
+                    self.object_names.truncate(names.start as usize);
+                    if let Some(last) = self.objects.last_mut() {
+                        last.shape = ShapeDesc::Triangles { first, count: count + 1 };
+                    }
+                    return;
+                }
+            }
+        }
+        self.objects.push(ObjectDesc {
+            span,
+            shape: ShapeDesc::Triangles { first: index, count: 1 },
+            color,
+            names,
+        });
+    }
 }
 
 /// A recognized line with errors in it.
@@ -174,12 +215,14 @@ pub enum ShapeDesc {
         /// Height.
         height: Spanned<f64>,
     },
-    /// `tr a b c` (one span for the three vertices keeps triangles small).
-    Triangle {
-        /// The vertices.
-        vertices: [[f64; 3]; 3],
-        /// The three vertex fields.
-        vertex_spans: [Span; 3],
+    /// Consecutive `tr` lines with the same color and names, as one object
+    /// (its span and color span are the first line's): the triangles
+    /// `first .. first + count` of [`SceneDesc::triangles`].
+    Triangles {
+        /// Index of the run's first triangle.
+        first: u32,
+        /// Number of triangles (at least 1).
+        count: u32,
     },
     /// `sq center normal side`.
     Square {
@@ -189,6 +232,17 @@ pub enum ShapeDesc {
         normal: Spanned<[f64; 3]>,
         /// Edge length.
         side: Spanned<f64>,
+    },
+    /// `mesh path position orientation scale`.
+    Mesh {
+        /// Index of the model's path in [`SceneDesc::mesh_paths`].
+        path: u32,
+        /// Where the model's origin goes.
+        position: Spanned<[f64; 3]>,
+        /// The direction the model's +Y is turned to, as written.
+        orientation: Spanned<[f64; 3]>,
+        /// Uniform scale.
+        scale: Spanned<f64>,
     },
 }
 
@@ -200,8 +254,9 @@ impl ShapeDesc {
             ShapeDesc::Plane { .. } => "plane",
             ShapeDesc::Cylinder { .. } => "cylinder",
             ShapeDesc::Cone { .. } => "cone",
-            ShapeDesc::Triangle { .. } => "triangle",
+            ShapeDesc::Triangles { .. } => "triangle",
             ShapeDesc::Square { .. } => "square",
+            ShapeDesc::Mesh { .. } => "mesh",
         }
     }
 }

@@ -29,6 +29,8 @@ pub enum Element {
     Triangle,
     /// `sq`
     Square,
+    /// `mesh`
+    Mesh,
     /// `M`
     Material,
     /// `MA`
@@ -65,7 +67,7 @@ const fn id(text: &'static str, element: Element, name: &'static str, syntax: &'
 }
 
 /// Every identifier, most frequent first.
-pub const IDENTIFIERS: [Identifier; 18] = [
+pub const IDENTIFIERS: [Identifier; 19] = [
     id(
         "tr",
         Element::Triangle,
@@ -101,6 +103,12 @@ pub const IDENTIFIERS: [Identifier; 18] = [
         Element::Square,
         "square",
         "sq center normal side rgb [material] [texture] [texture]",
+    ),
+    id(
+        "mesh",
+        Element::Mesh,
+        "mesh",
+        "mesh model.obj position orientation scale rgb [material] [texture] [texture]",
     ),
     id("A", Element::Ambient, "ambient light", "A ratio rgb"),
     id(
@@ -147,13 +155,15 @@ pub fn find(text: &str) -> Option<&'static Identifier> {
 }
 
 /// Words authors write instead of an identifier.
-const WORDS: [(&str, &str); 12] = [
+const WORDS: [(&str, &str); 14] = [
     ("sphere", "sp"),
     ("plane", "pl"),
     ("cylinder", "cy"),
     ("cone", "co"),
     ("triangle", "tr"),
     ("square", "sq"),
+    ("model", "mesh"),
+    ("obj", "mesh"),
     ("camera", "C"),
     ("light", "L"),
     ("ambient", "A"),

@@ -81,6 +81,7 @@ pub fn parse<'a>(text: &'a str, diagnostics: &mut Diagnostics) -> SceneDesc<'a> 
             Element::Cone => objects::cone(reader, span, &mut desc),
             Element::Triangle => objects::triangle(reader, span, &mut desc),
             Element::Square => objects::square(reader, span, &mut desc),
+            Element::Mesh => objects::mesh(reader, span, &mut desc),
             Element::Material => appearance::material(reader, span, &mut desc),
             Element::AdvancedMaterial => appearance::advanced_material(reader, span, &mut desc),
             Element::ImageTexture => appearance::image_texture(reader, span, &mut desc),
@@ -111,7 +112,7 @@ fn unknown_identifier(text: &str, span: crate::diagnostic::Span) -> Diagnostic {
     match identifiers::suggestion(text) {
         Some(known) => diagnostic.with_help(format!("did you mean `{known}`?")),
         None => diagnostic.with_help(
-            "an element line starts with one of A C L R sp pl cy co tr sq M MA TF TC TUC B (or c, l of the older subject)",
+            "an element line starts with one of A C L R sp pl cy co tr sq mesh M MA TF TC TUC B (or c, l of the older subject)",
         ),
     }
 }

@@ -1,10 +1,12 @@
-//! Element functions for the objects: `sp`, `pl`, `cy`, `co`, `tr`, `sq`.
-//! Every object ends with `rgb [material] [texture] [texture]`.
+//! Element functions for the objects: `sp`, `pl`, `cy`, `co`, `tr`, `sq`,
+//! `mesh`. Every object ends with `rgb [material] [texture] [texture]`.
 
 use super::desc::{ObjectDesc, SceneDesc, ShapeDesc};
+use super::fields;
 use super::reader::LineReader;
 use super::ElementResult;
-use crate::diagnostic::Span;
+use crate::diagnostic::{Diagnostic, DiagnosticKind, Span};
+use crate::mesh::is_flat;
 
 /// Reads the common tail and stores the object when the whole line was valid.
 fn finish_object<'a>(
@@ -115,19 +117,48 @@ pub fn cone<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>)
 
 /// `tr vertex vertex vertex rgb [material] [texture] [texture]` — two-sided triangle.
 ///
-/// - vertices: three V3, not on one line (non-zero area)
+/// - vertices: three V3, not on one line (non-zero area; checked here, on
+///   the written values, because the triangle is stored rounded to f32)
+///
+/// Consecutive lines with the same color and names become one run
+/// ([`SceneDesc::push_triangle`]).
 pub fn triangle<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>) -> ElementResult<'a> {
     let a = r.vector("first vertex");
     let b = r.vector("second vertex");
     let c = r.vector("third vertex");
-    let shape = match (a, b, c) {
-        (Some(a), Some(b), Some(c)) => Some(ShapeDesc::Triangle {
-            vertices: [a.value, b.value, c.value],
-            vertex_spans: [a.span, b.span, c.span],
-        }),
+    let vertices = match (a, b, c) {
+        (Some(a), Some(b), Some(c)) => {
+            let vertices = [a.value, b.value, c.value];
+            if is_flat(vertices.map(glam::DVec3::from_array)) {
+                r.error(
+                    Diagnostic::error(
+                        DiagnosticKind::DegenerateTriangle,
+                        Some(a.span.to(c.span)),
+                        "triangle has zero area: its three vertices are on one line",
+                    )
+                    .with_help("move one vertex off the line through the other two"),
+                );
+                None
+            } else {
+                Some(vertices)
+            }
+        }
         _ => None,
     };
-    finish_object(r, span, desc, shape)
+    let appearance = r.appearance(desc);
+    let valid = r.finish();
+    match (valid, vertices, appearance) {
+        (true, Some(vertices), Some((color, names))) => {
+            desc.push_triangle(span, vertices, color, names);
+            Ok(())
+        }
+        (_, _, appearance) => {
+            if let Some((_, names)) = appearance {
+                desc.object_names.truncate(names.start as usize);
+            }
+            Err(None)
+        }
+    }
 }
 
 /// `sq center normal side rgb [material] [texture] [texture]` — square
@@ -145,4 +176,68 @@ pub fn square<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a
         _ => None,
     };
     finish_object(r, span, desc, shape)
+}
+
+/// `mesh model.obj position orientation scale rgb [material] [texture] [texture]`
+/// — an OBJ model placed in the scene.
+///
+/// - model.obj: Path (found like a texture's)
+/// - position: V3
+/// - orientation: V3, each component in [−1, 1], not zero (normalized): where the model's +Y turns
+/// - scale: Number > 0
+///
+/// Other miniRT projects' `mesh` lines (the path after the vectors, or a
+/// vector for a scale) are refused with this syntax in the help.
+pub fn mesh<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>) -> ElementResult<'a> {
+    if refused_foreign_syntax(&mut r) {
+        return Err(None);
+    }
+    let path = r.path("model file");
+    let position = r.vector("position");
+    let orientation = r.vector("orientation");
+    let scale = r.number("scale");
+    let shape = match (path, position, orientation, scale) {
+        (Some(path), Some(position), Some(orientation), Some(scale)) => {
+            let index = u32::try_from(desc.mesh_paths.len()).ok();
+            desc.mesh_paths.push(path);
+            index.map(|path| ShapeDesc::Mesh {
+                path,
+                position,
+                orientation,
+                scale,
+            })
+        }
+        _ => None,
+    };
+    finish_object(r, span, desc, shape)
+}
+
+/// Refuses the `mesh` lines of other projects: a vector where the model
+/// file goes (`mesh 79.1,0.6,18.0 0,350,0 0.5,0.5,0.5 81,81,81 "x.obj"`), or
+/// where the scale goes (`mesh x.obj 30,-35,-42 0.5,-0.5,0 0,0,1 300 1`).
+fn refused_foreign_syntax(r: &mut LineReader<'_, '_>) -> bool {
+    let is_vector = |text: &str| text.contains(',') && fields::vector(text).is_ok();
+    let (field, message) = match (r.peek(0), r.peek(3)) {
+        (Some(first), _) if is_vector(first.text) => (
+            first,
+            format!(
+                "mesh model file must come first, found the vector `{}`",
+                fields::shown(first.text)
+            ),
+        ),
+        (_, Some(scale)) if is_vector(scale.text) => (
+            scale,
+            format!(
+                "mesh scale must be one number, found the vector `{}`",
+                fields::shown(scale.text)
+            ),
+        ),
+        _ => return false,
+    };
+    let help = format!(
+        "this format's line is `{}` (other miniRT projects write `mesh` lines in another order)",
+        r.syntax()
+    );
+    r.refuse(Diagnostic::error(DiagnosticKind::ForeignSyntax, Some(field.span), message).with_help(help));
+    true
 }

@@ -90,6 +90,30 @@ impl<'a, 'd> LineReader<'a, 'd> {
         !self.failed
     }
 
+    /// The field `ahead` places after the next one (0 for the next), without reading it.
+    pub fn peek(&self, ahead: usize) -> Option<Field<'a>> {
+        self.fields.clone().nth(ahead)
+    }
+
+    /// Reports `diagnostic` as this line's error and skips the rest of the
+    /// line (for a line written in another project's syntax).
+    pub fn refuse(&mut self, diagnostic: Diagnostic) {
+        self.failed = true;
+        self.diagnostics.push(diagnostic);
+        while self.next().is_some() {}
+    }
+
+    /// Reports `diagnostic` as an error of this line and reads on.
+    pub fn error(&mut self, diagnostic: Diagnostic) {
+        self.failed = true;
+        self.diagnostics.push(diagnostic);
+    }
+
+    /// The element's syntax (shown in help).
+    pub fn syntax(&self) -> &'static str {
+        self.syntax
+    }
+
     /// Reports `problem` with field `field` at `span`.
     fn report(&mut self, field: &str, span: Span, problem: Problem) {
         self.failed = true;

@@ -7,7 +7,7 @@
 
 use super::bvh::{Bvh, Visit, PACKET_SIZE};
 use super::offset::MIN_DISTANCE;
-use super::{Hit, Ray, Shape, TriangleRay};
+use super::{next_above, Hit, Ray, Shape, TriangleRay};
 use glam::{BVec4A, Vec4};
 
 /// Shapes prepared for ray queries. Read-only once built; `Send + Sync`.
@@ -48,8 +48,8 @@ impl Accelerator {
         let ordered_index: Vec<u32> = order.iter().map(|&k| bounded_index[k as usize]).collect();
         drop(order);
         drop(bounded_index);
-        let ordered = ordered_index.iter().map(|&index| shapes[index as usize]).collect();
-        let has_triangles = shapes.iter().any(|shape| matches!(shape, Shape::Triangle(_)));
+        let ordered = ordered_index.iter().map(|&index| shapes[index as usize].clone()).collect();
+        let has_triangles = shapes.iter().any(Shape::has_triangles);
         Accelerator {
             has_triangles,
             shapes,
@@ -148,7 +148,7 @@ impl Accelerator {
     /// same for any hint; only the speed changes.
     pub fn occluded_with_hint(&self, ray: &Ray, t_max: f32, hint: &mut u32) -> bool {
         let frame = self.frame(ray);
-        let blocks = |shape: &Shape| shape.intersect_with(ray, &frame, MIN_DISTANCE, t_max).is_some();
+        let blocks = |shape: &Shape| shape.blocks(ray, &frame, MIN_DISTANCE, t_max);
         let mut found = self.blocked_outside_bvh(*hint, blocks);
         if found.is_none() {
             self.bvh.traverse(ray, t_max, |first, count, limit| {
@@ -190,11 +190,7 @@ impl Accelerator {
             return blocked;
         }
         let frames = rays.each_ref().map(|ray| self.frame(ray));
-        let blocks = |lane: usize, shape: &Shape| {
-            shape
-                .intersect_with(&rays[lane], &frames[lane], MIN_DISTANCE, t_max[lane])
-                .is_some()
-        };
+        let blocks = |lane: usize, shape: &Shape| shape.blocks(&rays[lane], &frames[lane], MIN_DISTANCE, t_max[lane]);
         let mut found = [None; PACKET_SIZE];
         for lane in lanes(cast) {
             found[lane] = self.blocked_outside_bvh(*hint, |shape| blocks(lane, shape));
@@ -254,7 +250,7 @@ impl Accelerator {
     pub fn occluded_linear(&self, ray: &Ray, t_max: f32) -> bool {
         self.shapes
             .iter()
-            .any(|shape| shape.intersect(ray, MIN_DISTANCE, t_max).is_some())
+            .any(|shape| shape.blocks(ray, &TriangleRay::new(ray.direction), MIN_DISTANCE, t_max))
     }
 }
 
@@ -320,30 +316,22 @@ impl<'a> Nearest<'a> {
 
     #[inline]
     fn consider(&mut self, shape: &Shape, index: u32) {
-        if let Some((t, part, extra)) = shape.intersect_with(self.ray, &self.frame, MIN_DISTANCE, self.search_limit()) {
+        let found = shape.intersect_primitive(self.ray, &self.frame, MIN_DISTANCE, self.search_limit());
+        if let Some((t, part, extra, primitive)) = found {
             let better = match self.hit {
-                Some(best) => t < best.t || (t == best.t && index < best.shape),
+                Some(best) => t < best.t || (t == best.t && (index, primitive) < (best.shape, best.primitive)),
                 None => true,
             };
             if better {
                 self.hit = Some(Hit {
                     t,
                     shape: index,
+                    primitive,
                     part,
                     extra,
                 });
             }
         }
-    }
-}
-
-/// The smallest f32 above the positive finite `t` (`t` itself for ∞).
-#[inline]
-fn next_above(t: f32) -> f32 {
-    if t.is_finite() && t >= 0.0 {
-        f32::from_bits(t.to_bits() + 1)
-    } else {
-        t
     }
 }
 

@@ -16,6 +16,7 @@ mod bvh;
 pub mod cone;
 pub mod cylinder;
 mod frame;
+mod mesh;
 mod offset;
 mod plane;
 mod quadratic;
@@ -31,6 +32,7 @@ pub use bvh::PACKET_SIZE;
 pub use cone::Cone;
 pub use cylinder::Cylinder;
 pub use frame::{tangent_frame, turn_fraction};
+pub use mesh::Mesh;
 pub use offset::{offset_distance, offset_origin, shadow_ray_limit, ABSOLUTE_OFFSET, MIN_DISTANCE, RELATIVE_OFFSET};
 pub use plane::Plane;
 pub use sphere::Sphere;
@@ -38,6 +40,7 @@ pub use square::Square;
 pub use triangle::{Triangle, TriangleRay};
 
 use glam::{Vec2, Vec3};
+use std::sync::Arc;
 
 /// A ray `origin + t * direction`; `direction` is unit length.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -63,6 +66,8 @@ pub struct Hit {
     pub t: f32,
     /// Index of the shape hit (the index in the `Vec` given to [`Accelerator::new`]).
     pub shape: u32,
+    /// Which triangle of a mesh was hit (0 for other shapes).
+    pub primitive: u32,
     /// Which part of the shape (side, cap, base…), meaning defined per shape.
     pub part: u8,
     /// Shape-specific values found while intersecting (e.g. barycentrics).
@@ -102,8 +107,9 @@ pub enum UvMapping {
 }
 
 /// A shape in f32 with its precomputed constants: what the render path
-/// intersects. One variant per `.rt` shape; all dispatch is in this `impl`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// intersects. One variant per `.rt` shape, and meshes (the `tr` lines of a
+/// scene and its `mesh` models); all dispatch is in this `impl`.
+#[derive(Debug, Clone, PartialEq)]
 pub enum Shape {
     /// `sp`.
     Sphere(Sphere),
@@ -117,6 +123,9 @@ pub enum Shape {
     Triangle(Triangle),
     /// `sq`.
     Square(Square),
+    /// Triangles over shared vertices (runs of `tr` lines, `mesh` models),
+    /// with a BVH of their own.
+    Mesh(Arc<Mesh>),
 }
 
 impl Shape {
@@ -131,20 +140,59 @@ impl Shape {
 
     /// [`Shape::intersect`] with the ray's triangle frame computed once
     /// beforehand (`frame` must be `TriangleRay::new(ray.direction)` when
-    /// `self` is a triangle; other shapes ignore it).
+    /// `self` has triangles; other shapes ignore it).
     #[inline(always)]
     pub fn intersect_with(&self, ray: &Ray, frame: &TriangleRay, t_min: f32, t_max: f32) -> Option<(f32, u8, Vec2)> {
+        self.intersect_primitive(ray, frame, t_min, t_max)
+            .map(|(t, part, extra, _)| (t, part, extra))
+    }
+
+    /// [`Shape::intersect_with`], also naming the triangle of a mesh that
+    /// was hit (0 for other shapes): `(t, part, extra, primitive)`.
+    #[inline(always)]
+    pub fn intersect_primitive(
+        &self,
+        ray: &Ray,
+        frame: &TriangleRay,
+        t_min: f32,
+        t_max: f32,
+    ) -> Option<(f32, u8, Vec2, u32)> {
+        let whole = |(t, part, extra): (f32, u8, Vec2)| (t, part, extra, 0);
         match self {
-            Shape::Sphere(sphere) => sphere.intersect(ray, t_min, t_max).map(|t| (t, 0, Vec2::ZERO)),
-            Shape::Plane(plane) => plane.intersect(ray, t_min, t_max).map(|t| (t, 0, Vec2::ZERO)),
+            Shape::Sphere(sphere) => sphere.intersect(ray, t_min, t_max).map(|t| (t, 0, Vec2::ZERO, 0)),
+            Shape::Plane(plane) => plane.intersect(ray, t_min, t_max).map(|t| (t, 0, Vec2::ZERO, 0)),
             Shape::Cylinder(cylinder) => cylinder
                 .intersect(ray, t_min, t_max)
-                .map(|(t, part)| (t, part, Vec2::ZERO)),
-            Shape::Cone(cone) => cone.intersect(ray, t_min, t_max).map(|(t, part)| (t, part, Vec2::ZERO)),
+                .map(|(t, part)| whole((t, part, Vec2::ZERO))),
+            Shape::Cone(cone) => cone.intersect(ray, t_min, t_max).map(|(t, part)| whole((t, part, Vec2::ZERO))),
             Shape::Triangle(triangle) => triangle
                 .intersect_with(ray, frame, t_min, t_max)
-                .map(|(t, barycentrics)| (t, 0, barycentrics)),
-            Shape::Square(square) => square.intersect(ray, t_min, t_max).map(|t| (t, 0, Vec2::ZERO)),
+                .map(|(t, barycentrics)| (t, 0, barycentrics, 0)),
+            Shape::Square(square) => square.intersect(ray, t_min, t_max).map(|t| (t, 0, Vec2::ZERO, 0)),
+            Shape::Mesh(mesh) => mesh
+                .intersect(ray, frame, t_min, t_max)
+                .map(|(t, triangle, barycentrics)| (t, 0, barycentrics, triangle)),
+        }
+    }
+
+    /// True when the shape is hit with `t` in `(t_min, t_max)` (shadow
+    /// rays: a mesh stops at the first triangle found).
+    #[inline(always)]
+    pub fn blocks(&self, ray: &Ray, frame: &TriangleRay, t_min: f32, t_max: f32) -> bool {
+        match self {
+            Shape::Mesh(mesh) => mesh.occludes(ray, frame, t_min, t_max),
+            other => other.intersect_with(ray, frame, t_min, t_max).is_some(),
+        }
+    }
+
+    /// The normal to shade with at `hit`, whose outward geometric normal is
+    /// `geometric`: the blend of a mesh face's vertex normals where it has
+    /// them, `geometric` everywhere else.
+    #[inline]
+    pub fn shading_normal(&self, hit: &Hit, geometric: Vec3) -> Vec3 {
+        match self {
+            Shape::Mesh(mesh) => mesh.shading_normal(hit, geometric),
+            _ => geometric,
         }
     }
 
@@ -160,6 +208,7 @@ impl Shape {
             Shape::Cone(cone) => cone.surface(ray, hit),
             Shape::Triangle(triangle) => triangle.surface(hit),
             Shape::Square(square) => square.surface(ray, hit),
+            Shape::Mesh(mesh) => mesh.surface(hit),
         }
     }
 
@@ -174,6 +223,7 @@ impl Shape {
             Shape::Cone(cone) => cone.point_and_normal(ray, hit),
             Shape::Triangle(triangle) => triangle.point_and_normal(hit),
             Shape::Square(square) => square.point_and_normal(ray, hit),
+            Shape::Mesh(mesh) => mesh.point_and_normal(hit),
         }
     }
 
@@ -186,12 +236,30 @@ impl Shape {
             Shape::Cone(cone) => Some(cone.bounds()),
             Shape::Triangle(triangle) => Some(triangle.bounds()),
             Shape::Square(square) => Some(square.bounds()),
+            Shape::Mesh(mesh) => mesh.bounds(),
         }
+    }
+
+    /// True for meshes, whose rays need a [`TriangleRay`] like triangles'.
+    pub fn has_triangles(&self) -> bool {
+        matches!(self, Shape::Triangle(_) | Shape::Mesh(_))
     }
 
     /// True for spheres (the only shape `TUC` checks in (u, v)).
     pub fn is_sphere(&self) -> bool {
         matches!(self, Shape::Sphere(_))
+    }
+}
+
+/// The smallest f32 above the positive finite `t` (`t` itself for ∞): the
+/// search limit after a hit at `t` that still sees hits at exactly `t`
+/// (for the lower-index rule on ties).
+#[inline]
+pub(crate) fn next_above(t: f32) -> f32 {
+    if t.is_finite() && t >= 0.0 {
+        f32::from_bits(t.to_bits() + 1)
+    } else {
+        t
     }
 }
 
@@ -215,6 +283,7 @@ mod tests {
         let hit = Hit {
             t,
             shape: 0,
+            primitive: 0,
             part,
             extra: Vec2::ZERO,
         };

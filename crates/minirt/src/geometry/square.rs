@@ -91,6 +91,7 @@ mod tests {
             &Hit {
                 t,
                 shape: 0,
+                primitive: 0,
                 part: 0,
                 extra: Vec2::ZERO,
             },

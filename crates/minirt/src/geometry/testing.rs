@@ -16,6 +16,7 @@ pub fn hit_from((t, part, extra): (f32, u8, Vec2)) -> Hit {
     Hit {
         t,
         shape: 0,
+        primitive: 0,
         part,
         extra,
     }

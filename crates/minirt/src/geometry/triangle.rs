@@ -189,6 +189,7 @@ mod tests {
         Hit {
             t: t.0,
             shape: 0,
+            primitive: 0,
             part: 0,
             extra: t.1,
         }

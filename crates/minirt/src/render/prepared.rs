@@ -3,13 +3,15 @@
 //! object's shape, per-object shading parameters, lights, ambient term,
 //! camera frame and textures.
 
-use crate::geometry::{Accelerator, Cone, Cylinder, Plane, Shape, Sphere, Square, Triangle};
+use crate::geometry::{Accelerator, Cone, Cylinder, Mesh, Plane, Shape, Sphere, Square};
+use crate::mesh::TriangleMesh;
 use crate::render::camera::CameraBasis;
 use crate::render::light::{Light, PointLight};
 use crate::render::material::{Material, Phong};
 use crate::render::texturing::Texturing;
 use crate::scene::{self, BumpId, Object, Scene, TextureId};
 use glam::{DVec3, Vec3};
+use std::sync::Arc;
 
 /// How one object's surface is shaded (FORMAT.md section 4), in f32.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -70,9 +72,11 @@ fn light_of(light: &scene::Light) -> Light {
 }
 
 /// The render shape (f32, with its derived constants) of a scene shape (f64,
-/// as written): the one place the model's numbers become the render path's.
-/// Derived constants are worked out in f64 before rounding (the cone's slope).
-pub fn shape_of(shape: &scene::Shape) -> Shape {
+/// as written): the one place the model's analytic shapes become the render
+/// path's. Derived constants are worked out in f64 before rounding (the
+/// cone's slope). A mesh (already f32: see [`crate::mesh`]) gets its BVH
+/// here and shares `meshes`' vertex storage.
+pub fn shape_of(shape: &scene::Shape, meshes: &[Arc<TriangleMesh>]) -> Shape {
     let single = |v: DVec3| v.as_vec3();
     match *shape {
         scene::Shape::Sphere { center, radius } => Shape::Sphere(Sphere::new(single(center), radius as f32)),
@@ -100,9 +104,10 @@ pub fn shape_of(shape: &scene::Shape) -> Shape {
             height: height as f32,
             slope: (radius / height) as f32,
         }),
-        scene::Shape::Triangle { vertices } => Shape::Triangle(Triangle {
-            vertices: vertices.map(single),
-        }),
+        scene::Shape::Mesh { mesh, .. } => {
+            let data = meshes.get(mesh.0 as usize).cloned().unwrap_or_default();
+            Shape::Mesh(Arc::new(Mesh::new(data)))
+        }
         scene::Shape::Square { center, normal, side } => {
             Shape::Square(Square::new(single(center), single(normal), side as f32))
         }
@@ -129,7 +134,11 @@ pub struct PreparedScene {
 impl PreparedScene {
     /// Prepares `scene` for rendering with its active camera.
     pub fn new(scene: &Scene) -> PreparedScene {
-        let shapes: Vec<Shape> = scene.objects.iter().map(|object| shape_of(&object.shape)).collect();
+        let shapes: Vec<Shape> = scene
+            .objects
+            .iter()
+            .map(|object| shape_of(&object.shape, &scene.meshes))
+            .collect();
         let looks = scene
             .objects
             .iter()
@@ -174,51 +183,47 @@ mod tests {
 
     #[test]
     fn every_scene_shape_kind_is_converted() {
-        let triangle = shape_of(&scene::Shape::Triangle {
-            vertices: [
-                DVec3::new(1.0, 0.0, 0.0),
-                DVec3::new(3.0, 0.0, 0.0),
-                DVec3::new(1.0, 2.0, 0.0),
-            ],
-        });
-        assert_eq!(
-            triangle,
-            Shape::Triangle(Triangle::new(
-                Vec3::X,
-                Vec3::new(3.0, 0.0, 0.0),
-                Vec3::new(1.0, 2.0, 0.0)
-            ))
+        let corners = [Vec3::X, Vec3::new(3.0, 0.0, 0.0), Vec3::new(1.0, 2.0, 0.0)];
+        let meshes = [Arc::new(TriangleMesh::from_triangles([corners]))];
+        let mesh = shape_of(
+            &scene::Shape::Mesh {
+                mesh: scene::MeshId(0),
+                kind: scene::MeshKind::Model,
+            },
+            &meshes,
         );
+        assert!(matches!(&mesh, Shape::Mesh(m) if Arc::ptr_eq(m.data(), &meshes[0])), "shared, not copied");
+        assert_eq!(mesh.bounds().map(|b| b.max.x >= 3.0), Some(true));
         let cone = shape_of(&scene::Shape::Cone {
             apex: DVec3::ZERO,
             axis: DVec3::NEG_Y,
             radius: 1.0,
             height: 4.0,
-        });
+        }, &[]);
         assert_eq!(cone, Shape::Cone(Cone::new(Vec3::ZERO, Vec3::NEG_Y, 1.0, 4.0)));
         let cylinder = shape_of(&scene::Shape::Cylinder {
             center: DVec3::ONE,
             axis: DVec3::Z,
             radius: 0.5,
             height: 2.0,
-        });
+        }, &[]);
         assert_eq!(cylinder, Shape::Cylinder(Cylinder::new(Vec3::ONE, Vec3::Z, 0.5, 2.0)));
         let plane = shape_of(&scene::Shape::Plane {
             point: DVec3::ZERO,
             normal: DVec3::NEG_Y,
-        });
+        }, &[]);
         assert!(plane.bounds().is_none() && !plane.is_sphere());
         let sphere = shape_of(&scene::Shape::Sphere {
             center: DVec3::ZERO,
             radius: 2.0,
-        });
+        }, &[]);
         assert!(sphere.is_sphere());
         assert_eq!(sphere.bounds().map(|b| b.max.x > 2.0 && b.max.x < 2.001), Some(true));
         let square = shape_of(&scene::Shape::Square {
             center: DVec3::ZERO,
             normal: DVec3::Y,
             side: 2.0,
-        });
+        }, &[]);
         assert_eq!(square, Shape::Square(Square::new(Vec3::ZERO, Vec3::Y, 2.0)));
     }
 }

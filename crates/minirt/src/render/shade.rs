@@ -108,9 +108,16 @@ impl<'a> SurfaceHit<'a> {
             (surface.point, surface.normal, Some(surface))
         };
         let geometric_normal = face_towards(outward, -ray.direction);
+        // A smooth mesh face shades with its blended vertex normal, turned
+        // to the viewer's side with the geometric one; everything else with
+        // the geometric normal. A bump map tilts whichever it is.
+        let shading_normal = match shape.shading_normal(&hit, outward) {
+            smooth if geometric_normal == outward => smooth,
+            smooth => -smooth,
+        };
         let normal = match (look.bump, &surface) {
-            (Some(bump), Some(surface)) => scene.texturing.bump(bump, surface, geometric_normal),
-            _ => geometric_normal,
+            (Some(bump), Some(surface)) => scene.texturing.bump(bump, surface, shading_normal),
+            _ => shading_normal,
         };
         let base_color = match (look.texture, &surface) {
             (Some(texture), Some(surface)) => scene.texturing.color(texture, surface),

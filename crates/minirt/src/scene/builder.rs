@@ -4,12 +4,14 @@
 //! goes through [`Scene::from_str`] instead, with every check.
 
 use super::model::{
-    Ambient, BumpId, BumpMap, Camera, Image, ImageId, Light, Material, MaterialId, Object, Resolution, Scene, Shape,
-    Texture, TextureId, TextureKind,
+    Ambient, BumpId, BumpMap, Camera, Image, ImageId, Light, Material, MaterialId, MeshId, MeshKind, Object, Resolution, Scene,
+    Shape, Texture, TextureId, TextureKind,
 };
 use crate::diagnostic::Span;
 use crate::format::Rgb;
+use crate::mesh::TriangleMesh;
 use glam::DVec3;
+use std::sync::Arc;
 
 /// Builds a [`Scene`] step by step, for tests and examples; nothing is
 /// checked (a resolved scene from text is). Materials, textures, bump maps
@@ -66,6 +68,7 @@ impl SceneBuilder {
                 textures: Vec::new(),
                 bumps: Vec::new(),
                 images: Vec::new(),
+                meshes: Vec::new(),
             },
         }
     }
@@ -150,6 +153,23 @@ impl SceneBuilder {
     pub fn plane(self, point: DVec3, normal: DVec3, color: Rgb) -> Self {
         let normal = normal.normalize();
         self.object(Shape::Plane { point, normal }, color)
+    }
+
+    /// One more object made of `mesh`'s triangles, as a `mesh` line gives it.
+    pub fn mesh(self, mesh: TriangleMesh, color: Rgb) -> Self {
+        self.mesh_of(mesh, MeshKind::Model, color)
+    }
+
+    /// One more triangle `a b c`, as a `tr` line gives it (vertices rounded to f32).
+    pub fn triangle(self, [a, b, c]: [DVec3; 3], color: Rgb) -> Self {
+        let mesh = TriangleMesh::from_triangles([[a, b, c].map(|v| v.as_vec3())]);
+        self.mesh_of(mesh, MeshKind::Triangles, color)
+    }
+
+    fn mesh_of(mut self, mesh: TriangleMesh, kind: MeshKind, color: Rgb) -> Self {
+        let id = MeshId(self.scene.meshes.len() as u32);
+        self.scene.meshes.push(Arc::new(mesh));
+        self.object(Shape::Mesh { mesh: id, kind }, color)
     }
 
     /// Gives the object added last `material` (nothing before the first object).

@@ -13,6 +13,7 @@ mod builder;
 mod checks;
 mod images;
 mod model;
+mod models;
 mod names;
 mod read;
 mod resolve;

@@ -4,7 +4,9 @@
 
 use crate::diagnostic::Span;
 use crate::format::Rgb;
+use crate::mesh::TriangleMesh;
 use glam::DVec3;
+use std::sync::Arc;
 
 /// A fully resolved scene, ready to be prepared for rendering.
 #[derive(Debug, Clone)]
@@ -31,6 +33,10 @@ pub struct Scene {
     pub bumps: Vec<BumpMap>,
     /// Decoded images, indexed by [`ImageId`]; each file is decoded once.
     pub images: Vec<Image>,
+    /// Triangle meshes, indexed by [`MeshId`]: one per run of `tr` lines and
+    /// one per `mesh` line (placed; a model file is read once however many
+    /// lines use it). Shared with the prepared scene, not copied.
+    pub meshes: Vec<Arc<TriangleMesh>>,
 }
 
 impl Scene {
@@ -97,6 +103,9 @@ pub struct TextureId(pub u32);
 /// Index into [`Scene::bumps`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct BumpId(pub u32);
+/// Index into [`Scene::meshes`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct MeshId(pub u32);
 /// Index into [`Scene::images`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct ImageId(pub u32);
@@ -157,10 +166,14 @@ pub enum Shape {
         /// Apex-to-base distance.
         height: f64,
     },
-    /// `tr a b c`: two-sided triangle.
-    Triangle {
-        /// The three vertices in file order.
-        vertices: [DVec3; 3],
+    /// Triangles in shared storage: a run of consecutive `tr` lines that
+    /// look the same (two-sided, vertices in file order, f32), or the model
+    /// of a `mesh` line, already placed.
+    Mesh {
+        /// Which of [`Scene::meshes`].
+        mesh: MeshId,
+        /// Whether it is `tr` lines (one per triangle) or a `mesh` line's model.
+        kind: MeshKind,
     },
     /// `sq center normal side` (older subject): square whose edges follow the
     /// plane's tangent frame.
@@ -172,6 +185,15 @@ pub enum Shape {
         /// Edge length.
         side: f64,
     },
+}
+
+/// Where a [`Shape::Mesh`] comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MeshKind {
+    /// Consecutive `tr` lines, one triangle each.
+    Triangles,
+    /// The model of one `mesh` line.
+    Model,
 }
 
 /// How a surface reflects light: `M` and `MA`.

@@ -3,11 +3,16 @@
 //! references allowed) and images; fills defaults. Reports every problem.
 
 use super::images::ImageCache;
-use super::model::{Material, Object, Scene};
+use super::model::{Material, MeshId, MeshKind, Object, Scene, Shape};
+use super::models::ModelCache;
 use super::names::Names;
+use super::shapes::Geometry;
 use super::{scene_wide, shapes, LoadOptions};
 use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics};
 use crate::format::desc::SceneDesc;
+use crate::mesh::TriangleMesh;
+use glam::Vec3;
+use std::sync::Arc;
 
 /// Resolves `desc` (the scene called `name`). Returns the scene when no
 /// error was found; every error and warning is appended to `diagnostics`.
@@ -24,7 +29,8 @@ pub fn resolve(
     let resolution = scene_wide::resolution(desc, options.size_override, diagnostics);
     let mut images = ImageCache::new(options.loader);
     let names = Names::resolve(desc, &mut images, diagnostics);
-    let objects = objects(desc, &names, diagnostics);
+    let mut models = ModelCache::new(options.loader);
+    let (objects, meshes) = objects(desc, &names, &mut models, diagnostics);
     if desc.objects.is_empty() && desc.partial_shapes.is_empty() && diagnostics.error_count() == 0 {
         diagnostics.push(
             Diagnostic::warning(
@@ -36,7 +42,7 @@ pub fn resolve(
         );
     }
     for shape in &desc.partial_shapes {
-        let _ = shapes::shape(shape, diagnostics);
+        let _ = shapes::geometry(shape, diagnostics);
     }
     let errors_after = diagnostics.error_count();
     let (Some(ambient), Some((cameras, active_camera)), true) = (ambient, cameras, errors_after == errors_before)
@@ -55,17 +61,58 @@ pub fn resolve(
         textures: names.resolved_textures,
         bumps: names.resolved_bumps,
         images: images.images,
+        meshes,
     })
 }
 
-/// Every object line: its shape and its name slots.
-fn objects(desc: &SceneDesc<'_>, names: &Names<'_>, diagnostics: &mut Diagnostics) -> Vec<Object> {
+/// Every object line: its shape and its name slots; and the meshes of the
+/// runs of `tr` lines and of the `mesh` lines.
+fn objects(
+    desc: &SceneDesc<'_>,
+    names: &Names<'_>,
+    models: &mut ModelCache<'_>,
+    diagnostics: &mut Diagnostics,
+) -> (Vec<Object>, Vec<Arc<TriangleMesh>>) {
     let mut objects = Vec::with_capacity(desc.objects.len());
+    let mut meshes = Vec::new();
     for object in &desc.objects {
-        let shape = shapes::shape(&object.shape, diagnostics);
+        let geometry = shapes::geometry(&object.shape, diagnostics);
         let slots = names.slots(object.shape.element(), object.names.of(desc), diagnostics);
-        let (Some(shape), Ok(slots)) = (shape, slots) else {
+        let (Some(geometry), Ok(slots)) = (geometry, slots) else {
             continue;
+        };
+        let mesh = match geometry {
+            Geometry::Shape(_) => None,
+            Geometry::Triangles { first, count } => {
+                let run = desc.triangles.get(first as usize..(first + count) as usize).unwrap_or(&[]);
+                Some(TriangleMesh::from_triangles(
+                    run.iter().map(|corners| corners.map(Vec3::from_array)),
+                ))
+            }
+            Geometry::Model { path, placement } => {
+                let Some(&path) = desc.mesh_paths.get(path as usize) else {
+                    continue;
+                };
+                let Some(model) = models.get(path, object.span, diagnostics) else {
+                    continue;
+                };
+                Some(placement.place(&model))
+            }
+        };
+        let shape = match (geometry, mesh) {
+            (Geometry::Shape(shape), _) => shape,
+            (_, Some(mesh)) => {
+                let Ok(id) = u32::try_from(meshes.len()) else {
+                    continue;
+                };
+                meshes.push(Arc::new(mesh));
+                let kind = match geometry {
+                    Geometry::Triangles { .. } => MeshKind::Triangles,
+                    _ => MeshKind::Model,
+                };
+                Shape::Mesh { mesh: MeshId(id), kind }
+            }
+            (_, None) => continue,
         };
         if let (Some((_, texture_span)), Some(material)) = (slots.texture, slots.material) {
             if names.reflection(material) >= 1.0 {
@@ -85,7 +132,7 @@ fn objects(desc: &SceneDesc<'_>, names: &Names<'_>, diagnostics: &mut Diagnostic
             span: object.span,
         });
     }
-    objects
+    (objects, meshes)
 }
 
 /// The warning for a color texture on a perfect mirror (reflection 1), whose

@@ -1,20 +1,40 @@
 //! Resolving object geometry: sizes must be positive, directions are
-//! checked and normalized, triangles must have an area.
+//! checked and normalized. (A `tr` line's zero-area check happens as it is
+//! read, on the written values; a model's faces are checked as it is read.)
 
 use super::checks::{self, Rule};
 use super::model::Shape;
-use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics};
+use crate::diagnostic::Diagnostics;
 use crate::format::desc::ShapeDesc;
+use crate::mesh::Placement;
 use glam::DVec3;
 
-/// Below this sine of the angle between two edges a triangle counts as flat.
-const FLAT_TRIANGLE_SINE: f64 = 1e-12;
+/// The checked geometry of an object line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Geometry {
+    /// A shape complete in itself.
+    Shape(Shape),
+    /// A run of `tr` lines: triangles `first .. first + count` of the desc.
+    Triangles {
+        /// First triangle of the run.
+        first: u32,
+        /// How many.
+        count: u32,
+    },
+    /// A `mesh` line: its model path (index into the desc's paths) and placement.
+    Model {
+        /// Index of the path in the desc's `mesh_paths`.
+        path: u32,
+        /// Where the model goes.
+        placement: Placement,
+    },
+}
 
-/// The shape of an object line, or `None` after reporting its errors.
-pub fn shape(desc: &ShapeDesc, diagnostics: &mut Diagnostics) -> Option<Shape> {
+/// The geometry of an object line, or `None` after reporting its errors.
+pub fn geometry(desc: &ShapeDesc, diagnostics: &mut Diagnostics) -> Option<Geometry> {
     let element = desc.element();
     let d = diagnostics;
-    match *desc {
+    let shape = match *desc {
         ShapeDesc::Sphere { center, diameter } => {
             let diameter = checks::number(d, element, "diameter", diameter, Rule::Positive)?;
             Some(Shape::Sphere {
@@ -58,23 +78,23 @@ pub fn shape(desc: &ShapeDesc, diagnostics: &mut Diagnostics) -> Option<Shape> {
                 height: height?,
             })
         }
-        ShapeDesc::Triangle { vertices, vertex_spans } => {
-            let vertices = vertices.map(DVec3::from_array);
-            if is_flat(vertices) {
-                let first = vertex_spans[0];
-                let last = vertex_spans[2];
-                let covering = first.to(last);
-                d.push(
-                    Diagnostic::error(
-                        DiagnosticKind::DegenerateTriangle,
-                        Some(covering),
-                        "triangle has zero area: its three vertices are on one line",
-                    )
-                    .with_help("move one vertex off the line through the other two"),
-                );
-                return None;
-            }
-            Some(Shape::Triangle { vertices })
+        ShapeDesc::Triangles { first, count } => return Some(Geometry::Triangles { first, count }),
+        ShapeDesc::Mesh {
+            path,
+            position,
+            orientation,
+            scale,
+        } => {
+            let orientation = checks::direction(d, element, "orientation", orientation);
+            let scale = checks::number(d, element, "scale", scale, Rule::Positive);
+            return Some(Geometry::Model {
+                path,
+                placement: Placement {
+                    position: DVec3::from_array(position.value),
+                    orientation: orientation?,
+                    scale: scale?,
+                },
+            });
         }
         ShapeDesc::Square { center, normal, side } => {
             let normal = checks::direction(d, element, "normal", normal);
@@ -85,28 +105,7 @@ pub fn shape(desc: &ShapeDesc, diagnostics: &mut Diagnostics) -> Option<Shape> {
                 side: side?,
             })
         }
-    }
+    };
+    shape.map(Geometry::Shape)
 }
 
-/// True when the triangle has (numerically) no area.
-fn is_flat([a, b, c]: [DVec3; 3]) -> bool {
-    let first = b - a;
-    let second = c - a;
-    let scale = first.length() * second.length();
-    let area = first.cross(second).length();
-    !(scale > 0.0 && area.is_finite() && area > FLAT_TRIANGLE_SINE * scale)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn flat_triangles() {
-        let v = |x: f64, y: f64, z: f64| DVec3::new(x, y, z);
-        assert!(!is_flat([v(0., 0., 0.), v(1., 0., 0.), v(0., 1., 0.)]));
-        assert!(is_flat([v(0., 0., 0.), v(1., 1., 1.), v(2., 2., 2.)]));
-        assert!(is_flat([v(1., 2., 3.), v(1., 2., 3.), v(0., 1., 0.)]));
-        assert!(!is_flat([v(0., 0., 0.), v(1e-3, 0., 0.), v(0., 1e-3, 0.)]));
-    }
-}

@@ -58,7 +58,7 @@ fn random_scene(rng: &mut Rng, count: usize, extent: f32, offset: Vec3, size: f3
     // An axis-aligned triangle and an exact duplicate: flat boxes and ties.
     let a = offset + Vec3::new(-size, 0.0, -size);
     let flat = Shape::Triangle(Triangle::new(a, a + Vec3::X * 2.0 * size, a + Vec3::Z * 2.0 * size));
-    shapes.push(flat);
+    shapes.push(flat.clone());
     shapes.push(flat);
     shapes
 }

@@ -1,6 +1,6 @@
-//! The stages import one way: `diagnostic` (spans, kinds, suggestions) is a
-//! leaf, the parse stage (`format/`) builds on it alone, the resolve stage
-//! (`scene/`) on both. A `use` pointing the other way is a seam coming
+//! The stages import one way: `diagnostic` (spans, kinds, suggestions) and
+//! `mesh` (triangle storage, the OBJ reader) are leaves, the parse stage
+//! (`format/`) builds on them alone, the resolve stage (`scene/`) on those. A `use` pointing the other way is a seam coming
 //! apart, so this reads the sources and says which file holds it.
 
 use std::path::{Path, PathBuf};
@@ -53,17 +53,22 @@ fn diagnostics_import_nothing_else_of_the_crate() {
 }
 
 #[test]
-fn the_parse_stage_imports_only_diagnostics() {
+fn meshes_import_nothing_else_of_the_crate() {
+    assert_eq!(imports_outside("mesh", &["mesh"]), Vec::<String>::new());
+}
+
+#[test]
+fn the_parse_stage_imports_only_diagnostics_and_meshes() {
     assert_eq!(
-        imports_outside("format", &["diagnostic", "format"]),
+        imports_outside("format", &["diagnostic", "mesh", "format"]),
         Vec::<String>::new()
     );
 }
 
 #[test]
-fn the_resolve_stage_imports_only_the_parse_stage_and_diagnostics() {
+fn the_resolve_stage_imports_only_the_parse_stage_diagnostics_and_meshes() {
     assert_eq!(
-        imports_outside("scene", &["diagnostic", "format", "scene"]),
+        imports_outside("scene", &["diagnostic", "format", "mesh", "scene"]),
         Vec::<String>::new()
     );
 }

@@ -96,6 +96,7 @@ fn rays_leaving_a_surface_do_not_hit_it_again() {
             &Hit {
                 t,
                 shape: 0,
+                primitive: 0,
                 part,
                 extra,
             },
@@ -174,6 +175,7 @@ fn mirror_rays_inside_a_sphere_travel_a_chord() {
             &Hit {
                 t,
                 shape: 0,
+                primitive: 0,
                 part,
                 extra,
             },

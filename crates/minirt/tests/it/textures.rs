@@ -159,7 +159,7 @@ struct Case {
     direction: DVec3,
     texture_line: &'static str,
     object_line: &'static str,
-    shape: model::Shape,
+    shape: TestShape,
     texture: TextureKind,
 }
 
@@ -186,7 +186,7 @@ fn base_colors(case: &Case, pipeline: Pipeline) -> Vec<Option<Vec3>> {
         Pipeline::SurfaceOnly => {
             let scene = hand_scene(case.texture).build();
             let texturing = Texturing::new(&scene);
-            let shape = minirt::render::prepared::shape_of(&case.shape);
+            let shape = case.shape.prepared();
             let mut colors = Vec::new();
             for y in 0..HEIGHT {
                 for x in 0..WIDTH {
@@ -198,6 +198,7 @@ fn base_colors(case: &Case, pipeline: Pipeline) -> Vec<Option<Vec3>> {
                         let hit = Hit {
                             t,
                             shape: 0,
+                            primitive: 0,
                             part,
                             extra,
                         };
@@ -219,7 +220,7 @@ fn base_colors(case: &Case, pipeline: Pipeline) -> Vec<Option<Vec3>> {
                     specular: model::Material::DEFAULT_SPECULAR,
                     shininess: model::Material::DEFAULT_SHININESS,
                 })
-                .object(case.shape, Rgb::WHITE)
+                .shape(case.shape, Rgb::WHITE)
                 .with_material(model::MaterialId(0))
                 .with_texture(TextureId(0))
                 .build();
@@ -330,10 +331,10 @@ fn sphere_case() -> Case {
         direction: (-eye).normalize(),
         texture_line: "TF coords coords.png",
         object_line: "sp 0,0,0 2",
-        shape: model::Shape::Sphere {
+        shape: TestShape::Model(model::Shape::Sphere {
             center: DVec3::ZERO,
             radius: 1.0,
-        },
+        }),
         texture: COORDS,
     }
 }
@@ -369,7 +370,7 @@ fn check_triangle_mapping(pipeline: Pipeline) {
         direction: DVec3::NEG_Z,
         texture_line: "TF coords coords.png",
         object_line: "tr -1.2,-1,0 1.3,-0.9,0.2 0.1,1.1,-0.3",
-        shape: model::Shape::Triangle { vertices: [a, b, c] },
+        shape: TestShape::Triangle([a, b, c]),
         texture: COORDS,
     };
     let checked = assert_red_green(&case, pipeline, |ray| {
@@ -434,7 +435,7 @@ fn check_cylinder_mapping(pipeline: Pipeline) {
         direction: DVec3::new(0.0, -0.1, -1.0).normalize(),
         texture_line: "TF coords coords.png",
         object_line: "cy 0,0,0 0,1,0 2 2",
-        shape: unit_cylinder(),
+        shape: TestShape::Model(unit_cylinder()),
         texture: COORDS,
     };
     let checked = assert_red_green(&case, pipeline, |ray| {
@@ -464,10 +465,10 @@ fn check_plane_mapping(pipeline: Pipeline) {
         direction: DVec3::new(0.1, -0.8, -1.0).normalize(),
         texture_line: "TF coords coords.png 4",
         object_line: "pl 0,-1,0 0,1,0",
-        shape: model::Shape::Plane {
+        shape: TestShape::Model(model::Shape::Plane {
             point: DVec3::new(0.0, -1.0, 0.0),
             normal: DVec3::Y,
-        },
+        }),
         texture: TextureKind::Image {
             image: ImageId(0),
             scale: 4.0,
@@ -507,10 +508,10 @@ fn check_uv_checker_on_sphere(pipeline: Pipeline) {
         direction: (-eye).normalize(),
         texture_line: "TUC cells 255,0,0 0,255,0 6",
         object_line: "sp 0,0,0 2",
-        shape: model::Shape::Sphere {
+        shape: TestShape::Model(model::Shape::Sphere {
             center: DVec3::ZERO,
             radius: 1.0,
-        },
+        }),
         texture: TextureKind::UvChecker {
             even: RED,
             odd: GREEN,
@@ -548,7 +549,7 @@ fn check_uv_checker_on_cylinder(pipeline: Pipeline) {
         direction: DVec3::new(0.0, -0.1, -1.0).normalize(),
         texture_line: "TUC cells 255,0,0 0,255,0 4",
         object_line: "cy 0,0,0 0,1,0 2 2",
-        shape: unit_cylinder(),
+        shape: TestShape::Model(unit_cylinder()),
         texture: TextureKind::UvChecker {
             even: RED,
             odd: GREEN,
@@ -596,10 +597,10 @@ fn check_solid_checker_on_boundary_plane(pipeline: Pipeline) {
             direction: DVec3::new(0.0, -0.7, -1.0).normalize(),
             texture_line: "TC cubes 255,0,0 0,255,0 1",
             object_line,
-            shape: model::Shape::Plane {
+            shape: TestShape::Model(model::Shape::Plane {
                 point: DVec3::ZERO,
                 normal,
-            },
+            }),
             texture: TextureKind::Checker {
                 even: RED,
                 odd: GREEN,
@@ -635,49 +636,77 @@ fn rendered_solid_checker_on_a_plane_lying_on_cell_boundaries_is_clean() {
 // ------------------------------------------------------------------ bumps
 
 /// The same shapes as resolved model values.
-fn model_shapes() -> Vec<model::Shape> {
+fn model_shapes() -> Vec<TestShape> {
     let d = DVec3::new;
     vec![
-        model::Shape::Sphere {
+        TestShape::Model(model::Shape::Sphere {
             center: DVec3::ZERO,
             radius: 1.0,
-        },
-        model::Shape::Plane {
+        }),
+        TestShape::Model(model::Shape::Plane {
             point: d(0.0, -1.0, 0.0),
             normal: DVec3::Y,
-        },
-        model::Shape::Cylinder {
+        }),
+        TestShape::Model(model::Shape::Cylinder {
             center: DVec3::ZERO,
             axis: d(0.3, 1.0, 0.0).normalize(),
             radius: 0.8,
             height: 1.8,
-        },
-        model::Shape::Cone {
+        }),
+        TestShape::Model(model::Shape::Cone {
             apex: d(0.0, 1.0, 0.0),
             axis: d(0.0, -1.0, 0.2).normalize(),
             radius: 1.0,
             height: 2.0,
-        },
-        model::Shape::Triangle {
-            vertices: [d(-1.5, -1.0, 0.0), d(1.5, -1.0, 0.3), d(0.0, 1.3, -0.2)],
-        },
-        model::Shape::Square {
+        }),
+        TestShape::Triangle([d(-1.5, -1.0, 0.0), d(1.5, -1.0, 0.3), d(0.0, 1.3, -0.2)]),
+        TestShape::Model(model::Shape::Square {
             center: DVec3::ZERO,
             normal: d(0.2, 0.3, 1.0).normalize(),
             side: 2.0,
-        },
+        }),
     ]
+}
+
+/// A shape as these tests write it: a model shape, or a triangle (which the
+/// model keeps as a mesh of one, like a `tr` line).
+#[derive(Debug, Clone, Copy)]
+enum TestShape {
+    Model(model::Shape),
+    Triangle([DVec3; 3]),
+}
+
+impl TestShape {
+    /// The render shape, as the prepare stage makes it.
+    fn prepared(self) -> minirt::geometry::Shape {
+        let scene = SceneBuilder::new().shape(self, Rgb::WHITE).build();
+        minirt::render::prepared::shape_of(&scene.objects[0].shape, &scene.meshes)
+    }
+}
+
+/// Adding a [`TestShape`] to a scene.
+trait AddShape {
+    fn shape(self, shape: TestShape, color: Rgb) -> Self;
+}
+
+impl AddShape for SceneBuilder {
+    fn shape(self, shape: TestShape, color: Rgb) -> Self {
+        match shape {
+            TestShape::Model(shape) => self.object(shape, color),
+            TestShape::Triangle(vertices) => self.triangle(vertices, color),
+        }
+    }
 }
 
 /// For every pixel of a 48×36 view that hits `shape`: the normal facing the
 /// viewer and the bumped one.
-fn bumped_normals(shape: &model::Shape, bump_image: Image) -> Vec<(Vec3, Vec3)> {
+fn bumped_normals(shape: &TestShape, bump_image: Image) -> Vec<(Vec3, Vec3)> {
     let scene = hand_scene(COORDS)
         .image(bump_image)
         .bump("bump", ImageId(1), 3.0)
         .build();
     let texturing = Texturing::new(&scene);
-    let shape = minirt::render::prepared::shape_of(shape);
+    let shape = shape.prepared();
     let eye = DVec3::new(0.5, 1.5, 4.0);
     let direction = DVec3::new(-0.1, -0.35, -1.0).normalize();
     let mut normals = Vec::new();
@@ -693,6 +722,7 @@ fn bumped_normals(shape: &model::Shape, bump_image: Image) -> Vec<(Vec3, Vec3)> 
             let hit = Hit {
                 t,
                 shape: 0,
+                primitive: 0,
                 part,
                 extra,
             };
@@ -771,7 +801,7 @@ fn a_noisy_bump_image_tilts_every_shape_normal_and_keeps_it_unit() {
 }
 
 /// `shape` lit by one light, rendered at 48×36, with the bump image or none.
-fn render_lit(shape: &model::Shape, bump_image: Option<Image>) -> Film {
+fn render_lit(shape: &TestShape, bump_image: Option<Image>) -> Film {
     let scene = hand_scene(COORDS)
         .camera(DVec3::new(0.5, 1.5, 4.0), DVec3::new(-0.1, -0.35, -1.0), 60.0)
         .resolution(48, 36)
@@ -781,9 +811,9 @@ fn render_lit(shape: &model::Shape, bump_image: Option<Image>) -> Film {
         Some(image) => scene
             .image(image)
             .bump("bump", ImageId(1), 3.0)
-            .object(*shape, Rgb([200, 180, 160]))
+            .shape(*shape, Rgb([200, 180, 160]))
             .with_bump(BumpId(0)),
-        None => scene.object(*shape, Rgb([200, 180, 160])),
+        None => scene.shape(*shape, Rgb([200, 180, 160])),
     };
     render_scene(&scene.build())
 }

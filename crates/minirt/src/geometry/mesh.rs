@@ -1,0 +1,269 @@
+//! A triangle mesh ready for rays: the shared [`TriangleMesh`] (positions,
+//! normals, (u, v), index triples) with a BVH of its own over its
+//! triangles. The scene's BVH sees the whole mesh as one shape; a hit
+//! names the triangle in [`Hit::primitive`].
+//!
+//! Each triangle is intersected with the same watertight test as a `tr`
+//! ([`Triangle`]), from its three indexed corners, so a flat face renders
+//! exactly like the `tr` line with the same vertices. Where its face has
+//! vertex normals, the shading normal is their barycentric blend (the
+//! geometric normal still decides sides and where secondary rays start);
+//! where it has `vt`, those give (u, v) and the tangent frame follows the
+//! (u, v) gradient over the face.
+
+use super::bvh::{Bvh, Visit};
+use super::{Aabb, Hit, Ray, SurfacePoint, Triangle, TriangleRay, UvMapping};
+use crate::mesh::TriangleMesh;
+use glam::{Vec2, Vec3};
+use std::sync::Arc;
+
+/// A mesh with its BVH. Shared (`Arc`) by every shape that uses it.
+pub struct Mesh {
+    data: Arc<TriangleMesh>,
+    bvh: Bvh,
+    /// Position indices of each triangle, in BVH leaf order.
+    ordered: Vec<[u32; 3]>,
+    /// For each entry of `ordered`, its triangle index in `data`.
+    ordered_ids: Vec<u32>,
+    /// Box around every triangle (`None` without triangles).
+    bounds: Option<Aabb>,
+}
+
+impl std::fmt::Debug for Mesh {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Mesh")
+            .field("triangles", &self.data.triangle_count())
+            .field("bvh_nodes", &self.bvh.node_count())
+            .finish()
+    }
+}
+
+impl PartialEq for Mesh {
+    fn eq(&self, other: &Mesh) -> bool {
+        self.data == other.data
+    }
+}
+
+impl Mesh {
+    /// Builds the BVH over `data`'s triangles (shared, not copied).
+    pub fn new(data: Arc<TriangleMesh>) -> Mesh {
+        let boxes: Vec<Aabb> = (0..data.triangle_count())
+            .map(|k| Triangle { vertices: data.corners(k) }.bounds())
+            .collect();
+        let bounds = boxes.iter().copied().reduce(Aabb::union);
+        let (bvh, order) = Bvh::build(&boxes);
+        drop(boxes);
+        let ordered = order.iter().map(|&k| data.triangles[k as usize]).collect();
+        Mesh {
+            data,
+            bvh,
+            ordered,
+            ordered_ids: order,
+            bounds,
+        }
+    }
+
+    /// The mesh's triangles and vertices.
+    pub fn data(&self) -> &Arc<TriangleMesh> {
+        &self.data
+    }
+
+    /// Bounding box of every triangle; `None` for a mesh without any.
+    pub fn bounds(&self) -> Option<Aabb> {
+        self.bounds
+    }
+
+    /// The triangle at `position` in leaf order.
+    #[inline(always)]
+    fn leaf_triangle(&self, position: usize) -> Triangle {
+        let positions = &self.data.positions;
+        Triangle {
+            vertices: self.ordered[position].map(|index| positions[index as usize]),
+        }
+    }
+
+    /// The triangle with index `k` in the mesh.
+    #[inline]
+    fn triangle(&self, k: usize) -> Triangle {
+        Triangle {
+            vertices: self.data.corners(k),
+        }
+    }
+
+    /// Nearest hit in `(t_min, t_max)`: distance, triangle index and the
+    /// barycentrics of its second and third corners. Ties go to the lower
+    /// triangle index, as they do between shapes.
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, frame: &TriangleRay, t_min: f32, t_max: f32) -> Option<(f32, u32, Vec2)> {
+        let mut best: Option<(f32, u32, Vec2)> = None;
+        self.bvh.traverse(ray, t_max, |first, count, limit| {
+            let mut limit = limit;
+            for position in first..first + count {
+                let search = best.map_or(t_max, |(t, _, _)| super::next_above(t).min(t_max));
+                if let Some((t, barycentrics)) = self.leaf_triangle(position).intersect_with(ray, frame, t_min, search) {
+                    let id = self.ordered_ids[position];
+                    let better = match best {
+                        Some((best_t, best_id, _)) => t < best_t || (t == best_t && id < best_id),
+                        None => true,
+                    };
+                    if better {
+                        best = Some((t, id, barycentrics));
+                        limit = super::next_above(t).min(t_max);
+                    }
+                }
+            }
+            Visit::Continue(limit)
+        });
+        best
+    }
+
+    /// True when any triangle is hit in `(t_min, t_max)`.
+    #[inline]
+    pub fn occludes(&self, ray: &Ray, frame: &TriangleRay, t_min: f32, t_max: f32) -> bool {
+        let mut found = false;
+        self.bvh.traverse(ray, t_max, |first, count, limit| {
+            if (first..first + count).any(|position| {
+                self.leaf_triangle(position)
+                    .intersect_with(ray, frame, t_min, t_max)
+                    .is_some()
+            }) {
+                found = true;
+                Visit::Stop
+            } else {
+                Visit::Continue(limit)
+            }
+        });
+        found
+    }
+
+    /// The point and the outward geometric normal at `hit` (as a `tr` gives them).
+    #[inline]
+    pub fn point_and_normal(&self, hit: &Hit) -> (Vec3, Vec3) {
+        self.triangle(hit.primitive as usize).point_and_normal(hit)
+    }
+
+    /// The normal to shade with at `hit`: the blend of the face's vertex
+    /// normals where it has them, else `geometric`.
+    #[inline]
+    pub fn shading_normal(&self, hit: &Hit, geometric: Vec3) -> Vec3 {
+        let Some([na, nb, nc]) = self.data.corner_normals(hit.primitive as usize) else {
+            return geometric;
+        };
+        let (u, v) = (hit.extra.x, hit.extra.y);
+        let blend = na * (1.0 - u - v) + nb * u + nc * v;
+        blend.try_normalize().unwrap_or(geometric)
+    }
+
+    /// Full surface information at `hit`: the `tr` surface, with the face's
+    /// `vt` as (u, v) and the tangent frame along their gradient when it has them.
+    pub fn surface(&self, hit: &Hit) -> SurfacePoint {
+        let k = hit.primitive as usize;
+        let triangle = self.triangle(k);
+        let mut surface = triangle.surface(hit);
+        if let Some([ta, tb, tc]) = self.data.corner_uvs(k) {
+            let (u, v) = (hit.extra.x, hit.extra.y);
+            surface.uv = ta * (1.0 - u - v) + tb * u + tc * v;
+            if let Some((tangent, bitangent)) = uv_frame(triangle.vertices, [ta, tb, tc], surface.normal) {
+                surface.tangent = tangent;
+                surface.bitangent = bitangent;
+            }
+            surface.mapping = UvMapping::Unit;
+        }
+        surface
+    }
+}
+
+/// The unit directions of increasing u and v over a face whose corners
+/// `p` carry texture coordinates `t`, kept in the face's plane; `None` when
+/// the (u, v) do not span the face.
+fn uv_frame(p: [Vec3; 3], t: [Vec2; 3], normal: Vec3) -> Option<(Vec3, Vec3)> {
+    let (edge1, edge2) = (p[1] - p[0], p[2] - p[0]);
+    let (duv1, duv2) = (t[1] - t[0], t[2] - t[0]);
+    let determinant = duv1.x * duv2.y - duv2.x * duv1.y;
+    if determinant.abs() < 1e-12 || !determinant.is_finite() {
+        return None;
+    }
+    let inverse = 1.0 / determinant;
+    let along_u = (edge1 * duv2.y - edge2 * duv1.y) * inverse;
+    let along_v = (edge2 * duv1.x - edge1 * duv2.x) * inverse;
+    let flatten = |d: Vec3| (d - normal * d.dot(normal)).try_normalize();
+    Some((flatten(along_u)?, flatten(along_v)?))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::NO_INDEX;
+
+    fn quad() -> TriangleMesh {
+        TriangleMesh {
+            positions: vec![Vec3::ZERO, Vec3::X, Vec3::new(1.0, 1.0, 0.0), Vec3::Y],
+            normals: vec![Vec3::new(-1.0, 0.0, 1.0).normalize(), Vec3::new(1.0, 0.0, 1.0).normalize()],
+            uvs: vec![Vec2::ZERO, Vec2::new(2.0, 0.0), Vec2::new(2.0, 2.0), Vec2::new(0.0, 2.0)],
+            triangles: vec![[0, 1, 2], [0, 2, 3]],
+            normal_triangles: vec![[0, 1, 1], [NO_INDEX; 3]],
+            uv_triangles: vec![[0, 1, 2], [0, 2, 3]],
+        }
+    }
+
+    fn down_at(x: f32, y: f32) -> Ray {
+        Ray {
+            origin: Vec3::new(x, y, 5.0),
+            direction: Vec3::NEG_Z,
+        }
+    }
+
+    fn hit(mesh: &Mesh, ray: &Ray) -> Hit {
+        let (t, primitive, extra) = mesh
+            .intersect(ray, &TriangleRay::new(ray.direction), 0.0, f32::INFINITY)
+            .expect("a hit");
+        Hit {
+            t,
+            shape: 0,
+            primitive,
+            part: 0,
+            extra,
+        }
+    }
+
+    #[test]
+    fn hits_name_the_triangle_and_blend_its_normals() {
+        let mesh = Mesh::new(Arc::new(quad()));
+        let lower = hit(&mesh, &down_at(0.9, 0.1));
+        assert_eq!((lower.t, lower.primitive), (5.0, 0));
+        let shading = mesh.shading_normal(&lower, Vec3::Z);
+        assert!(shading.x > 0.5, "near the +x corners the blend leans to +x: {shading}");
+        let upper = hit(&mesh, &down_at(0.1, 0.9));
+        assert_eq!(upper.primitive, 1);
+        assert_eq!(mesh.shading_normal(&upper, Vec3::Z), Vec3::Z, "a face without normals is flat");
+        assert!(!mesh.occludes(&down_at(2.0, 2.0), &TriangleRay::new(Vec3::NEG_Z), 0.0, 10.0));
+        assert!(mesh.occludes(&down_at(0.5, 0.6), &TriangleRay::new(Vec3::NEG_Z), 0.0, 10.0));
+    }
+
+    #[test]
+    fn texture_coordinates_come_from_vt_with_a_frame_along_them() {
+        let mesh = Mesh::new(Arc::new(quad()));
+        let upper = hit(&mesh, &down_at(0.25, 0.75));
+        let surface = mesh.surface(&upper);
+        assert!((surface.uv - Vec2::new(0.5, 1.5)).length() < 1e-5, "{}", surface.uv);
+        assert!((surface.tangent - Vec3::X).length() < 1e-5);
+        assert!((surface.bitangent - Vec3::Y).length() < 1e-5);
+        assert_eq!(mesh.point_and_normal(&upper), (surface.point, surface.normal));
+    }
+
+    #[test]
+    fn a_flat_mesh_triangle_is_a_tr() {
+        let corners = [Vec3::new(-1.0, -1.0, 0.2), Vec3::new(1.5, -0.5, 0.0), Vec3::new(0.0, 1.2, -0.3)];
+        let mesh = Mesh::new(Arc::new(TriangleMesh::from_triangles([corners])));
+        let single = Triangle { vertices: corners };
+        let ray = Ray {
+            origin: Vec3::new(0.1, 0.2, 4.0),
+            direction: Vec3::new(0.01, -0.02, -1.0).normalize(),
+        };
+        let frame = TriangleRay::new(ray.direction);
+        let (t, _, extra) = mesh.intersect(&ray, &frame, 0.0, f32::INFINITY).unwrap();
+        assert_eq!(Some((t, extra)), single.intersect(&ray, 0.0, f32::INFINITY));
+        let h = hit(&mesh, &ray);
+        assert_eq!(mesh.surface(&h), single.surface(&h));
+    }
+}
