@@ -58,7 +58,33 @@ pub struct ObjError {
 
 /// Reads the OBJ model in `bytes`.
 pub fn read_obj(bytes: &[u8]) -> Result<ObjModel, ObjError> {
-    let mut reader = Reader::default();
+    read_obj_within(bytes, Limits::default())
+}
+
+/// How much a model may hold.
+#[derive(Debug, Clone, Copy)]
+struct Limits {
+    /// Most `v`, and separately `vt` and `vn`.
+    vertices: usize,
+    /// Most triangles.
+    triangles: usize,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            vertices: MAX_OBJ_VERTICES,
+            triangles: MAX_OBJ_TRIANGLES,
+        }
+    }
+}
+
+/// [`read_obj`] with other limits (small ones, in tests).
+fn read_obj_within(bytes: &[u8], limits: Limits) -> Result<ObjModel, ObjError> {
+    let mut reader = Reader {
+        limits,
+        ..Reader::default()
+    };
     for (index, raw) in bytes.split(|&b| b == b'\n').enumerate() {
         let number = u32::try_from(index + 1).unwrap_or(u32::MAX);
         let raw = raw.strip_suffix(b"\r").unwrap_or(raw);
@@ -172,6 +198,7 @@ struct Reader {
     corners: Vec<Corner>,
     /// The number of the line being read.
     line_number: u32,
+    limits: Limits,
 }
 
 const STATEMENTS: &str = "`v`, `vt`, `vn`, `f` (and `o`, `g`, `s`, `usemtl`, `mtllib`, which are ignored)";
@@ -185,7 +212,7 @@ impl Reader {
         match keyword.text {
             "v" => {
                 let values = numbers(keyword, fields, 3, &[3, 4, 6], "a vertex `v x y z`")?;
-                check_count(keyword, self.model.positions.len(), "vertices (`v`)")?;
+                check_count(keyword, self.model.positions.len(), self.limits.vertices, "vertices (`v`)")?;
                 self.model.positions.push(DVec3::new(values[0], values[1], values[2]));
             }
             "vn" => {
@@ -195,12 +222,17 @@ impl Reader {
                     return Err(Fault::new(keyword, "this normal has zero length")
                         .help("write a direction such as `vn 0 1 0`, or leave the faces' normals out"));
                 }
-                check_count(keyword, self.model.normals.len(), "normals (`vn`)")?;
+                check_count(keyword, self.model.normals.len(), self.limits.vertices, "normals (`vn`)")?;
                 self.model.normals.push(normal);
             }
             "vt" => {
                 let values = numbers(keyword, fields, 1, &[1, 2, 3], "texture coordinates `vt u v`")?;
-                check_count(keyword, self.model.uvs.len(), "texture coordinates (`vt`)")?;
+                check_count(
+                    keyword,
+                    self.model.uvs.len(),
+                    self.limits.vertices,
+                    "texture coordinates (`vt`)",
+                )?;
                 self.model
                     .uvs
                     .push(Vec2::new(values[0] as f32, values.get(1).copied().unwrap_or(0.0) as f32));
@@ -256,10 +288,13 @@ impl Reader {
                 self.model.first_degenerate_line.get_or_insert(self.line_number);
                 continue;
             }
-            if self.model.triangles.len() >= MAX_OBJ_TRIANGLES {
+            if self.model.triangles.len() >= self.limits.triangles {
                 return Err(Fault::new(
                     keyword,
-                    format!("the model has more than {MAX_OBJ_TRIANGLES} triangles, the most minirt reads"),
+                    format!(
+                        "the model has more than {} triangles, the most minirt reads",
+                        self.limits.triangles
+                    ),
                 ));
             }
             let kept = self.model.triangles.len();
@@ -364,12 +399,12 @@ fn numbers<'a>(
     Ok(values)
 }
 
-/// The error for one more item beyond [`MAX_OBJ_VERTICES`].
-fn check_count(keyword: Field<'_>, count: usize, what: &str) -> Result<(), Fault> {
-    if count >= MAX_OBJ_VERTICES {
+/// The error for one more item beyond `limit` (see [`MAX_OBJ_VERTICES`]).
+fn check_count(keyword: Field<'_>, count: usize, limit: usize, what: &str) -> Result<(), Fault> {
+    if count >= limit {
         return Err(Fault::new(
             keyword,
-            format!("the model has more than {MAX_OBJ_VERTICES} {what}, the most minirt reads"),
+            format!("the model has more than {limit} {what}, the most minirt reads"),
         ));
     }
     Ok(())
@@ -431,6 +466,18 @@ mod tests {
         assert_eq!(error("\u{e9}t\u{e9} 1\n"), (1, 1, 3, "unknown OBJ statement `\u{e9}t\u{e9}`".to_string()));
         let garbage = read_obj(&[0x80, 0xff, b'\n']).unwrap_err();
         assert_eq!((garbage.line, garbage.column), (1, 1));
+    }
+
+    #[test]
+    fn models_beyond_the_limits_are_refused_where_they_cross_them() {
+        let small = Limits {
+            vertices: 3,
+            triangles: 1,
+        };
+        let over = read_obj_within(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n", small).unwrap_err();
+        assert_eq!((over.line, over.message.as_str()), (4, "the model has more than 3 vertices (`v`), the most minirt reads"));
+        let faces = read_obj_within(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 3 2 1\n", small).unwrap_err();
+        assert_eq!((faces.line, faces.message.as_str()), (5, "the model has more than 1 triangles, the most minirt reads"));
     }
 
     #[test]

@@ -109,12 +109,10 @@ impl<'a> SurfaceHit<'a> {
         };
         let geometric_normal = face_towards(outward, -ray.direction);
         // A smooth mesh face shades with its blended vertex normal, turned
-        // to the viewer's side with the geometric one; everything else with
-        // the geometric normal. A bump map tilts whichever it is.
-        let shading_normal = match shape.shading_normal(&hit, outward) {
-            smooth if geometric_normal == outward => smooth,
-            smooth => -smooth,
-        };
+        // to the side the facing geometric normal is on (vertex normals say
+        // nothing of the faces' winding); everything else with the geometric
+        // normal. A bump map tilts whichever it is.
+        let shading_normal = face_towards(shape.shading_normal(&hit, outward), geometric_normal);
         let normal = match (look.bump, &surface) {
             (Some(bump), Some(surface)) => scene.texturing.bump(bump, surface, shading_normal),
             _ => shading_normal,

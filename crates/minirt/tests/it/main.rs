@@ -8,6 +8,7 @@ mod determinism;
 mod example_scenes;
 mod golden;
 mod layers;
+mod meshes;
 mod lights_on_surfaces;
 mod parse_errors;
 mod peer_scenes;
