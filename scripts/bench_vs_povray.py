@@ -174,9 +174,8 @@ def rt_to_pov(rt, samples):
     return "\n".join(out) + "\n"
 
 
-def torus_mesh(rings, segments):
-    """A rippled torus on a floor as `tr` lines and as a POV-Ray mesh2.
-    Triangles: 2 * rings * segments."""
+def torus_vertices(rings, segments):
+    """The rippled torus's vertices and faces (index triples)."""
     major, minor = 4.0, 1.3
     verts = []
     for i in range(rings):
@@ -197,6 +196,13 @@ def torus_mesh(rings, segments):
             d = i * segments + (j + 1) % segments
             faces.append((a, b, c))
             faces.append((a, c, d))
+    return verts, faces
+
+
+def torus_mesh(rings, segments):
+    """A rippled torus on a floor as `tr` lines and as a POV-Ray mesh2.
+    Triangles: 2 * rings * segments."""
+    verts, faces = torus_vertices(rings, segments)
     header = "A 0.2 255,255,255\nC 0,9,-13 0,-0.6,1 60 1 0 2\nL -10,15,-10 0.7 255,255,255\nL 10,12,-5 0.4 200,220,255\n"
     header += "pl 0,0,0 0,1,0 180,180,180\n"
     lines = [header]
@@ -212,6 +218,42 @@ def torus_mesh(rings, segments):
     pov.append(",".join(f"<{a},{b},{c}>" for a, b, c in faces))
     pov.append("} pigment { rgb <0.784,0.471,0.235> } finish { ambient 0.2 diffuse 0.9 specular 0.1 roughness 0.2 } }")
     return rt, "\n".join(pov) + "\n"
+
+
+def torus_obj(rings, segments):
+    """The torus of `torus_mesh` as an OBJ model with area-weighted vertex
+    normals, its `.rt` scene (one `mesh` line) and the POV-Ray scene with the
+    same mesh2 and the same normals."""
+    rt, pov = torus_mesh(rings, segments)
+    header = rt.split("tr ", 1)[0]
+    verts, faces = torus_vertices(rings, segments)
+    normals = [[0.0, 0.0, 0.0] for _ in verts]
+    for a, b, c in faces:
+        (ax, ay, az), (bx, by, bz), (cx, cy, cz) = verts[a], verts[b], verts[c]
+        ux, uy, uz, vx, vy, vz = bx - ax, by - ay, bz - az, cx - ax, cy - ay, cz - az
+        n = (uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx)
+        for k in (a, b, c):
+            acc = normals[k]
+            acc[0] += n[0]; acc[1] += n[1]; acc[2] += n[2]
+    unit = []
+    for x, y, z in normals:
+        length = math.sqrt(x * x + y * y + z * z) or 1.0
+        unit.append((x / length, y / length, z / length))
+    obj = ["# rippled torus: %d vertices, %d triangles" % (len(verts), len(faces))]
+    obj += ["v %.5f %.5f %.5f" % v for v in verts]
+    obj += ["vn %.5f %.5f %.5f" % n for n in unit]
+    obj += ["f %d//%d %d//%d %d//%d" % (a + 1, a + 1, b + 1, b + 1, c + 1, c + 1) for a, b, c in faces]
+    rt_obj = header + "mesh torus.obj 0,0,0 0,1,0 1 200,120,60\n"
+    pov_lines = pov.split("mesh2 {", 1)[0]
+    pov_obj = pov_lines + "mesh2 { vertex_vectors { %d," % len(verts)
+    pov_obj += ",".join("<%.5f,%.5f,%.5f>" % (-x, y, z) for x, y, z in verts)
+    pov_obj += "} normal_vectors { %d," % len(unit)
+    pov_obj += ",".join("<%.5f,%.5f,%.5f>" % (-x, y, z) for x, y, z in unit)
+    pov_obj += "} face_indices { %d," % len(faces)
+    pov_obj += ",".join("<%d,%d,%d>" % f for f in faces)
+    pov_obj += ("} pigment { rgb <0.784,0.471,0.235> } finish { ambient 0.2 diffuse 0.9 specular 0.1 "
+                "roughness 0.2 } }\n")
+    return "\n".join(obj) + "\n", rt_obj, pov_obj
 
 
 def timed(cmd):
@@ -292,7 +334,7 @@ def fixed_cost(runs, minirt, out_dir):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=5)
-    parser.add_argument("--only", help="typical, typical16, mesh, extra or tiny")
+    parser.add_argument("--only", help="typical, typical16, mesh, mesh-obj, extra or tiny")
     parser.add_argument("--baseline", help="a second minirt binary, run alternately too (A/B of a change)")
     parser.add_argument("--minirt", default="target/release/minirt")
     parser.add_argument("--keep", help="write scenes and pictures here instead of a temporary folder")
@@ -324,6 +366,12 @@ def main():
         rt = write("mesh.rt", rt_text)
         pov = write("mesh.pov", pov_text)
         compare("mesh-1M", rt, pov, 1, args.mesh_runs or args.runs, args.minirt, out_dir, 0.3, args.baseline)
+    if args.only in (None, "mesh-obj"):
+        obj_text, rt_text, pov_text = torus_obj(args.mesh_rings, args.mesh_segments)
+        write("torus.obj", obj_text)
+        rt = write("mesh-obj.rt", rt_text)
+        pov = write("mesh-obj.pov", pov_text)
+        compare("mesh-obj-1M", rt, pov, 1, args.mesh_runs or args.runs, args.minirt, out_dir, 0.15, args.baseline)
     if args.only in (None, "extra"):
         for name, text in extra_scenes():
             rt = write(name + ".rt", text)

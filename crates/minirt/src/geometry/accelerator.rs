@@ -8,7 +8,7 @@
 use super::bvh::{Bvh, Visit, PACKET_SIZE};
 use super::offset::MIN_DISTANCE;
 use super::{next_above, Hit, Ray, Shape, TriangleRay};
-use glam::{BVec4A, Vec4};
+use glam::{BVec4A, Vec2, Vec4};
 
 /// Shapes prepared for ray queries. Read-only once built; `Send + Sync`.
 #[derive(Debug, Clone)]
@@ -125,9 +125,28 @@ impl Accelerator {
         let limits = |nearest: &[Nearest; PACKET_SIZE]| Vec4::from_array(nearest.each_ref().map(Nearest::search_limit));
         self.bvh
             .traverse_packet(rays, limits(&nearest), |first, count, wanted| {
-                for lane in lanes(wanted) {
-                    for position in first..first + count {
-                        nearest[lane].consider(&self.ordered[position], self.ordered_index[position]);
+                for position in first..first + count {
+                    let index = self.ordered_index[position];
+                    if let Shape::Mesh(mesh) = &self.ordered[position] {
+                        // A mesh's own BVH is traversed as a packet too.
+                        let frames = nearest.each_ref().map(|lane| lane.frame);
+                        let search = std::array::from_fn(|lane| {
+                            if wanted & (1 << lane) != 0 {
+                                nearest[lane].search_limit()
+                            } else {
+                                f32::NEG_INFINITY
+                            }
+                        });
+                        let hits = mesh.intersect_packet(rays, &frames, MIN_DISTANCE, search);
+                        for (lane, found) in hits.into_iter().enumerate() {
+                            if let Some((t, primitive, extra)) = found {
+                                nearest[lane].offer((t, 0, extra, primitive), index);
+                            }
+                        }
+                        continue;
+                    }
+                    for lane in lanes(wanted) {
+                        nearest[lane].consider(&self.ordered[position], index);
                     }
                 }
                 limits(&nearest)
@@ -316,21 +335,26 @@ impl<'a> Nearest<'a> {
 
     #[inline]
     fn consider(&mut self, shape: &Shape, index: u32) {
-        let found = shape.intersect_primitive(self.ray, &self.frame, MIN_DISTANCE, self.search_limit());
-        if let Some((t, part, extra, primitive)) = found {
-            let better = match self.hit {
-                Some(best) => t < best.t || (t == best.t && (index, primitive) < (best.shape, best.primitive)),
-                None => true,
-            };
-            if better {
-                self.hit = Some(Hit {
-                    t,
-                    shape: index,
-                    primitive,
-                    part,
-                    extra,
-                });
-            }
+        if let Some(found) = shape.intersect_primitive(self.ray, &self.frame, MIN_DISTANCE, self.search_limit()) {
+            self.offer(found, index);
+        }
+    }
+
+    /// Takes `(t, part, extra, primitive)` on shape `index` if it beats the hit so far.
+    #[inline]
+    fn offer(&mut self, (t, part, extra, primitive): (f32, u8, Vec2, u32), index: u32) {
+        let better = match self.hit {
+            Some(best) => t < best.t || (t == best.t && (index, primitive) < (best.shape, best.primitive)),
+            None => true,
+        };
+        if better {
+            self.hit = Some(Hit {
+                t,
+                shape: index,
+                primitive,
+                part,
+                extra,
+            });
         }
     }
 }

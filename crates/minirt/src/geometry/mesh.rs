@@ -11,11 +11,14 @@
 //! where it has `vt`, those give (u, v) and the tangent frame follows the
 //! (u, v) gradient over the face.
 
-use super::bvh::{Bvh, Visit};
+use super::bvh::{Bvh, Visit, PACKET_SIZE};
 use super::{Aabb, Hit, Ray, SurfacePoint, Triangle, TriangleRay, UvMapping};
 use crate::mesh::TriangleMesh;
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 use std::sync::Arc;
+
+/// A hit on a mesh: distance, triangle index, barycentrics of its second and third corners.
+pub type MeshHit = (f32, u32, Vec2);
 
 /// A mesh with its BVH. Shared (`Arc`) by every shape that uses it.
 pub struct Mesh {
@@ -94,8 +97,8 @@ impl Mesh {
     /// barycentrics of its second and third corners. Ties go to the lower
     /// triangle index, as they do between shapes.
     #[inline]
-    pub fn intersect(&self, ray: &Ray, frame: &TriangleRay, t_min: f32, t_max: f32) -> Option<(f32, u32, Vec2)> {
-        let mut best: Option<(f32, u32, Vec2)> = None;
+    pub fn intersect(&self, ray: &Ray, frame: &TriangleRay, t_min: f32, t_max: f32) -> Option<MeshHit> {
+        let mut best: Option<MeshHit> = None;
         self.bvh.traverse(ray, t_max, |first, count, limit| {
             let mut limit = limit;
             for position in first..first + count {
@@ -113,6 +116,43 @@ impl Mesh {
                 }
             }
             Visit::Continue(limit)
+        });
+        best
+    }
+
+    /// [`Mesh::intersect`] for up to four coherent rays at once, traversing
+    /// the mesh's BVH as a packet: ray `i` is cast when its `limits[i]` is
+    /// not negative, and gets exactly the answer `intersect` gives it with
+    /// `t_max = limits[i]`.
+    #[inline]
+    pub fn intersect_packet(
+        &self,
+        rays: &[Ray; PACKET_SIZE],
+        frames: &[TriangleRay; PACKET_SIZE],
+        t_min: f32,
+        limits: [f32; PACKET_SIZE],
+    ) -> [Option<MeshHit>; PACKET_SIZE] {
+        let mut best: [Option<MeshHit>; PACKET_SIZE] = [None; PACKET_SIZE];
+        let mut search = limits;
+        self.bvh.traverse_packet(rays, Vec4::from_array(limits), |first, count, wanted| {
+            for lane in (0..PACKET_SIZE).filter(|&lane| wanted & (1 << lane) != 0) {
+                for position in first..first + count {
+                    let found = self.leaf_triangle(position)
+                        .intersect_with(&rays[lane], &frames[lane], t_min, search[lane]);
+                    if let Some((t, barycentrics)) = found {
+                        let id = self.ordered_ids[position];
+                        let better = match best[lane] {
+                            Some((best_t, best_id, _)) => t < best_t || (t == best_t && id < best_id),
+                            None => true,
+                        };
+                        if better {
+                            best[lane] = Some((t, id, barycentrics));
+                            search[lane] = super::next_above(t).min(limits[lane]);
+                        }
+                    }
+                }
+            }
+            Vec4::from_array(search)
         });
         best
     }
@@ -249,6 +289,22 @@ mod tests {
         assert!((surface.tangent - Vec3::X).length() < 1e-5);
         assert!((surface.bitangent - Vec3::Y).length() < 1e-5);
         assert_eq!(mesh.point_and_normal(&upper), (surface.point, surface.normal));
+    }
+
+    #[test]
+    fn packets_give_each_ray_its_own_answer() {
+        let mesh = Mesh::new(Arc::new(quad()));
+        let rays = [down_at(0.9, 0.1), down_at(0.1, 0.9), down_at(3.0, 3.0), down_at(0.5, 0.5)];
+        let frames = rays.map(|ray| TriangleRay::new(ray.direction));
+        let limits = [f32::INFINITY, 4.0, f32::INFINITY, -1.0];
+        let packet = mesh.intersect_packet(&rays, &frames, 0.0, limits);
+        for lane in 0..4 {
+            let alone = (limits[lane] >= 0.0)
+                .then(|| mesh.intersect(&rays[lane], &frames[lane], 0.0, limits[lane]))
+                .flatten();
+            assert_eq!(packet[lane], alone, "lane {lane}");
+        }
+        assert!(packet[0].is_some() && packet[1].is_none());
     }
 
     #[test]
