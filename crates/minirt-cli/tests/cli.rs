@@ -71,6 +71,42 @@ fn check_accepts_a_valid_scene_and_summarises_it() {
 }
 
 #[test]
+fn check_counts_tr_lines_one_by_one_and_a_model_as_one_object_with_its_triangles() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    std::fs::write(
+        dir.path().join("quad.obj"),
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n",
+    )
+    .expect("model written");
+    let text = format!(
+        "{SMALL_SCENE}tr 0,0,0 1,0,0 0,1,0 9,9,9\ntr 0,0,1 1,0,1 0,1,1 9,9,9\ntr 0,0,2 1,0,2 0,1,2 9,9,8\n\
+         mesh quad.obj 0,0,0 0,1,0 1 9,9,9\nmesh quad.obj 0,2,0 0,1,0 1 9,9,9\n"
+    );
+    write_scene(dir.path(), "mesh.rt", &text);
+    let out = minirt(&["check", "mesh.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let summary = stdout(&out);
+    assert!(
+        summary.contains("7 objects (1 sphere, 1 plane, 3 triangles, 2 meshes of 4 triangles)"),
+        "{summary}"
+    );
+}
+
+#[test]
+fn a_malformed_model_is_reported_at_its_own_line_with_a_note_at_the_mesh_line() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    std::fs::write(dir.path().join("bad.obj"), "v 0 0 0\nv 1 0 0\nf 1 2 9\n").expect("model written");
+    write_scene(dir.path(), "bad.rt", &format!("{SMALL_SCENE}mesh bad.obj 0,0,0 0,1,0 1 9,9,9\n"));
+    let out = minirt(&["render", "bad.rt", "-o", "bad.png"], dir.path());
+    assert_eq!(out.status.code(), Some(1));
+    let report = stderr(&out);
+    assert!(report.contains("bad.obj:3:7: error: vertex index 9 is out of range: 2 read so far"), "{report}");
+    assert!(report.contains("3 | f 1 2 9"), "{report}");
+    assert!(report.contains("bad.rt:6:1: note: in the model read by this `mesh` line"), "{report}");
+    assert_eq!(outputs_in(dir.path()), ["bad.obj"]);
+}
+
+#[test]
 fn check_points_at_a_typo_with_a_suggestion() {
     let dir = tempfile::tempdir().expect("tempdir");
     let scene = SMALL_SCENE.replace("sp 0,0,0", "sph 0,0,0");

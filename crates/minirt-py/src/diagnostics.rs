@@ -85,7 +85,8 @@ impl PyDiagnostic {
                 Severity::Warning => "warning",
             },
             kind: kind_name(diagnostic.kind),
-            file: file.to_string(),
+            // A model's error points into the model file (its note, at the `mesh` line).
+            file: diagnostic.file.as_ref().map_or(file, |other| other.name.as_str()).to_string(),
             line: diagnostic.span.map(|span| span.line),
             column: diagnostic.span.map(|span| span.column),
             length: diagnostic.span.map(|span| span.len),
