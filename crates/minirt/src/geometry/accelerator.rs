@@ -225,10 +225,17 @@ impl Accelerator {
                 }
             }));
             self.bvh.traverse_packet(rays, limits, |first, count, wanted| {
-                for lane in lanes(wanted) {
-                    let leaf = &self.ordered[first..first + count];
-                    if let Some(position) = leaf.iter().position(|shape| blocks(lane, shape)) {
-                        found[lane] = Some(self.ordered_index[first + position]);
+                for position in first..first + count {
+                    let open = wanted & !blocked_mask(&found);
+                    let index = self.ordered_index[position];
+                    let shape = &self.ordered[position];
+                    let newly = match shape {
+                        // A mesh's own BVH is traversed as a packet too.
+                        Shape::Mesh(mesh) => mesh.occludes_packet(rays, &frames, MIN_DISTANCE, t_max, open),
+                        _ => lane_mask(std::array::from_fn(|lane| open & (1 << lane) != 0 && blocks(lane, shape))),
+                    };
+                    for lane in lanes(newly) {
+                        found[lane] = Some(index);
                     }
                 }
                 // A blocked ray is done: no box passes a negative limit.

@@ -157,6 +157,45 @@ impl Mesh {
         best
     }
 
+    /// [`Mesh::occludes`] for up to four coherent rays at once (shadow rays
+    /// of neighbouring points): ray `i` is tested up to `t_max[i]` when bit
+    /// `i` of `cast` is set. Returns the mask of those blocked, each exactly
+    /// as `occludes` answers it.
+    #[inline]
+    pub fn occludes_packet(
+        &self,
+        rays: &[Ray; PACKET_SIZE],
+        frames: &[TriangleRay; PACKET_SIZE],
+        t_min: f32,
+        t_max: [f32; PACKET_SIZE],
+        cast: u32,
+    ) -> u32 {
+        let mut blocked = 0u32;
+        let limits = |blocked: u32| {
+            Vec4::from_array(std::array::from_fn(|lane| {
+                if cast & !blocked & (1 << lane) != 0 {
+                    t_max[lane]
+                } else {
+                    f32::NEG_INFINITY
+                }
+            }))
+        };
+        self.bvh.traverse_packet(rays, limits(0), |first, count, wanted| {
+            let open = wanted & !blocked;
+            for lane in (0..PACKET_SIZE).filter(|&lane| open & (1 << lane) != 0) {
+                if (first..first + count).any(|position| {
+                    self.leaf_triangle(position)
+                        .intersect_with(&rays[lane], &frames[lane], t_min, t_max[lane])
+                        .is_some()
+                }) {
+                    blocked |= 1 << lane;
+                }
+            }
+            limits(blocked)
+        });
+        blocked & cast
+    }
+
     /// True when any triangle is hit in `(t_min, t_max)`.
     #[inline]
     pub fn occludes(&self, ray: &Ray, frame: &TriangleRay, t_min: f32, t_max: f32) -> bool {
@@ -305,6 +344,11 @@ mod tests {
             assert_eq!(packet[lane], alone, "lane {lane}");
         }
         assert!(packet[0].is_some() && packet[1].is_none());
+        let t_max = [10.0, 10.0, 10.0, 3.0];
+        let blocked = mesh.occludes_packet(&rays, &frames, 0.0, t_max, 0b1101);
+        let alone = (0..4).filter(|&lane| 0b1101 & (1 << lane) != 0 && mesh.occludes(&rays[lane], &frames[lane], 0.0, t_max[lane]));
+        assert_eq!(blocked, alone.fold(0, |mask, lane| mask | 1 << lane));
+        assert_eq!(blocked, 0b0001);
     }
 
     #[test]
