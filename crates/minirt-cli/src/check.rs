@@ -64,7 +64,11 @@ pub fn summary(scene: &Scene) -> String {
         .iter()
         .filter(|k| k.2 > 0)
         .map(|&(one, many, n)| match one {
-            "mesh" => format!("{} of {}", count(n, one, many), count(mesh_triangles, "triangle", "triangles")),
+            "mesh" => format!(
+                "{} of {}",
+                count(n, one, many),
+                count(mesh_triangles, "triangle", "triangles")
+            ),
             _ => count(n, one, many),
         })
         .collect();

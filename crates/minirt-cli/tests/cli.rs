@@ -96,13 +96,23 @@ fn check_counts_tr_lines_one_by_one_and_a_model_as_one_object_with_its_triangles
 fn a_malformed_model_is_reported_at_its_own_line_with_a_note_at_the_mesh_line() {
     let dir = tempfile::tempdir().expect("tempdir");
     std::fs::write(dir.path().join("bad.obj"), "v 0 0 0\nv 1 0 0\nf 1 2 9\n").expect("model written");
-    write_scene(dir.path(), "bad.rt", &format!("{SMALL_SCENE}mesh bad.obj 0,0,0 0,1,0 1 9,9,9\n"));
+    write_scene(
+        dir.path(),
+        "bad.rt",
+        &format!("{SMALL_SCENE}mesh bad.obj 0,0,0 0,1,0 1 9,9,9\n"),
+    );
     let out = minirt(&["render", "bad.rt", "-o", "bad.png"], dir.path());
     assert_eq!(out.status.code(), Some(1));
     let report = stderr(&out);
-    assert!(report.contains("bad.obj:3:7: error: vertex index 9 is out of range: 2 read so far"), "{report}");
+    assert!(
+        report.contains("bad.obj:3:7: error: vertex index 9 is out of range: 2 read so far"),
+        "{report}"
+    );
     assert!(report.contains("3 | f 1 2 9"), "{report}");
-    assert!(report.contains("bad.rt:6:1: note: in the model read by this `mesh` line"), "{report}");
+    assert!(
+        report.contains("bad.rt:6:1: note: in the model read by this `mesh` line"),
+        "{report}"
+    );
     assert_eq!(outputs_in(dir.path()), ["bad.obj"]);
 }
 

@@ -162,7 +162,15 @@ impl Printer<'_> {
 
     /// [`Printer::located`] for a span in another file, whose line text the
     /// diagnostic carries.
-    fn elsewhere(&self, out: &mut String, other: &OtherFile, span: Option<Span>, label: &str, style: Style, message: &str) {
+    fn elsewhere(
+        &self,
+        out: &mut String,
+        other: &OtherFile,
+        span: Option<Span>,
+        label: &str,
+        style: Style,
+        message: &str,
+    ) {
         let emphasis = self.palette.emphasis;
         let name = &other.name;
         let _ = match span {

@@ -64,7 +64,10 @@ impl SceneDesc<'_> {
                 if first + count == index && last.color.value == color.value && same_names() {
                     self.object_names.truncate(names.start as usize);
                     if let Some(last) = self.objects.last_mut() {
-                        last.shape = ShapeDesc::Triangles { first, count: count + 1 };
+                        last.shape = ShapeDesc::Triangles {
+                            first,
+                            count: count + 1,
+                        };
                     }
                     return;
                 }

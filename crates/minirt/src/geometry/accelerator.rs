@@ -48,7 +48,10 @@ impl Accelerator {
         let ordered_index: Vec<u32> = order.iter().map(|&k| bounded_index[k as usize]).collect();
         drop(order);
         drop(bounded_index);
-        let ordered = ordered_index.iter().map(|&index| shapes[index as usize].clone()).collect();
+        let ordered = ordered_index
+            .iter()
+            .map(|&index| shapes[index as usize].clone())
+            .collect();
         let has_triangles = shapes.iter().any(Shape::has_triangles);
         Accelerator {
             has_triangles,
@@ -232,7 +235,9 @@ impl Accelerator {
                     let newly = match shape {
                         // A mesh's own BVH is traversed as a packet too.
                         Shape::Mesh(mesh) => mesh.occludes_packet(rays, &frames, MIN_DISTANCE, t_max, open),
-                        _ => lane_mask(std::array::from_fn(|lane| open & (1 << lane) != 0 && blocks(lane, shape))),
+                        _ => lane_mask(std::array::from_fn(|lane| {
+                            open & (1 << lane) != 0 && blocks(lane, shape)
+                        })),
                     };
                     for lane in lanes(newly) {
                         found[lane] = Some(index);

@@ -51,7 +51,12 @@ impl Mesh {
     /// Builds the BVH over `data`'s triangles (shared, not copied).
     pub fn new(data: Arc<TriangleMesh>) -> Mesh {
         let boxes: Vec<Aabb> = (0..data.triangle_count())
-            .map(|k| Triangle { vertices: data.corners(k) }.bounds())
+            .map(|k| {
+                Triangle {
+                    vertices: data.corners(k),
+                }
+                .bounds()
+            })
             .collect();
         let bounds = boxes.iter().copied().reduce(Aabb::union);
         let (bvh, order) = Bvh::build(&boxes);
@@ -98,26 +103,14 @@ impl Mesh {
     /// triangle index, as they do between shapes.
     #[inline]
     pub fn intersect(&self, ray: &Ray, frame: &TriangleRay, t_min: f32, t_max: f32) -> Option<MeshHit> {
-        let mut best: Option<MeshHit> = None;
-        self.bvh.traverse(ray, t_max, |first, count, limit| {
-            let mut limit = limit;
+        let mut closest = Closest::new(t_max);
+        self.bvh.traverse(ray, t_max, |first, count, _| {
             for position in first..first + count {
-                let search = best.map_or(t_max, |(t, _, _)| super::next_above(t).min(t_max));
-                if let Some((t, barycentrics)) = self.leaf_triangle(position).intersect_with(ray, frame, t_min, search) {
-                    let id = self.ordered_ids[position];
-                    let better = match best {
-                        Some((best_t, best_id, _)) => t < best_t || (t == best_t && id < best_id),
-                        None => true,
-                    };
-                    if better {
-                        best = Some((t, id, barycentrics));
-                        limit = super::next_above(t).min(t_max);
-                    }
-                }
+                closest.test(self, position, ray, frame, t_min);
             }
-            Visit::Continue(limit)
+            Visit::Continue(closest.limit())
         });
-        best
+        closest.best
     }
 
     /// [`Mesh::intersect`] for up to four coherent rays at once, traversing
@@ -132,29 +125,17 @@ impl Mesh {
         t_min: f32,
         limits: [f32; PACKET_SIZE],
     ) -> [Option<MeshHit>; PACKET_SIZE] {
-        let mut best: [Option<MeshHit>; PACKET_SIZE] = [None; PACKET_SIZE];
-        let mut search = limits;
-        self.bvh.traverse_packet(rays, Vec4::from_array(limits), |first, count, wanted| {
-            for lane in (0..PACKET_SIZE).filter(|&lane| wanted & (1 << lane) != 0) {
-                for position in first..first + count {
-                    let found = self.leaf_triangle(position)
-                        .intersect_with(&rays[lane], &frames[lane], t_min, search[lane]);
-                    if let Some((t, barycentrics)) = found {
-                        let id = self.ordered_ids[position];
-                        let better = match best[lane] {
-                            Some((best_t, best_id, _)) => t < best_t || (t == best_t && id < best_id),
-                            None => true,
-                        };
-                        if better {
-                            best[lane] = Some((t, id, barycentrics));
-                            search[lane] = super::next_above(t).min(limits[lane]);
-                        }
+        let mut closest = limits.map(Closest::new);
+        self.bvh
+            .traverse_packet(rays, Vec4::from_array(limits), |first, count, wanted| {
+                for lane in (0..PACKET_SIZE).filter(|&lane| wanted & (1 << lane) != 0) {
+                    for position in first..first + count {
+                        closest[lane].test(self, position, &rays[lane], &frames[lane], t_min);
                     }
                 }
-            }
-            Vec4::from_array(search)
-        });
-        best
+                Vec4::from_array(closest.each_ref().map(Closest::limit))
+            });
+        closest.map(|lane| lane.best)
     }
 
     /// [`Mesh::occludes`] for up to four coherent rays at once (shadow rays
@@ -252,6 +233,44 @@ impl Mesh {
     }
 }
 
+/// The nearest triangle hit so far of one ray, with the lower-index rule for ties.
+struct Closest {
+    best: Option<MeshHit>,
+    t_max: f32,
+}
+
+impl Closest {
+    fn new(t_max: f32) -> Closest {
+        Closest { best: None, t_max }
+    }
+
+    /// The limit for further tests: just above the best distance, so that
+    /// hits at exactly that distance are still seen.
+    #[inline]
+    fn limit(&self) -> f32 {
+        self.best
+            .map_or(self.t_max, |(t, _, _)| super::next_above(t).min(self.t_max))
+    }
+
+    /// Tests the triangle at leaf `position` of `mesh`.
+    #[inline(always)]
+    fn test(&mut self, mesh: &Mesh, position: usize, ray: &Ray, frame: &TriangleRay, t_min: f32) {
+        let found = mesh
+            .leaf_triangle(position)
+            .intersect_with(ray, frame, t_min, self.limit());
+        if let Some((t, barycentrics)) = found {
+            let id = mesh.ordered_ids[position];
+            let better = match self.best {
+                Some((best_t, best_id, _)) => t < best_t || (t == best_t && id < best_id),
+                None => true,
+            };
+            if better {
+                self.best = Some((t, id, barycentrics));
+            }
+        }
+    }
+}
+
 /// The unit directions of increasing u and v over a face whose corners
 /// `p` carry texture coordinates `t`, kept in the face's plane; `None` when
 /// the (u, v) do not span the face.
@@ -277,8 +296,16 @@ mod tests {
     fn quad() -> TriangleMesh {
         TriangleMesh {
             positions: vec![Vec3::ZERO, Vec3::X, Vec3::new(1.0, 1.0, 0.0), Vec3::Y],
-            normals: vec![Vec3::new(-1.0, 0.0, 1.0).normalize(), Vec3::new(1.0, 0.0, 1.0).normalize()],
-            uvs: vec![Vec2::ZERO, Vec2::new(2.0, 0.0), Vec2::new(2.0, 2.0), Vec2::new(0.0, 2.0)],
+            normals: vec![
+                Vec3::new(-1.0, 0.0, 1.0).normalize(),
+                Vec3::new(1.0, 0.0, 1.0).normalize(),
+            ],
+            uvs: vec![
+                Vec2::ZERO,
+                Vec2::new(2.0, 0.0),
+                Vec2::new(2.0, 2.0),
+                Vec2::new(0.0, 2.0),
+            ],
             triangles: vec![[0, 1, 2], [0, 2, 3]],
             normal_triangles: vec![[0, 1, 1], [NO_INDEX; 3]],
             uv_triangles: vec![[0, 1, 2], [0, 2, 3]],
@@ -314,7 +341,11 @@ mod tests {
         assert!(shading.x > 0.5, "near the +x corners the blend leans to +x: {shading}");
         let upper = hit(&mesh, &down_at(0.1, 0.9));
         assert_eq!(upper.primitive, 1);
-        assert_eq!(mesh.shading_normal(&upper, Vec3::Z), Vec3::Z, "a face without normals is flat");
+        assert_eq!(
+            mesh.shading_normal(&upper, Vec3::Z),
+            Vec3::Z,
+            "a face without normals is flat"
+        );
         assert!(!mesh.occludes(&down_at(2.0, 2.0), &TriangleRay::new(Vec3::NEG_Z), 0.0, 10.0));
         assert!(mesh.occludes(&down_at(0.5, 0.6), &TriangleRay::new(Vec3::NEG_Z), 0.0, 10.0));
     }
@@ -333,7 +364,12 @@ mod tests {
     #[test]
     fn packets_give_each_ray_its_own_answer() {
         let mesh = Mesh::new(Arc::new(quad()));
-        let rays = [down_at(0.9, 0.1), down_at(0.1, 0.9), down_at(3.0, 3.0), down_at(0.5, 0.5)];
+        let rays = [
+            down_at(0.9, 0.1),
+            down_at(0.1, 0.9),
+            down_at(3.0, 3.0),
+            down_at(0.5, 0.5),
+        ];
         let frames = rays.map(|ray| TriangleRay::new(ray.direction));
         let limits = [f32::INFINITY, 4.0, f32::INFINITY, -1.0];
         let packet = mesh.intersect_packet(&rays, &frames, 0.0, limits);
@@ -346,14 +382,19 @@ mod tests {
         assert!(packet[0].is_some() && packet[1].is_none());
         let t_max = [10.0, 10.0, 10.0, 3.0];
         let blocked = mesh.occludes_packet(&rays, &frames, 0.0, t_max, 0b1101);
-        let alone = (0..4).filter(|&lane| 0b1101 & (1 << lane) != 0 && mesh.occludes(&rays[lane], &frames[lane], 0.0, t_max[lane]));
+        let alone = (0..4)
+            .filter(|&lane| 0b1101 & (1 << lane) != 0 && mesh.occludes(&rays[lane], &frames[lane], 0.0, t_max[lane]));
         assert_eq!(blocked, alone.fold(0, |mask, lane| mask | 1 << lane));
         assert_eq!(blocked, 0b0001);
     }
 
     #[test]
     fn a_flat_mesh_triangle_is_a_tr() {
-        let corners = [Vec3::new(-1.0, -1.0, 0.2), Vec3::new(1.5, -0.5, 0.0), Vec3::new(0.0, 1.2, -0.3)];
+        let corners = [
+            Vec3::new(-1.0, -1.0, 0.2),
+            Vec3::new(1.5, -0.5, 0.0),
+            Vec3::new(0.0, 1.2, -0.3),
+        ];
         let mesh = Mesh::new(Arc::new(TriangleMesh::from_triangles([corners])));
         let single = Triangle { vertices: corners };
         let ray = Ray {

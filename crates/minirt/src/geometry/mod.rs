@@ -164,7 +164,9 @@ impl Shape {
             Shape::Cylinder(cylinder) => cylinder
                 .intersect(ray, t_min, t_max)
                 .map(|(t, part)| whole((t, part, Vec2::ZERO))),
-            Shape::Cone(cone) => cone.intersect(ray, t_min, t_max).map(|(t, part)| whole((t, part, Vec2::ZERO))),
+            Shape::Cone(cone) => cone
+                .intersect(ray, t_min, t_max)
+                .map(|(t, part)| whole((t, part, Vec2::ZERO))),
             Shape::Triangle(triangle) => triangle
                 .intersect_with(ray, frame, t_min, t_max)
                 .map(|(t, barycentrics)| (t, 0, barycentrics, 0)),

@@ -87,30 +87,37 @@ impl TriangleMesh {
     /// The vertex normals of triangle `k`, when its face has them.
     #[inline]
     pub fn corner_normals(&self, k: usize) -> Option<[Vec3; 3]> {
-        let indices = self.normal_triangles.get(k)?;
-        if indices[0] == NO_INDEX {
-            return None;
-        }
-        Some(indices.map(|index| self.normals[index as usize]))
+        corner_values(&self.normal_triangles, &self.normals, k)
     }
 
     /// The (u, v) of triangle `k`'s corners, when its face has them.
     #[inline]
     pub fn corner_uvs(&self, k: usize) -> Option<[Vec2; 3]> {
-        let indices = self.uv_triangles.get(k)?;
-        if indices[0] == NO_INDEX {
-            return None;
-        }
-        Some(indices.map(|index| self.uvs[index as usize]))
+        corner_values(&self.uv_triangles, &self.uvs, k)
     }
 
     /// The smallest and largest coordinates of the vertices the triangles
     /// use; `None` for a mesh without triangles.
     pub fn extent(&self) -> Option<(Vec3, Vec3)> {
-        let mut corners = self.triangles.iter().flatten().map(|&index| self.positions[index as usize]);
+        let mut corners = self
+            .triangles
+            .iter()
+            .flatten()
+            .map(|&index| self.positions[index as usize]);
         let first = corners.next()?;
         Some(corners.fold((first, first), |(low, high), p| (low.min(p), high.max(p))))
     }
+}
+
+/// The values at triangle `k`'s corners through an attribute's index
+/// triples (empty, or [`NO_INDEX`] for a face without the attribute: `None`).
+#[inline]
+fn corner_values<T: Copy>(triangles: &[[u32; 3]], values: &[T], k: usize) -> Option<[T; 3]> {
+    let indices = triangles.get(k)?;
+    if indices[0] == NO_INDEX {
+        return None;
+    }
+    Some(indices.map(|index| values[index as usize]))
 }
 
 #[cfg(test)]

@@ -212,7 +212,12 @@ impl Reader {
         match keyword.text {
             "v" => {
                 let values = numbers(keyword, fields, 3, &[3, 4, 6], "a vertex `v x y z`")?;
-                check_count(keyword, self.model.positions.len(), self.limits.vertices, "vertices (`v`)")?;
+                check_count(
+                    keyword,
+                    self.model.positions.len(),
+                    self.limits.vertices,
+                    "vertices (`v`)",
+                )?;
                 self.model.positions.push(DVec3::new(values[0], values[1], values[2]));
             }
             "vn" => {
@@ -222,7 +227,12 @@ impl Reader {
                     return Err(Fault::new(keyword, "this normal has zero length")
                         .help("write a direction such as `vn 0 1 0`, or leave the faces' normals out"));
                 }
-                check_count(keyword, self.model.normals.len(), self.limits.vertices, "normals (`vn`)")?;
+                check_count(
+                    keyword,
+                    self.model.normals.len(),
+                    self.limits.vertices,
+                    "normals (`vn`)",
+                )?;
                 self.model.normals.push(normal);
             }
             "vt" => {
@@ -233,9 +243,10 @@ impl Reader {
                     self.limits.vertices,
                     "texture coordinates (`vt`)",
                 )?;
-                self.model
-                    .uvs
-                    .push(Vec2::new(values[0] as f32, values.get(1).copied().unwrap_or(0.0) as f32));
+                self.model.uvs.push(Vec2::new(
+                    values[0] as f32,
+                    values.get(1).copied().unwrap_or(0.0) as f32,
+                ));
             }
             "f" => self.face(keyword, fields)?,
             "o" | "g" | "s" | "usemtl" | "mtllib" => {}
@@ -279,7 +290,10 @@ impl Reader {
             fault.end = last.start + last.text.len();
             return Err(fault.help("write `f a b c` with three or more vertex indices"));
         }
-        let form = form.unwrap_or(CornerForm { uv: false, normal: false });
+        let form = form.unwrap_or(CornerForm {
+            uv: false,
+            normal: false,
+        });
         for k in 1..self.corners.len() - 1 {
             let triangle = [self.corners[0], self.corners[k], self.corners[k + 1]];
             let corners = triangle.map(|c| self.model.positions[c.position as usize]);
@@ -299,7 +313,12 @@ impl Reader {
             }
             let kept = self.model.triangles.len();
             self.model.triangles.push(triangle.map(|c| c.position));
-            add_attribute(&mut self.model.normal_triangles, kept, form.normal, triangle.map(|c| c.normal));
+            add_attribute(
+                &mut self.model.normal_triangles,
+                kept,
+                form.normal,
+                triangle.map(|c| c.normal),
+            );
             add_attribute(&mut self.model.uv_triangles, kept, form.uv, triangle.map(|c| c.uv));
         }
         Ok(())
@@ -359,7 +378,10 @@ fn resolve_index(field: Field<'_>, piece: &str, count: usize, what: &str) -> Res
     };
     match resolved {
         Some(index) if index >= 0 && (index as u64) < count as u64 => Ok(index as u32),
-        _ if written == 0 => Err(Fault::new(field, format!("{what} index 0 does not exist: OBJ counts from 1"))),
+        _ if written == 0 => Err(Fault::new(
+            field,
+            format!("{what} index 0 does not exist: OBJ counts from 1"),
+        )),
         _ => Err(Fault::new(
             field,
             format!("{what} index {written} is out of range: {count} read so far"),
@@ -389,10 +411,7 @@ fn numbers<'a>(
         }
     }
     if values.len() < min || !allowed.contains(&values.len()) {
-        let mut fault = Fault::new(
-            keyword,
-            format!("expected {syntax}, found {} number(s)", values.len()),
-        );
+        let mut fault = Fault::new(keyword, format!("expected {syntax}, found {} number(s)", values.len()));
         fault.end = last.start + last.text.len();
         return Err(fault);
     }
@@ -446,16 +465,28 @@ mod tests {
 
     #[test]
     fn errors_say_where() {
-        assert_eq!(error("v 0 0 0\nv 1 x 0\n"), (2, 5, 1, "`x` is not a number".to_string()));
+        assert_eq!(
+            error("v 0 0 0\nv 1 x 0\n"),
+            (2, 5, 1, "`x` is not a number".to_string())
+        );
         assert_eq!(error("v 0 0 nan\n").3, "`nan` is not a finite number");
-        assert_eq!(error("v 0 0\n"), (1, 1, 5, "expected a vertex `v x y z`, found 2 number(s)".to_string()));
+        assert_eq!(
+            error("v 0 0\n"),
+            (1, 1, 5, "expected a vertex `v x y z`, found 2 number(s)".to_string())
+        );
         assert_eq!(
             error("v 0 0 0\nv 1 0 0\nf 1 2 3\n"),
             (3, 7, 1, "vertex index 3 is out of range: 2 read so far".to_string())
         );
-        assert_eq!(error("v 0 0 0\nf 0 1 1\n").3, "vertex index 0 does not exist: OBJ counts from 1");
+        assert_eq!(
+            error("v 0 0 0\nf 0 1 1\n").3,
+            "vertex index 0 does not exist: OBJ counts from 1"
+        );
         assert_eq!(error("v 0 0 0\nv 1 0 0\nf 1 2\n").0, 3);
-        assert_eq!(error("v 0 0 0\nv 1 0 0\nf 1 2\n").3, "a face needs at least 3 corners, this one has 2");
+        assert_eq!(
+            error("v 0 0 0\nv 1 0 0\nf 1 2\n").3,
+            "a face needs at least 3 corners, this one has 2"
+        );
         assert_eq!(error("curv 0 1\n").3, "unknown OBJ statement `curv`");
         assert_eq!(error("vn 0 0 0\n").3, "this normal has zero length");
         assert_eq!(
@@ -463,7 +494,10 @@ mod tests {
             "this corner is written `v` but the face's first corner is `v//n`"
         );
         assert_eq!(error("v 0 0 0\nf 1/ 1/1/1/1 1\n").3, "`1/1/1/1` is not a face corner");
-        assert_eq!(error("\u{e9}t\u{e9} 1\n"), (1, 1, 3, "unknown OBJ statement `\u{e9}t\u{e9}`".to_string()));
+        assert_eq!(
+            error("\u{e9}t\u{e9} 1\n"),
+            (1, 1, 3, "unknown OBJ statement `\u{e9}t\u{e9}`".to_string())
+        );
         let garbage = read_obj(&[0x80, 0xff, b'\n']).unwrap_err();
         assert_eq!((garbage.line, garbage.column), (1, 1));
     }
@@ -475,9 +509,15 @@ mod tests {
             triangles: 1,
         };
         let over = read_obj_within(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n", small).unwrap_err();
-        assert_eq!((over.line, over.message.as_str()), (4, "the model has more than 3 vertices (`v`), the most minirt reads"));
+        assert_eq!(
+            (over.line, over.message.as_str()),
+            (4, "the model has more than 3 vertices (`v`), the most minirt reads")
+        );
         let faces = read_obj_within(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 3 2 1\n", small).unwrap_err();
-        assert_eq!((faces.line, faces.message.as_str()), (5, "the model has more than 1 triangles, the most minirt reads"));
+        assert_eq!(
+            (faces.line, faces.message.as_str()),
+            (5, "the model has more than 1 triangles, the most minirt reads")
+        );
     }
 
     #[test]

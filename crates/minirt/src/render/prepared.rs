@@ -192,38 +192,56 @@ mod tests {
             },
             &meshes,
         );
-        assert!(matches!(&mesh, Shape::Mesh(m) if Arc::ptr_eq(m.data(), &meshes[0])), "shared, not copied");
+        assert!(
+            matches!(&mesh, Shape::Mesh(m) if Arc::ptr_eq(m.data(), &meshes[0])),
+            "shared, not copied"
+        );
         assert_eq!(mesh.bounds().map(|b| b.max.x >= 3.0), Some(true));
-        let cone = shape_of(&scene::Shape::Cone {
-            apex: DVec3::ZERO,
-            axis: DVec3::NEG_Y,
-            radius: 1.0,
-            height: 4.0,
-        }, &[]);
+        let cone = shape_of(
+            &scene::Shape::Cone {
+                apex: DVec3::ZERO,
+                axis: DVec3::NEG_Y,
+                radius: 1.0,
+                height: 4.0,
+            },
+            &[],
+        );
         assert_eq!(cone, Shape::Cone(Cone::new(Vec3::ZERO, Vec3::NEG_Y, 1.0, 4.0)));
-        let cylinder = shape_of(&scene::Shape::Cylinder {
-            center: DVec3::ONE,
-            axis: DVec3::Z,
-            radius: 0.5,
-            height: 2.0,
-        }, &[]);
+        let cylinder = shape_of(
+            &scene::Shape::Cylinder {
+                center: DVec3::ONE,
+                axis: DVec3::Z,
+                radius: 0.5,
+                height: 2.0,
+            },
+            &[],
+        );
         assert_eq!(cylinder, Shape::Cylinder(Cylinder::new(Vec3::ONE, Vec3::Z, 0.5, 2.0)));
-        let plane = shape_of(&scene::Shape::Plane {
-            point: DVec3::ZERO,
-            normal: DVec3::NEG_Y,
-        }, &[]);
+        let plane = shape_of(
+            &scene::Shape::Plane {
+                point: DVec3::ZERO,
+                normal: DVec3::NEG_Y,
+            },
+            &[],
+        );
         assert!(plane.bounds().is_none() && !plane.is_sphere());
-        let sphere = shape_of(&scene::Shape::Sphere {
-            center: DVec3::ZERO,
-            radius: 2.0,
-        }, &[]);
+        let sphere = shape_of(
+            &scene::Shape::Sphere {
+                center: DVec3::ZERO,
+                radius: 2.0,
+            },
+            &[],
+        );
         assert!(sphere.is_sphere());
         assert_eq!(sphere.bounds().map(|b| b.max.x > 2.0 && b.max.x < 2.001), Some(true));
-        let square = shape_of(&scene::Shape::Square {
-            center: DVec3::ZERO,
-            normal: DVec3::Y,
-            side: 2.0,
-        }, &[]);
+        let square = shape_of(
+            &scene::Shape::Square {
+                center: DVec3::ZERO,
+                normal: DVec3::Y,
+                side: 2.0,
+            },
+            &[],
+        );
         assert_eq!(square, Shape::Square(Square::new(Vec3::ZERO, Vec3::Y, 2.0)));
     }
 }

@@ -4,8 +4,8 @@
 //! goes through [`Scene::from_str`] instead, with every check.
 
 use super::model::{
-    Ambient, BumpId, BumpMap, Camera, Image, ImageId, Light, Material, MaterialId, MeshId, MeshKind, Object, Resolution, Scene,
-    Shape, Texture, TextureId, TextureKind,
+    Ambient, BumpId, BumpMap, Camera, Image, ImageId, Light, Material, MaterialId, MeshId, MeshKind, Object,
+    Resolution, Scene, Shape, Texture, TextureId, TextureKind,
 };
 use crate::diagnostic::Span;
 use crate::format::Rgb;

@@ -84,7 +84,10 @@ fn objects(
         let mesh = match geometry {
             Geometry::Shape(_) => None,
             Geometry::Triangles { first, count } => {
-                let run = desc.triangles.get(first as usize..(first + count) as usize).unwrap_or(&[]);
+                let run = desc
+                    .triangles
+                    .get(first as usize..(first + count) as usize)
+                    .unwrap_or(&[]);
                 Some(TriangleMesh::from_triangles(
                     run.iter().map(|corners| corners.map(Vec3::from_array)),
                 ))

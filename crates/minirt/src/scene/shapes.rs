@@ -108,4 +108,3 @@ pub fn geometry(desc: &ShapeDesc, diagnostics: &mut Diagnostics) -> Option<Geome
     };
     shape.map(Geometry::Shape)
 }
-

@@ -54,8 +54,17 @@ const CUBE_OBJ: &str = "# cube\nv -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1
 
 /// The 12 triangles of [`CUBE_OBJ`] as `tr` lines, in the order fanning gives them.
 fn cube_as_tr_lines() -> String {
-    let v = ["-1,-1,-1", "1,-1,-1", "1,1,-1", "-1,1,-1", "-1,-1,1", "1,-1,1", "1,1,1", "-1,1,1"];
-    let quads = [[1, 2, 3, 4], [5, 8, 7, 6], [1, 5, 6, 2], [4, 3, 7, 8], [1, 4, 8, 5], [2, 6, 7, 3]];
+    let v = [
+        "-1,-1,-1", "1,-1,-1", "1,1,-1", "-1,1,-1", "-1,-1,1", "1,-1,1", "1,1,1", "-1,1,1",
+    ];
+    let quads = [
+        [1, 2, 3, 4],
+        [5, 8, 7, 6],
+        [1, 5, 6, 2],
+        [4, 3, 7, 8],
+        [1, 4, 8, 5],
+        [2, 6, 7, 3],
+    ];
     let mut lines = String::new();
     for q in quads {
         for k in 1..3 {
@@ -88,7 +97,10 @@ fn runs_of_alike_tr_lines_are_one_mesh_and_unlike_ones_are_not() {
     .scene;
     // The plane, the 12 cube lines, the sphere, then two triangles that differ in their material.
     assert_eq!(scene.objects.len(), 5);
-    assert_eq!(scene.meshes.iter().map(|m| m.triangle_count()).collect::<Vec<_>>(), [12, 1, 1]);
+    assert_eq!(
+        scene.meshes.iter().map(|m| m.triangle_count()).collect::<Vec<_>>(),
+        [12, 1, 1]
+    );
 }
 
 /// A UV sphere of radius 1 at the origin: `rings` × `segments` quads, with
@@ -134,7 +146,10 @@ fn vertex_normals_make_a_tessellated_sphere_look_like_the_analytic_one() {
     let smooth = rendered(&format!("{header}mesh smooth.obj 0,0,0 0,1,0 1 220,200,180\n"), &files);
     let flat = rendered(&format!("{header}mesh flat.obj 0,0,0 0,1,0 1 220,200,180\n"), &files);
     let (smooth_difference, flat_difference) = (mean_difference(&smooth, &analytic), mean_difference(&flat, &analytic));
-    assert!(smooth_difference <= 2.0, "smooth sphere differs by {smooth_difference:.3}");
+    assert!(
+        smooth_difference <= 2.0,
+        "smooth sphere differs by {smooth_difference:.3}"
+    );
     assert!(
         flat_difference > smooth_difference * 1.5,
         "the faceted sphere ({flat_difference:.3}) should differ more than the smooth one ({smooth_difference:.3})"
@@ -158,7 +173,12 @@ fn placement_turns_moves_and_scales_the_model_as_the_format_says() {
     }
     // Rendered: the same as the `tr` line with the predicted vertices.
     let v = |p: DVec3| format!("{},{},{}", p.x, p.y, p.z);
-    let by_hand = format!("{header}tr {} {} {} 255,255,255\n", v(expected[0]), v(expected[1]), v(expected[2]));
+    let by_hand = format!(
+        "{header}tr {} {} {} 255,255,255\n",
+        v(expected[0]),
+        v(expected[1]),
+        v(expected[2])
+    );
     let placed = render_scene(&scene);
     assert_eq!(placed.pixels, rendered(&by_hand, &[]).pixels);
     assert!(placed.pixels.iter().any(|p| p.x > 0.5), "the triangle is in view");
@@ -189,17 +209,32 @@ fn a_missing_model_is_an_error_at_the_mesh_line_naming_the_file() {
     assert_eq!(diagnostic.kind, DiagnosticKind::Asset);
     let span = diagnostic.span.unwrap();
     assert_eq!((span.line, span.column), (6, 6));
-    assert!(report.contains("mesh.rt:6:6: error: mesh model file `gone.obj`"), "{report}");
+    assert!(
+        report.contains("mesh.rt:6:6: error: mesh model file `gone.obj`"),
+        "{report}"
+    );
 }
 
 #[test]
 fn a_malformed_model_line_is_reported_in_the_model_with_a_note_at_the_mesh_line() {
     let cases: [(&str, (u32, u32), &str); 6] = [
         ("v 0 0 0\nv 1 zero 0\n", (2, 5), "`zero` is not a number"),
-        ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", (4, 7), "vertex index 4 is out of range: 3 read so far"),
-        ("v 0 0 0\nv 1 0 0\nf 1 2\n", (3, 1), "a face needs at least 3 corners, this one has 2"),
+        (
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n",
+            (4, 7),
+            "vertex index 4 is out of range: 3 read so far",
+        ),
+        (
+            "v 0 0 0\nv 1 0 0\nf 1 2\n",
+            (3, 1),
+            "a face needs at least 3 corners, this one has 2",
+        ),
         ("v 0 0 inf\n", (1, 7), "`inf` is not a finite number"),
-        ("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//2\n", (5, 13), "normal index 2 is out of range: 1 read so far"),
+        (
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//2\n",
+            (5, 13),
+            "normal index 2 is out of range: 1 read so far",
+        ),
         ("v 0 0 0\n\nl 1 2\n", (3, 1), "unknown OBJ statement `l`"),
     ];
     for (obj, (line, column), message) in cases {
@@ -209,12 +244,22 @@ fn a_malformed_model_line_is_reported_in_the_model_with_a_note_at_the_mesh_line(
         );
         let diagnostic = first_error(&error);
         assert_eq!(diagnostic.kind, DiagnosticKind::MalformedModel, "{report}");
-        assert_eq!(diagnostic.file.as_ref().map(|f| f.name.as_str()), Some("models/bad.obj"));
+        assert_eq!(
+            diagnostic.file.as_ref().map(|f| f.name.as_str()),
+            Some("models/bad.obj")
+        );
         let span = diagnostic.span.unwrap();
-        assert_eq!((span.line, span.column, diagnostic.message.as_str()), (line, column, message), "{report}");
+        assert_eq!(
+            (span.line, span.column, diagnostic.message.as_str()),
+            (line, column, message),
+            "{report}"
+        );
         let header = format!("models/bad.obj:{line}:{column}: error: {message}");
         assert!(report.contains(&header), "{report}");
-        assert!(report.contains("mesh.rt:7:1: note: in the model read by this `mesh` line"), "{report}");
+        assert!(
+            report.contains("mesh.rt:7:1: note: in the model read by this `mesh` line"),
+            "{report}"
+        );
     }
 }
 
@@ -246,7 +291,10 @@ fn faces_without_area_are_left_out_with_one_warning_per_mesh() {
 
 #[test]
 fn a_model_without_faces_and_bad_placements_are_errors() {
-    let (error, _) = refused(&format!("{HEADER}mesh p.obj 0,0,0 0,1,0 1 255,255,255\n"), &[("p.obj", b"v 0 0 0\n")]);
+    let (error, _) = refused(
+        &format!("{HEADER}mesh p.obj 0,0,0 0,1,0 1 255,255,255\n"),
+        &[("p.obj", b"v 0 0 0\n")],
+    );
     assert!(first_error(&error).message.contains("has no faces"));
     let (error, _) = refused(&format!("{HEADER}mesh p.obj 0,0,0 0,0,0 0 255,255,255\n"), &[]);
     let kinds: Vec<_> = error.errors().map(|d| d.kind).collect();
@@ -296,5 +344,8 @@ fn check_counts_and_bounds_of_a_mesh() {
     .scene;
     let mesh = &scene.meshes[0];
     assert_eq!(mesh.triangle_count(), 12);
-    assert_eq!(mesh.extent(), Some((Vec3::new(-0.5, 1.5, -0.5), Vec3::new(0.5, 2.5, 0.5))));
+    assert_eq!(
+        mesh.extent(),
+        Some((Vec3::new(-0.5, 1.5, -0.5), Vec3::new(0.5, 2.5, 0.5)))
+    );
 }
