@@ -223,7 +223,7 @@ impl Reader {
             "vn" => {
                 let values = numbers(keyword, fields, 3, &[3], "a normal `vn x y z`")?;
                 let normal = DVec3::new(values[0], values[1], values[2]);
-                if !(normal.length() > 0.0) {
+                if normal.length() == 0.0 {
                     return Err(Fault::new(keyword, "this normal has zero length")
                         .help("write a direction such as `vn 0 1 0`, or leave the faces' normals out"));
                 }
