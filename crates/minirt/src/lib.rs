@@ -76,6 +76,7 @@ pub mod format;
 pub mod geometry;
 pub mod io;
 pub mod maths;
+pub mod mesh;
 pub mod render;
 pub mod scene;
 

@@ -7,8 +7,8 @@
 
 use super::bvh::{Bvh, Visit, PACKET_SIZE};
 use super::offset::MIN_DISTANCE;
-use super::{Hit, Ray, Shape, TriangleRay};
-use glam::{BVec4A, Vec4};
+use super::{next_above, Hit, Ray, Shape, TriangleRay};
+use glam::{BVec4A, Vec2, Vec4};
 
 /// Shapes prepared for ray queries. Read-only once built; `Send + Sync`.
 #[derive(Debug, Clone)]
@@ -48,8 +48,11 @@ impl Accelerator {
         let ordered_index: Vec<u32> = order.iter().map(|&k| bounded_index[k as usize]).collect();
         drop(order);
         drop(bounded_index);
-        let ordered = ordered_index.iter().map(|&index| shapes[index as usize]).collect();
-        let has_triangles = shapes.iter().any(|shape| matches!(shape, Shape::Triangle(_)));
+        let ordered = ordered_index
+            .iter()
+            .map(|&index| shapes[index as usize].clone())
+            .collect();
+        let has_triangles = shapes.iter().any(Shape::has_triangles);
         Accelerator {
             has_triangles,
             shapes,
@@ -125,9 +128,28 @@ impl Accelerator {
         let limits = |nearest: &[Nearest; PACKET_SIZE]| Vec4::from_array(nearest.each_ref().map(Nearest::search_limit));
         self.bvh
             .traverse_packet(rays, limits(&nearest), |first, count, wanted| {
-                for lane in lanes(wanted) {
-                    for position in first..first + count {
-                        nearest[lane].consider(&self.ordered[position], self.ordered_index[position]);
+                for position in first..first + count {
+                    let index = self.ordered_index[position];
+                    if let Shape::Mesh(mesh) = &self.ordered[position] {
+                        // A mesh's own BVH is traversed as a packet too.
+                        let frames = nearest.each_ref().map(|lane| lane.frame);
+                        let search = std::array::from_fn(|lane| {
+                            if wanted & (1 << lane) != 0 {
+                                nearest[lane].search_limit()
+                            } else {
+                                f32::NEG_INFINITY
+                            }
+                        });
+                        let hits = mesh.intersect_packet(rays, &frames, MIN_DISTANCE, search);
+                        for (lane, found) in hits.into_iter().enumerate() {
+                            if let Some((t, primitive, extra)) = found {
+                                nearest[lane].offer((t, 0, extra, primitive), index);
+                            }
+                        }
+                        continue;
+                    }
+                    for lane in lanes(wanted) {
+                        nearest[lane].consider(&self.ordered[position], index);
                     }
                 }
                 limits(&nearest)
@@ -148,7 +170,7 @@ impl Accelerator {
     /// same for any hint; only the speed changes.
     pub fn occluded_with_hint(&self, ray: &Ray, t_max: f32, hint: &mut u32) -> bool {
         let frame = self.frame(ray);
-        let blocks = |shape: &Shape| shape.intersect_with(ray, &frame, MIN_DISTANCE, t_max).is_some();
+        let blocks = |shape: &Shape| shape.blocks(ray, &frame, MIN_DISTANCE, t_max);
         let mut found = self.blocked_outside_bvh(*hint, blocks);
         if found.is_none() {
             self.bvh.traverse(ray, t_max, |first, count, limit| {
@@ -190,11 +212,7 @@ impl Accelerator {
             return blocked;
         }
         let frames = rays.each_ref().map(|ray| self.frame(ray));
-        let blocks = |lane: usize, shape: &Shape| {
-            shape
-                .intersect_with(&rays[lane], &frames[lane], MIN_DISTANCE, t_max[lane])
-                .is_some()
-        };
+        let blocks = |lane: usize, shape: &Shape| shape.blocks(&rays[lane], &frames[lane], MIN_DISTANCE, t_max[lane]);
         let mut found = [None; PACKET_SIZE];
         for lane in lanes(cast) {
             found[lane] = self.blocked_outside_bvh(*hint, |shape| blocks(lane, shape));
@@ -210,10 +228,19 @@ impl Accelerator {
                 }
             }));
             self.bvh.traverse_packet(rays, limits, |first, count, wanted| {
-                for lane in lanes(wanted) {
-                    let leaf = &self.ordered[first..first + count];
-                    if let Some(position) = leaf.iter().position(|shape| blocks(lane, shape)) {
-                        found[lane] = Some(self.ordered_index[first + position]);
+                for position in first..first + count {
+                    let open = wanted & !blocked_mask(&found);
+                    let index = self.ordered_index[position];
+                    let shape = &self.ordered[position];
+                    let newly = match shape {
+                        // A mesh's own BVH is traversed as a packet too.
+                        Shape::Mesh(mesh) => mesh.occludes_packet(rays, &frames, MIN_DISTANCE, t_max, open),
+                        _ => lane_mask(std::array::from_fn(|lane| {
+                            open & (1 << lane) != 0 && blocks(lane, shape)
+                        })),
+                    };
+                    for lane in lanes(newly) {
+                        found[lane] = Some(index);
                     }
                 }
                 // A blocked ray is done: no box passes a negative limit.
@@ -254,7 +281,7 @@ impl Accelerator {
     pub fn occluded_linear(&self, ray: &Ray, t_max: f32) -> bool {
         self.shapes
             .iter()
-            .any(|shape| shape.intersect(ray, MIN_DISTANCE, t_max).is_some())
+            .any(|shape| shape.blocks(ray, &TriangleRay::new(ray.direction), MIN_DISTANCE, t_max))
     }
 }
 
@@ -320,30 +347,27 @@ impl<'a> Nearest<'a> {
 
     #[inline]
     fn consider(&mut self, shape: &Shape, index: u32) {
-        if let Some((t, part, extra)) = shape.intersect_with(self.ray, &self.frame, MIN_DISTANCE, self.search_limit()) {
-            let better = match self.hit {
-                Some(best) => t < best.t || (t == best.t && index < best.shape),
-                None => true,
-            };
-            if better {
-                self.hit = Some(Hit {
-                    t,
-                    shape: index,
-                    part,
-                    extra,
-                });
-            }
+        if let Some(found) = shape.intersect_primitive(self.ray, &self.frame, MIN_DISTANCE, self.search_limit()) {
+            self.offer(found, index);
         }
     }
-}
 
-/// The smallest f32 above the positive finite `t` (`t` itself for ∞).
-#[inline]
-fn next_above(t: f32) -> f32 {
-    if t.is_finite() && t >= 0.0 {
-        f32::from_bits(t.to_bits() + 1)
-    } else {
-        t
+    /// Takes `(t, part, extra, primitive)` on shape `index` if it beats the hit so far.
+    #[inline]
+    fn offer(&mut self, (t, part, extra, primitive): (f32, u8, Vec2, u32), index: u32) {
+        let better = match self.hit {
+            Some(best) => t < best.t || (t == best.t && (index, primitive) < (best.shape, best.primitive)),
+            None => true,
+        };
+        if better {
+            self.hit = Some(Hit {
+                t,
+                shape: index,
+                primitive,
+                part,
+                extra,
+            });
+        }
     }
 }
 

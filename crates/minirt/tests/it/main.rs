@@ -9,6 +9,7 @@ mod example_scenes;
 mod golden;
 mod layers;
 mod lights_on_surfaces;
+mod meshes;
 mod parse_errors;
 mod peer_scenes;
 mod progressive;
