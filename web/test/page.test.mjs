@@ -1,15 +1,15 @@
 // The page in real headless Chromium (Debian's, through playwright-core),
 // served by scripts/serve-web.sh from web/dist: a scene from the link
 // renders to the bytes of `minirt render` (and downloads as them); an error is marked on its line
-// with the library's message and the picture stays; a texture comes in
-// through the file input; Stop stops; an example renders with its
+// with the library's message and the picture stays; a texture and an OBJ
+// model come in through the file input; Stop stops; an example renders with its
 // textures; the mouse and the keys move the camera, which is copied as a
 // `C` line; the share link carries the scene; and no page logs a console
 // error. A screenshot is left for a person to look at.
 
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { canvasPixels, launch, openPage, repo, serve, waitForStatus } from './browser.mjs';
@@ -121,6 +121,24 @@ test('a texture added through the file input is used under its name', async () =
   const native = renderNative(scene, { files: { 'my_grid.png': GRID } });
   assert.equal(differingPixels(shown.rgb, native.rgb), 0, 'the textured picture differs from minirt render');
   assert.match(await page.textContent('#files-list'), /my_grid\.png/);
+  assertNoProblems(page);
+  await page.close();
+});
+
+test('an OBJ model dropped in through the file input is read under its name', async () => {
+  const cube = [
+    'v -1 -1 -1', 'v 1 -1 -1', 'v 1 1 -1', 'v -1 1 -1', 'v -1 -1 1', 'v 1 -1 1', 'v 1 1 1', 'v -1 1 1',
+    'f 1 2 3 4', 'f 5 8 7 6', 'f 1 5 6 2', 'f 2 6 7 3', 'f 3 7 8 4', 'f 4 8 5 1', '',
+  ].join('\n');
+  const scene = `${SMALL}mesh my_cube.obj 0,0.3,1 0.3,1,0.2 0.5 60,200,90\n`;
+  const page = await open(scene, 'error');
+  assert.match(await page.textContent('#problems'), /my_cube\.obj/);
+  await page.setInputFiles('#files', { name: 'my_cube.obj', mimeType: 'text/plain', buffer: Buffer.from(cube) });
+  await waitForStatus(page, 'done');
+  const folder = mkdtempSync(path.join(os.tmpdir(), 'minirt-obj-'));
+  writeFileSync(path.join(folder, 'my_cube.obj'), cube);
+  const native = renderNative(scene, { files: { 'my_cube.obj': path.join(folder, 'my_cube.obj') } });
+  assert.equal(differingPixels((await canvasPixels(page)).rgb, native.rgb), 0, 'the mesh differs from minirt render');
   assertNoProblems(page);
   await page.close();
 });
