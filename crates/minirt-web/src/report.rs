@@ -145,7 +145,20 @@ impl Summary {
 }
 
 fn marker(diagnostic: &Diagnostic, offsets: &Utf16Offsets<'_>) -> Marker {
-    let (line, column, from, to) = place(diagnostic.span, offsets);
+    // A problem inside a model file is marked at the `mesh` line that reads
+    // it (its first note), its message saying where in the model it is.
+    let (span, message) = match (&diagnostic.file, diagnostic.span) {
+        (Some(other), Some(at)) => (
+            diagnostic.notes.first().and_then(|note| note.span),
+            format!("{}:{}:{}: {}", other.name, at.line, at.column, diagnostic.message),
+        ),
+        (Some(other), None) => (
+            diagnostic.notes.first().and_then(|note| note.span),
+            format!("{}: {}", other.name, diagnostic.message),
+        ),
+        (None, span) => (span, diagnostic.message.clone()),
+    };
+    let (line, column, from, to) = place(span, offsets);
     Marker {
         severity: match diagnostic.severity {
             Severity::Error => "error",
@@ -156,7 +169,7 @@ fn marker(diagnostic: &Diagnostic, offsets: &Utf16Offsets<'_>) -> Marker {
         column,
         from,
         to,
-        message: diagnostic.message.clone(),
+        message,
         help: diagnostic.help.clone(),
         notes: diagnostic
             .notes
@@ -242,6 +255,22 @@ mod tests {
         assert_eq!(offsets.utf16(99), 4);
         // Inside a character: the start of that character.
         assert_eq!(offsets.utf16(3), 1);
+    }
+
+    #[test]
+    fn a_model_error_is_marked_at_the_mesh_line_saying_where_in_the_model() {
+        use minirt::diagnostic::OtherFile;
+        use minirt::DiagnosticKind;
+        let text = "A 1\nmesh bad.obj 0,0,0 0,1,0 1 9,9,9\n";
+        let diagnostic = Diagnostic::error(DiagnosticKind::MalformedModel, Some(Span::new(40, 3, 1)), "bad index")
+            .in_file(OtherFile {
+                name: "bad.obj".into(),
+                line_text: "f 1 2 x".into(),
+            })
+            .with_note(Some(Span::new(2, 1, 4)), "in the model read by this `mesh` line");
+        let marker = marker(&diagnostic, &Utf16Offsets::new(text));
+        assert_eq!((marker.line, marker.column, marker.from, marker.to), (2, 1, 4, 8));
+        assert_eq!(marker.message, "bad.obj:40:3: bad index");
     }
 
     #[test]
