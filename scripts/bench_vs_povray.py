@@ -11,7 +11,7 @@ of a change. `extra` adds three scenes of other kinds (many spheres, many
 cylinders and cones, eight lights) held to the 1-spp target. `tiny` times
 start + read + render + write of a 64x48 scene.
 
-Usage: scripts/bench_vs_povray.py [--runs 5] [--mesh-runs N] [--only typical|typical16|mesh|extra|tiny]
+Usage: scripts/bench_vs_povray.py [--runs 5] [--mesh-runs N] [--only typical|typical16|mirrors16|mesh|mesh-obj|extra|tiny]
                                   [--minirt PATH] [--baseline PATH] [--keep DIR]
 """
 
@@ -57,6 +57,25 @@ M mirror 220,220,220 0.8
 TC check 255,255,255 30,30,30 2
 """
     return rt
+
+
+def mirrors_scene(samples):
+    """The typical scene with half its objects reflective (0.3 to 0.9), for
+    the 16-spp target of issue 17: the back wall, the red and green spheres,
+    a cylinder, a cone and two faces of the tetrahedron get mirror
+    materials besides the two 0.8 mirrors already there."""
+    reflective = {
+        "pl 0,0,20": "r5", "sp -3,1.5": "r3", "sp 0,1,-2": "r7", "cy 7,1,4": "r9",
+        "co 0,5,6": "r5", "tr 2,0,-6 4,0,-6 3,2": "r7", "tr 4,0,-6": "r3",
+    }
+    lines = []
+    for line in typical_scene(samples).splitlines():
+        for start, name in reflective.items():
+            if line.startswith(start):
+                line += " " + name
+        lines.append(line)
+    lines += ["M r3 255,255,255 0.3", "M r5 255,255,255 0.5", "M r7 255,255,255 0.7", "M r9 255,255,255 0.9"]
+    return "\n".join(lines) + "\n"
 
 
 def extra_scenes():
@@ -334,7 +353,7 @@ def fixed_cost(runs, minirt, out_dir):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=5)
-    parser.add_argument("--only", help="typical, typical16, mesh, mesh-obj, extra or tiny")
+    parser.add_argument("--only", help="typical, typical16, mirrors16, mesh, mesh-obj, extra or tiny")
     parser.add_argument("--baseline", help="a second minirt binary, run alternately too (A/B of a change)")
     parser.add_argument("--minirt", default="target/release/minirt")
     parser.add_argument("--keep", help="write scenes and pictures here instead of a temporary folder")
@@ -361,6 +380,10 @@ def main():
         rt = write("typical16.rt", typical_scene(16))
         pov = write("typical16.pov", rt_to_pov(typical_scene(16), 16))
         compare("typical-16spp", rt, pov, 16, args.runs, args.minirt, out_dir, 0.33, args.baseline)
+    if args.only in (None, "mirrors16"):
+        rt = write("mirrors16.rt", mirrors_scene(16))
+        pov = write("mirrors16.pov", rt_to_pov(mirrors_scene(16), 16))
+        compare("mirrors-16spp", rt, pov, 16, args.runs, args.minirt, out_dir, 0.20, args.baseline)
     if args.only in (None, "mesh"):
         rt_text, pov_text = torus_mesh(args.mesh_rings, args.mesh_segments)
         rt = write("mesh.rt", rt_text)
