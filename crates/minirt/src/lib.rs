@@ -32,6 +32,9 @@
 //!   pixel, so every front end gives the same bytes for the same settings,
 //!   whatever the threads or the cut into regions.
 //! - **encode**: [`encode`] a [`Film`] as PNG, PPM or EXR ([`ImageFormat`]).
+//! - **turntables**: [`orbit::Orbit`] gives the cameras of an orbit about
+//!   the vertical through a pivot (by default found from
+//!   [`orbit::scene_bounds`], the box of the scene's bounded objects).
 //!
 //! ```
 //! use minirt::{encode, render_region, ImageFormat, LoadOptions, MemoryLoader, NoProgress};
@@ -75,6 +78,7 @@ pub mod diagnostic;
 pub mod format;
 pub mod geometry;
 pub mod io;
+pub mod orbit;
 pub mod render;
 pub mod scene;
 
