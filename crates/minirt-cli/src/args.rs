@@ -64,7 +64,10 @@ pub fn misspelt_command(args: &[OsString]) -> Option<(String, &'static str)> {
 }
 
 /// Flags only `render` knows: with one of them, a bare scene is always rendered to a file.
-const RENDER_ONLY_FLAGS: &[&str] = &["-o", "--output", "--width", "--height", "-q", "--quiet", "--stats"];
+const RENDER_ONLY_FLAGS: &[&str] = &[
+    "-o", "--output", "--width", "--height", "-q", "--quiet", "--stats", "--orbit", "--frames", "--pivot", "--frame",
+    "--fps",
+];
 
 /// Which subcommand a bare `minirt SCENE.rt …` became.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -242,6 +245,8 @@ pub struct RenderArgs {
     /// a temporary name beside OUT and renamed when complete, so a failed
     /// or interrupted render leaves no file; an unwritable OUT is
     /// reported before the scene is read (exit status 3).
+    /// With --orbit: a name with a frame number (out_%04d.png, one file
+    /// per frame; default SCENE_%04d.png) or a .gif (one animated GIF).
     #[arg(short, long, value_name = "OUT", verbatim_doc_comment)]
     pub output: Option<PathBuf>,
     /// Picture width in pixels, 1-16384 (replaces R's; default 1200)
@@ -266,6 +271,8 @@ pub struct RenderArgs {
     pub height: Option<u32>,
     #[command(flatten)]
     pub trace: TraceArgs,
+    #[command(flatten)]
+    pub orbit: OrbitArgs,
     /// Print nothing but errors and warnings
     ///
     /// No progress bar and no final line. (The bar is only drawn when
@@ -279,6 +286,70 @@ pub struct RenderArgs {
     /// the threads used (and why, when the scene asked for more).
     #[arg(long, verbatim_doc_comment)]
     pub stats: bool,
+}
+
+/// The turntable flags of `minirt render`.
+#[derive(Debug, Args, Clone, Copy)]
+pub struct OrbitArgs {
+    /// Render a turntable: the camera turned by DEGREES about the vertical
+    ///
+    /// Needs --frames N. Frame k (from 0) is the scene's camera turned by
+    /// DEGREES·k/N about the vertical (+Y) axis through the pivot, its
+    /// position and its direction both, so it keeps looking at the pivot
+    /// (360 in N frames loops without repeating frame 0). Positive turns
+    /// +Z towards +X. Each frame is the picture `minirt render` makes of
+    /// the scene with that frame's camera. Write the frames with
+    /// -o out_%04d.png (one file each) or -o orbit.gif (one GIF).
+    #[arg(long, value_name = "DEGREES", verbatim_doc_comment, requires = "frames")]
+    #[arg(allow_negative_numbers = true, value_parser = finite_degrees)]
+    pub orbit: Option<f64>,
+    /// Frames of the --orbit, 1-100000
+    #[arg(long, value_name = "N", requires = "orbit")]
+    #[arg(value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    pub frames: Option<u32>,
+    /// The point the --orbit turns about (default: see below)
+    ///
+    /// Default: the point on the camera's viewing axis nearest to the
+    /// centre of the bounding box of the scene's objects (planes left
+    /// out); a scene of planes alone needs --pivot.
+    #[arg(long, value_name = "X,Y,Z", verbatim_doc_comment, requires = "orbit")]
+    #[arg(allow_hyphen_values = true, value_parser = point)]
+    pub pivot: Option<[f64; 3]>,
+    /// Render only frame K (from 0) of the --orbit, for job arrays
+    ///
+    /// Written to the -o name with K as its frame number (out_%04d.png
+    /// → out_0007.png for K = 7), the same picture as frame K of the
+    /// whole orbit.
+    #[arg(long, value_name = "K", verbatim_doc_comment, requires = "orbit")]
+    pub frame: Option<u32>,
+    /// Frames per second of an --orbit GIF, 1-100 (default 24)
+    ///
+    /// GIF counts time in hundredths of a second: frame times are
+    /// rounded so that they add up to the right total (24 fps: 4, 4, 5,
+    /// 4, 4, 4, ... hundredths, 100 in 24 frames). Browsers show delays
+    /// under 2 hundredths (above 50 fps) slower.
+    #[arg(long, value_name = "FPS", verbatim_doc_comment, requires = "orbit")]
+    #[arg(value_parser = clap::value_parser!(u32).range(1..=100))]
+    pub fps: Option<u32>,
+}
+
+/// An angle in degrees: any finite number.
+fn finite_degrees(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(degrees) if degrees.is_finite() => Ok(degrees),
+        _ => Err("must be a finite number of degrees, such as 360 or -90".into()),
+    }
+}
+
+/// A point `x,y,z`, as in a scene file.
+fn point(text: &str) -> Result<[f64; 3], String> {
+    let usage = || "must be three finite numbers x,y,z, such as 0,1.5,-2".to_string();
+    let numbers: Vec<f64> = text
+        .split(',')
+        .map(|part| part.trim().parse::<f64>().ok().filter(|n| n.is_finite()))
+        .collect::<Option<_>>()
+        .ok_or_else(usage)?;
+    numbers.try_into().map_err(|_| usage())
 }
 
 #[cfg(test)]
@@ -335,6 +406,18 @@ mod tests {
         );
         assert_eq!(DefaultCommand::View.note(), None);
         assert_eq!(DefaultCommand::Render.note(), None);
+    }
+
+    #[test]
+    fn pivots_are_three_finite_numbers_and_angles_finite() {
+        assert_eq!(point("0,1.5,-2"), Ok([0.0, 1.5, -2.0]));
+        assert_eq!(point(" 1, 2 ,3"), Ok([1.0, 2.0, 3.0]));
+        for bad in ["1,2", "1,2,3,4", "a,b,c", "1,inf,0", ""] {
+            assert!(point(bad).is_err(), "{bad}");
+        }
+        assert_eq!(finite_degrees("-90"), Ok(-90.0));
+        assert!(finite_degrees("NaN").is_err());
+        assert!(finite_degrees("full").is_err());
     }
 
     #[test]

@@ -5,9 +5,12 @@
 mod args;
 mod check;
 mod exit;
+mod frame_names;
+mod gif_output;
 // `load::load_scene` serves only the window: unused without the `view` feature.
 #[cfg_attr(not(feature = "view"), allow(dead_code))]
 mod load;
+mod orbit_cmd;
 mod output;
 mod progress_bar;
 mod render_cmd;

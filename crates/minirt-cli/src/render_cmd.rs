@@ -1,14 +1,16 @@
 //! `minirt render`: read the scene, apply the command line's overrides, render
-//! with a progress bar, and write the picture in the format its name asks for.
+//! with a progress bar, and write the picture in the format its name asks for
+//! (or, with `--orbit`, the frames of a turntable: `orbit_cmd`).
 
 use crate::args::{RenderArgs, TraceArgs};
 use crate::exit::{Failure, INTERRUPTED, OUTPUT_ERROR, USAGE};
 use crate::load::load_scene_sized;
+use crate::orbit_cmd::OrbitPlan;
 use crate::output::PendingOutput;
 use crate::progress_bar::{interrupt_flag, TerminalProgress};
 use minirt::io::{render_to, ImageFormat, RenderToError};
 use minirt::render::settings::ThreadChoice;
-use minirt::render::{PreparedScene, RenderSettings, RenderStats};
+use minirt::render::{PreparedScene, Progress as _, RenderSettings, RenderStats};
 use minirt::scene::{SizeOverride, MAX_THREADS};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -16,45 +18,131 @@ use std::time::{Duration, Instant};
 /// Runs `minirt render`.
 pub fn run(args: &RenderArgs) -> Result<(), Failure> {
     let started = Instant::now();
-    let output_path = args.output.clone().unwrap_or_else(|| default_output(&args.scene.scene));
     // Check the output name before the (possibly long) read and render.
-    if names_a_directory(&output_path) {
-        return Err(Failure::new(
-            OUTPUT_ERROR,
-            format!("error: cannot write {}: is a directory", output_path.display()),
-        ));
-    }
-    let format = ImageFormat::from_path(&output_path).ok_or_else(|| {
-        Failure::new(
-            USAGE,
-            format!(
-                "error: cannot write {}: unsupported output format; use .png, .ppm or .exr",
-                output_path.display()
-            ),
-        )
-    })?;
+    let plan = match args.orbit.orbit {
+        Some(_) => Plan::Orbit(OrbitPlan::new(args)?),
+        None => {
+            let path = args.output.clone().unwrap_or_else(|| default_output(&args.scene.scene));
+            let format = output_format(&path)?;
+            Plan::Still(path, format)
+        }
+    };
     let scene = load_scene_sized(&args.scene, size_override(args))?;
     let read_time = started.elapsed();
 
     let settings = settings_for(&scene, args);
     let threads = ThreadsUsed::new(&settings, ThreadChoice::for_scene(&scene), args.trace.threads.is_some());
-    let output = PendingOutput::create(&output_path).map_err(|m| Failure::new(OUTPUT_ERROR, format!("error: {m}")))?;
-
-    let prepare_started = Instant::now();
-    let prepared = PreparedScene::new(&scene);
-    let prepare_time = prepare_started.elapsed();
-
     let interrupted = interrupt_flag();
-    let total_pixels = u64::from(settings.width) * u64::from(settings.height);
-    let progress = TerminalProgress::new(!args.quiet, total_pixels, interrupted.clone());
+    let (rendered, prepare_time) = match plan {
+        Plan::Still(path, format) => {
+            // Created before the (possibly long) preparation: an unwritable
+            // folder is reported at once.
+            let output = create_output(&path)?;
+            let (prepared, prepare_time) = prepare(&scene);
+            let total_pixels = u64::from(settings.width) * u64::from(settings.height);
+            let progress = TerminalProgress::new(!args.quiet, total_pixels, interrupted);
+            let written = write_picture(output, format, &prepared, &settings, &progress);
+            progress.finish();
+            (written?, prepare_time)
+        }
+        Plan::Orbit(plan) => {
+            let (mut prepared, prepare_time) = prepare(&scene);
+            let rendered = plan.render(&scene, &mut prepared, &settings, args.quiet, interrupted)?;
+            (rendered, prepare_time)
+        }
+    };
+
+    if !args.quiet {
+        println!("{}", final_line(&rendered, &settings, &threads));
+    }
+    if args.stats {
+        let stages = [
+            ("read", read_time),
+            ("prepare", prepare_time),
+            ("render", rendered.render_time),
+            ("write", rendered.write_time),
+        ];
+        println!(
+            "{}",
+            stats_report(&stages, &threads, &rendered.stats, rendered.render_time)
+        );
+    }
+    Ok(())
+}
+
+/// What `minirt render` writes: one picture, or the frames of an orbit.
+enum Plan {
+    /// One picture at this path, in this format.
+    Still(PathBuf, ImageFormat),
+    /// A turntable.
+    Orbit(OrbitPlan),
+}
+
+/// The scene prepared for rendering, and the time it took.
+fn prepare(scene: &minirt::Scene) -> (PreparedScene, Duration) {
+    let started = Instant::now();
+    (PreparedScene::new(scene), started.elapsed())
+}
+
+/// What was written, for the final line and `--stats`.
+pub struct Rendered {
+    /// The name written (an orbit's pattern and frame count).
+    pub label: String,
+    /// Rays traced.
+    pub stats: RenderStats,
+    /// Time spent rendering.
+    pub render_time: Duration,
+    /// Time spent writing beyond the render.
+    pub write_time: Duration,
+}
+
+/// The format `path`'s extension names, or a usage error.
+pub fn output_format(path: &Path) -> Result<ImageFormat, Failure> {
+    refuse_directory(path)?;
+    ImageFormat::from_path(path).ok_or_else(|| {
+        Failure::new(
+            USAGE,
+            format!(
+                "error: cannot write {}: unsupported output format; use .png, .ppm or .exr",
+                path.display()
+            ),
+        )
+    })
+}
+
+/// The temporary file that becomes `path` (exit status 3 when it cannot be made).
+pub fn create_output(path: &Path) -> Result<PendingOutput, Failure> {
+    PendingOutput::create(path).map_err(|m| Failure::new(OUTPUT_ERROR, format!("error: {m}")))
+}
+
+/// An error (exit status 3) when `path` names a directory.
+pub fn refuse_directory(path: &Path) -> Result<(), Failure> {
+    if names_a_directory(path) {
+        return Err(Failure::new(
+            OUTPUT_ERROR,
+            format!("error: cannot write {}: is a directory", path.display()),
+        ));
+    }
+    Ok(())
+}
+
+/// Renders `prepared` into `output` in `format` (a temporary file, renamed
+/// when complete; an interrupted render leaves no file).
+pub fn write_picture(
+    output: PendingOutput,
+    format: ImageFormat,
+    prepared: &PreparedScene,
+    settings: &RenderSettings,
+    progress: &TerminalProgress,
+) -> Result<Rendered, Failure> {
+    let path = output.path().to_path_buf();
     // Rendered straight into the temporary file, band by band (PNG and PPM
     // keep no whole-picture film); an interrupted render is never persisted.
     let render_started = Instant::now();
     let mut rendered: Option<Result<RenderStats, RenderToError>> = None;
     let mut render_time = Duration::ZERO;
-    let written_path = output.path().to_path_buf();
     let committed = output.commit(|writer| {
-        let result = render_to(&prepared, &settings, format, writer, &progress);
+        let result = render_to(prepared, settings, format, writer, progress);
         render_time = render_started.elapsed();
         let written = match &result {
             Ok(_) => Ok(()),
@@ -64,37 +152,28 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
         rendered = Some(result);
         written
     });
-    progress.finish();
     let write_time = render_started.elapsed().saturating_sub(render_time);
     let stats = match rendered {
-        Some(Err(RenderToError::Cancelled)) => {
-            return Err(Failure::new(INTERRUPTED, "interrupted: no picture written"))
-        }
+        Some(Err(RenderToError::Cancelled)) => return Err(interrupted_failure()),
         Some(Ok(stats)) => stats,
         _ => RenderStats::default(),
     };
     committed.map_err(|m| Failure::new(OUTPUT_ERROR, format!("error: {m}")))?;
-    if interrupted.load(std::sync::atomic::Ordering::Relaxed) {
-        let _ = std::fs::remove_file(&written_path);
-        return Err(Failure::new(INTERRUPTED, "interrupted: no picture written"));
+    if progress.is_cancelled() {
+        let _ = std::fs::remove_file(&path);
+        return Err(interrupted_failure());
     }
+    Ok(Rendered {
+        label: path.display().to_string(),
+        stats,
+        render_time,
+        write_time,
+    })
+}
 
-    if !args.quiet {
-        println!(
-            "{}",
-            final_line(&written_path, &settings, &threads, &stats, render_time)
-        );
-    }
-    if args.stats {
-        let stages = [
-            ("read", read_time),
-            ("prepare", prepare_time),
-            ("render", render_time),
-            ("write", write_time),
-        ];
-        println!("{}", stats_report(&stages, &threads, &stats, render_time));
-    }
-    Ok(())
+/// A render stopped by Ctrl-C.
+pub fn interrupted_failure() -> Failure {
+    Failure::new(INTERRUPTED, "interrupted: no picture written")
 }
 
 /// True for an existing directory, or a name ending in a path separator
@@ -106,11 +185,15 @@ fn names_a_directory(path: &Path) -> bool {
 
 /// `scenes/room.rt` → `room.png` in the current directory.
 fn default_output(scene: &Path) -> PathBuf {
-    let stem = scene
+    PathBuf::from(format!("{}.png", scene_stem(scene)))
+}
+
+/// `scenes/room.rt` → `room`.
+pub fn scene_stem(scene: &Path) -> String {
+    scene
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "render".into());
-    PathBuf::from(format!("{stem}.png"))
+        .unwrap_or_else(|| "render".into())
 }
 
 /// `--width` and `--height`: either replaces `R`'s side, one alone keeps `R`'s aspect ratio.
@@ -176,16 +259,16 @@ impl ThreadsUsed {
 }
 
 /// `room.png: 1200×800, 100 samples, 3 bounces, 2 threads, 12.34 s, 4.56 Mrays/s`.
-fn final_line(
-    path: &Path,
-    settings: &RenderSettings,
-    threads: &ThreadsUsed,
-    stats: &RenderStats,
-    render_time: Duration,
-) -> String {
+fn final_line(rendered: &Rendered, settings: &RenderSettings, threads: &ThreadsUsed) -> String {
+    let Rendered {
+        label,
+        stats,
+        render_time,
+        ..
+    } = rendered;
     format!(
         "{}: {}×{}, {} sample{}, {} bounce{}, {} thread{}{}, {:.2} s, {:.2} Mrays/s",
-        path.display(),
+        label,
         settings.width,
         settings.height,
         settings.samples,
@@ -196,11 +279,12 @@ fn final_line(
         plural(threads.count as u32),
         threads.note,
         render_time.as_secs_f64(),
-        rays_per_second(stats.total_rays(), render_time) / 1e6,
+        rays_per_second(stats.total_rays(), *render_time) / 1e6,
     )
 }
 
-fn plural(n: u32) -> &'static str {
+/// `s` after a count other than 1.
+pub fn plural(n: u32) -> &'static str {
     if n == 1 {
         ""
     } else {

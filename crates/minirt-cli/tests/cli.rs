@@ -1,60 +1,10 @@
 //! Runs the `minirt` binary the way a user would and checks exit statuses,
 //! diagnostics, and the files written (or not written).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-const SMALL_SCENE: &str = "\
-A 0.2 255,255,255
-C 0,0,-5 0,0,1 60 1 1
-L -3,3,-3 0.8 255,255,255
-sp 0,0,0 2 255,0,0
-pl 0,-1,0 0,1,0 200,200,200
-";
-
-fn minirt(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_minirt"))
-        .args(args)
-        .current_dir(dir)
-        // Tests never open windows, whatever the machine running them has.
-        .env_remove("DISPLAY")
-        .env_remove("WAYLAND_DISPLAY")
-        .output()
-        .expect("the binary runs")
-}
-
-fn write_scene(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let path = dir.join(name);
-    std::fs::write(&path, text).expect("scene written");
-    path
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
-
-fn stdout(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stdout).into_owned()
-}
-
-/// Files in `dir` other than the scenes the test wrote.
-fn outputs_in(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir)
-        .expect("dir readable")
-        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
-        .filter(|n| !n.ends_with(".rt"))
-        .collect();
-    names.sort();
-    names
-}
-
-fn png_size(path: &Path) -> (u32, u32) {
-    let bytes = std::fs::read(path).expect("png exists");
-    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "PNG signature");
-    let width = u32::from_be_bytes(bytes[16..20].try_into().expect("4 bytes"));
-    let height = u32::from_be_bytes(bytes[20..24].try_into().expect("4 bytes"));
-    (width, height)
-}
+use common::{minirt, outputs_in, png_size, stderr, stdout, write_scene, SMALL_SCENE};
+use std::process::Command;
 
 #[test]
 fn check_accepts_a_valid_scene_and_summarises_it() {

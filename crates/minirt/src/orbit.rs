@@ -147,7 +147,10 @@ impl fmt::Display for OrbitError {
             ),
             OrbitError::NoFrames => write!(formatter, "an orbit needs at least 1 frame"),
             OrbitError::AngleNotFinite(degrees) => {
-                write!(formatter, "the orbit's angle must be a finite number of degrees, got {degrees}")
+                write!(
+                    formatter,
+                    "the orbit's angle must be a finite number of degrees, got {degrees}"
+                )
             }
             OrbitError::PivotNotFinite([x, y, z]) => {
                 write!(formatter, "the pivot must be three finite numbers, got {x},{y},{z}")
@@ -234,9 +237,13 @@ impl Orbit {
     }
 }
 
-/// `camera` rotated by `degrees` about the vertical through `pivot`.
+/// `camera` rotated by `degrees` about the vertical through `pivot` (a
+/// whole number of turns gives `camera` itself, bit for bit).
 pub fn turned(camera: &Camera, pivot: DVec3, degrees: f64) -> Camera {
     let (sin, cos) = sin_cos_degrees(degrees);
+    if (sin, cos) == (0.0, 1.0) {
+        return camera.clone();
+    }
     let rotate = |v: DVec3| DVec3::new(v.x * cos + v.z * sin, v.y, v.z * cos - v.x * sin);
     Camera {
         position: pivot + rotate(camera.position - pivot),
@@ -282,25 +289,37 @@ mod tests {
             center: DVec3::new(1.0, 2.0, 3.0),
             radius: 2.0,
         });
-        assert_eq!((sphere.min, sphere.max), (DVec3::new(-1.0, 0.0, 1.0), DVec3::new(3.0, 4.0, 5.0)));
+        assert_eq!(
+            (sphere.min, sphere.max),
+            (DVec3::new(-1.0, 0.0, 1.0), DVec3::new(3.0, 4.0, 5.0))
+        );
         let upright = bounds(Shape::Cylinder {
             center: DVec3::ZERO,
             axis: DVec3::Y,
             radius: 1.0,
             height: 4.0,
         });
-        assert_eq!((upright.min, upright.max), (DVec3::new(-1.0, -2.0, -1.0), DVec3::new(1.0, 2.0, 1.0)));
+        assert_eq!(
+            (upright.min, upright.max),
+            (DVec3::new(-1.0, -2.0, -1.0), DVec3::new(1.0, 2.0, 1.0))
+        );
         let cone = bounds(Shape::Cone {
             apex: DVec3::ZERO,
             axis: DVec3::NEG_Y,
             radius: 1.0,
             height: 3.0,
         });
-        assert_eq!((cone.min, cone.max), (DVec3::new(-1.0, -3.0, -1.0), DVec3::new(1.0, 0.0, 1.0)));
+        assert_eq!(
+            (cone.min, cone.max),
+            (DVec3::new(-1.0, -3.0, -1.0), DVec3::new(1.0, 0.0, 1.0))
+        );
         let triangle = bounds(Shape::Triangle {
             vertices: [DVec3::ZERO, DVec3::new(2.0, -1.0, 0.0), DVec3::new(0.0, 1.0, 5.0)],
         });
-        assert_eq!((triangle.min, triangle.max), (DVec3::new(0.0, -1.0, 0.0), DVec3::new(2.0, 1.0, 5.0)));
+        assert_eq!(
+            (triangle.min, triangle.max),
+            (DVec3::new(0.0, -1.0, 0.0), DVec3::new(2.0, 1.0, 5.0))
+        );
         let floor_tile = bounds(Shape::Square {
             center: DVec3::ZERO,
             normal: DVec3::Y,
@@ -345,7 +364,10 @@ mod tests {
     fn the_scene_s_box_leaves_planes_out_and_the_pivot_is_on_the_viewing_axis() {
         let scene = scene_seen_from(DVec3::new(0.0, 1.0, -10.0), DVec3::Z);
         let box_ = scene_bounds(&scene).expect("bounded objects");
-        assert_eq!((box_.min, box_.max), (DVec3::new(-3.0, -1.0, -1.0), DVec3::new(3.0, 1.0, 5.0)));
+        assert_eq!(
+            (box_.min, box_.max),
+            (DVec3::new(-3.0, -1.0, -1.0), DVec3::new(3.0, 1.0, 5.0))
+        );
         let orbit = Orbit::new(&scene, scene.camera(), 360.0, 4, None).expect("orbit");
         assert_eq!(orbit.pivot, DVec3::new(0.0, 1.0, 2.0));
         let only_planes = SceneBuilder::new().plane(DVec3::ZERO, DVec3::Y, WHITE).build();
@@ -368,6 +390,12 @@ mod tests {
         assert_eq!(quarter.position, DVec3::new(-10.0, 1.0, 0.0));
         assert_eq!(quarter.direction, DVec3::new(0.8, -0.6, 0.0));
         assert_eq!(orbit.camera(0).expect("frame 0"), *scene.camera());
+        // Frame 0 is the camera itself even where pivot + (eye - pivot) would round.
+        let odd = Camera {
+            position: DVec3::new(0.1, 0.7, -3.3),
+            ..scene.camera().clone()
+        };
+        assert_eq!(turned(&odd, DVec3::new(0.3, 0.0, 1.9), 720.0), odd);
         assert_eq!(orbit.cameras()[2], half);
     }
 
@@ -400,7 +428,10 @@ mod tests {
         ));
         let orbit = Orbit::new(&scene, camera, 90.0, 3, None).expect("orbit");
         let past = orbit.camera(3).expect_err("no frame 3");
-        assert_eq!(past.to_string(), "frame 3 is past the orbit's last frame (2 of 3 frames, numbered from 0)");
+        assert_eq!(
+            past.to_string(),
+            "frame 3 is past the orbit's last frame (2 of 3 frames, numbered from 0)"
+        );
     }
 
     #[test]
