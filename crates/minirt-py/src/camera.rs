@@ -1,4 +1,6 @@
-//! `minirt.Camera`: where the eye is, where it looks, how wide it sees.
+//! `minirt.Camera`: where the eye is, where it looks, how wide it sees. A
+//! camera pickles bit for bit (through `_camera`, which does not normalize
+//! again), so a camera sent to a Dask worker renders the same pixels.
 
 use crate::arguments::{shown, vector3};
 use glam::DVec3;
@@ -123,6 +125,13 @@ impl PyCamera {
         PyCamera::checked(position, orientation, fov.unwrap_or(self.fov_degrees))
     }
 
+    /// `pickle` support: the exact numbers, through `minirt._minirt._camera`.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+        let rebuild = py.import("minirt._minirt")?.getattr("_camera")?;
+        let numbers = (self.position(), self.orientation(), self.fov_degrees);
+        (rebuild, numbers).into_pyobject(py)
+    }
+
     fn __repr__(&self) -> String {
         let triple = |v: DVec3| format!("({:?}, {:?}, {:?})", v.x, v.y, v.z);
         format!(
@@ -132,6 +141,20 @@ impl PyCamera {
             self.fov_degrees
         )
     }
+}
+
+/// A camera from the numbers of a pickled one: its direction kept bit for
+/// bit when it is of unit length (it was normalized once already), else
+/// normalized; the same checks as `Camera(...)` otherwise.
+#[pyfunction]
+#[pyo3(name = "_camera")]
+pub fn exact_camera(position: [f64; 3], direction: [f64; 3], fov: f64) -> PyResult<PyCamera> {
+    let mut camera = PyCamera::checked(position, direction, fov)?;
+    let written = DVec3::from_array(direction);
+    if (written.length() - 1.0).abs() < 1e-12 {
+        camera.direction = written;
+    }
+    Ok(camera)
 }
 
 #[cfg(test)]

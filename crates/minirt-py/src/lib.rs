@@ -7,17 +7,23 @@
 //!
 //! - `diagnostics.rs`: `minirt.Diagnostic` and `minirt.SceneError`.
 //! - `camera.rs`: `minirt.Camera` (position, orientation, fov).
-//! - `scene.rs`: `minirt.Scene`, `minirt.load`, `minirt.loads`.
-//! - `render.rs`: `minirt.render` (arguments, the GIL released, progress,
-//!   Ctrl-C, numpy arrays).
+//! - `scene.rs`: `minirt.Scene`, `minirt.load`, `minirt.loads`; `assets.rs`:
+//!   the files a scene read, kept so that it pickles.
+//! - `render.rs`: `minirt.render` (arguments, numpy arrays), and for
+//!   `minirt.distributed` (pure Python) `_plan` and `_render_file`;
+//!   `watch.rs`: the render's own thread, the GIL released, progress, Ctrl-C.
+//! - `orbit.rs`: `minirt.orbit_cameras`.
 //! - `arguments.rs`: turning Python values into checked Rust values, with a
 //!   `ValueError` naming the argument.
 
 mod arguments;
+mod assets;
 mod camera;
 mod diagnostics;
+mod orbit;
 mod render;
 mod scene;
+mod watch;
 
 use pyo3::prelude::*;
 
@@ -33,5 +39,9 @@ fn _minirt(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(scene::load, module)?)?;
     module.add_function(wrap_pyfunction!(scene::loads, module)?)?;
     module.add_function(wrap_pyfunction!(render::render, module)?)?;
+    module.add_function(wrap_pyfunction!(orbit::orbit_cameras, module)?)?;
+    module.add_function(wrap_pyfunction!(render::plan, module)?)?;
+    module.add_function(wrap_pyfunction!(render::render_file, module)?)?;
+    module.add_function(wrap_pyfunction!(camera::exact_camera, module)?)?;
     Ok(())
 }

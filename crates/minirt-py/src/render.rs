@@ -1,28 +1,23 @@
 //! `minirt.render`: checked arguments → the library's settings → a render
-//! on its own thread while the calling thread, without the GIL, waits; it
-//! takes the GIL back every [`POLL`] to report progress and to run Python's
-//! signal handlers (Ctrl-C), and cancels the render when either raises.
-//! The picture is rendered in bands of rows, each copied into the result
-//! (quantised for uint8) when done, so no float film of the whole picture
-//! is kept beside the result.
+//! on its own thread while the calling thread waits without the GIL
+//! (`watch.rs`). The picture is rendered in bands of rows, each copied into
+//! the result (quantised for uint8) when done, so no float film of the
+//! whole picture is kept beside the result. `_plan` checks the same
+//! arguments without rendering, and `_render_file` renders the bytes of the
+//! file `minirt render` writes (both for `minirt.distributed`).
 
 use crate::arguments::{integer_in, shown};
+use crate::camera::PyCamera;
 use crate::scene::PyScene;
+use crate::watch::{watched, Shared};
+use minirt::io::{render_to, RenderToError};
 use minirt::scene::{MAX_RESOLUTION, MAX_THREADS};
-use minirt::{Cancelled, Film, PreparedScene, Progress, RenderSettings, SizeOverride, TileRect};
+use minirt::{Cancelled, Film, ImageFormat, PreparedScene, RenderSettings, SizeOverride, TileRect};
 use numpy::ndarray::Array3;
 use numpy::IntoPyArray;
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
-use pyo3::panic::PanicException;
 use pyo3::prelude::*;
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-use std::sync::{Condvar, Mutex};
-use std::time::Duration;
-
-/// How long the caller waits without the GIL before it reports progress and
-/// checks for Ctrl-C: a KeyboardInterrupt stops a render within about this
-/// long plus one row of one tile.
-const POLL: Duration = Duration::from_millis(50);
+use pyo3::types::PyBytes;
 
 /// Samples per pixel allowed, as on the command line and the camera line.
 const SAMPLES: std::ops::RangeInclusive<i64> = 1..=4096;
@@ -38,10 +33,75 @@ enum Pixels {
     Float32,
 }
 
+impl Pixels {
+    /// The numpy name of the element type.
+    fn name(self) -> &'static str {
+        match self {
+            Pixels::Rgb8 => "uint8",
+            Pixels::Float32 => "float32",
+        }
+    }
+}
+
 /// A rendered picture, before it becomes a numpy array.
 enum Picture {
     Rgb8(Vec<u8>),
     Float32(Vec<f32>),
+}
+
+/// A render's checked arguments.
+struct Request {
+    settings: RenderSettings,
+    rect: TileRect,
+    pixels: Pixels,
+    camera: minirt::Camera,
+}
+
+/// The checked arguments of a render of `scene` (see [`render`]).
+#[allow(clippy::too_many_arguments)]
+fn request(
+    py: Python<'_>,
+    scene: &PyScene,
+    width: Option<i64>,
+    height: Option<i64>,
+    samples: Option<i64>,
+    bounces: Option<i64>,
+    threads: Option<i64>,
+    region: Option<&Bound<'_, PyAny>>,
+    dtype: Option<&Bound<'_, PyAny>>,
+    camera: Option<PyCamera>,
+) -> PyResult<Request> {
+    let side = |name: &str, value: Option<i64>| value.map(|v| integer_in(name, v, 1..=MAX_RESOLUTION)).transpose();
+    let size = SizeOverride {
+        width: side("width", width)?,
+        height: side("height", height)?,
+    };
+    let pixels = match dtype {
+        Some(dtype) => pixels_of(py, dtype)?,
+        None => Pixels::Rgb8,
+    };
+    let mut settings = scene.settings(size);
+    if let Some(samples) = samples {
+        settings.samples = integer_in("samples", samples, SAMPLES)?;
+    }
+    if let Some(bounces) = bounces {
+        settings.bounces = integer_in("bounces", bounces, BOUNCES)?;
+    }
+    if let Some(threads) = threads {
+        settings.threads = integer_in("threads", threads, 1..=i64::from(MAX_THREADS))? as usize;
+    }
+    let rect = match region {
+        Some(region) => region_of(region, settings.width, settings.height)?,
+        None => TileRect::whole(settings.width, settings.height),
+    };
+    let current = scene.current_camera();
+    let camera = camera.map_or(current.clone(), |camera| camera.applied_to(&current));
+    Ok(Request {
+        settings,
+        rect,
+        pixels,
+        camera,
+    })
 }
 
 /// Renders `scene` and returns the picture as a numpy array of shape
@@ -61,6 +121,9 @@ enum Picture {
 /// - `progress(done, total)`: called with pixels done so far and in all,
 ///   from the calling thread, at most about 20 times a second and once at
 ///   the end; an exception it raises stops the render and is re-raised.
+/// - `camera`: a `minirt.Camera` to look through instead of `scene.camera`
+///   (the scene is not changed, so renders in several threads can each
+///   have their own).
 ///
 /// The GIL is released while rendering, so other Python threads run (and
 /// renders in several threads run side by side). Ctrl-C stops the render
@@ -69,9 +132,9 @@ enum Picture {
 #[pyfunction]
 #[pyo3(
     signature = (scene, width=None, height=None, samples=None, bounces=None, threads=None,
-                 region=None, dtype=None, progress=None),
+                 region=None, dtype=None, progress=None, camera=None),
     text_signature = "(scene, width=None, height=None, samples=None, bounces=None, threads=None, \
-                      region=None, dtype='uint8', progress=None)"
+                      region=None, dtype='uint8', progress=None, camera=None)"
 )]
 #[allow(clippy::too_many_arguments)]
 pub fn render<'py>(
@@ -85,16 +148,17 @@ pub fn render<'py>(
     region: Option<&Bound<'py, PyAny>>,
     dtype: Option<&Bound<'py, PyAny>>,
     progress: Option<&Bound<'py, PyAny>>,
+    camera: Option<PyCamera>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let side = |name: &str, value: Option<i64>| value.map(|v| integer_in(name, v, 1..=MAX_RESOLUTION)).transpose();
-    let size = SizeOverride {
-        width: side("width", width)?,
-        height: side("height", height)?,
-    };
-    let pixels = match dtype {
-        Some(dtype) => pixels_of(py, dtype)?,
-        None => Pixels::Rgb8,
-    };
+    let scene = scene.get();
+    let Request {
+        settings,
+        rect,
+        pixels,
+        camera,
+    } = request(
+        py, scene, width, height, samples, bounces, threads, region, dtype, camera,
+    )?;
     if let Some(progress) = progress {
         if !progress.is_callable() {
             return Err(PyTypeError::new_err(format!(
@@ -103,41 +167,10 @@ pub fn render<'py>(
             )));
         }
     }
-    let scene = scene.get();
-    let mut settings = scene.settings(size);
-    if let Some(samples) = samples {
-        settings.samples = integer_in("samples", samples, SAMPLES)?;
-    }
-    if let Some(bounces) = bounces {
-        settings.bounces = integer_in("bounces", bounces, BOUNCES)?;
-    }
-    if let Some(threads) = threads {
-        settings.threads = integer_in("threads", threads, 1..=i64::from(MAX_THREADS))? as usize;
-    }
-    let rect = match region {
-        Some(region) => region_of(region, settings.width, settings.height)?,
-        None => TileRect::whole(settings.width, settings.height),
-    };
-    let camera = scene.current_camera();
-
-    let shared = Shared::new(rect.pixel_count());
-    let outcome = std::thread::scope(|threads| {
-        let worker = std::thread::Builder::new()
-            .name("minirt-render".into())
-            .spawn_scoped(threads, || {
-                let _finished = FinishOnDrop(&shared);
-                picture_of(scene, &camera, &settings, rect, pixels, &shared)
-            })
-            .map_err(|error| PyRuntimeError::new_err(format!("cannot start a thread to render: {error}")))?;
-        let failure = watch(py, &shared, progress);
-        let joined = worker.join();
-        failure.map_or(Ok(joined), Err)
+    let picture = watched(py, rect.pixel_count(), progress, |shared| {
+        picture_of(scene, &camera, &settings, rect, pixels, shared)
+            .map_err(|Cancelled| PyRuntimeError::new_err("render cancelled"))
     })?;
-    let picture = match outcome {
-        Ok(Ok(picture)) => picture,
-        Ok(Err(Cancelled)) => return Err(PyRuntimeError::new_err("render cancelled")),
-        Err(panic) => return Err(PanicException::new_err(panic_message(&panic))),
-    };
     let shape = (rect.height as usize, rect.width as usize, 3);
     let array = match picture {
         Picture::Rgb8(bytes) => Array3::from_shape_vec(shape, bytes).map(|array| array.into_pyarray(py).into_any()),
@@ -146,6 +179,90 @@ pub fn render<'py>(
         }
     };
     array.map_err(|error| PyRuntimeError::new_err(format!("picture of the wrong size: {error}")))
+}
+
+/// `_plan`'s answer: full width and height, region corners, dtype name.
+type Plan = (u32, u32, (u32, u32, u32, u32), &'static str);
+
+/// The checked picture of a render with these arguments, without rendering:
+/// `(width, height, (x0, y0, x1, y1), dtype)` — the full picture's size, the
+/// region rendered and the element type. Raises as `render` would.
+#[pyfunction]
+#[pyo3(
+    name = "_plan",
+    signature = (scene, width=None, height=None, samples=None, bounces=None, threads=None,
+                 region=None, dtype=None, camera=None)
+)]
+#[allow(clippy::too_many_arguments)]
+pub fn plan(
+    py: Python<'_>,
+    scene: &Bound<'_, PyScene>,
+    width: Option<i64>,
+    height: Option<i64>,
+    samples: Option<i64>,
+    bounces: Option<i64>,
+    threads: Option<i64>,
+    region: Option<&Bound<'_, PyAny>>,
+    dtype: Option<&Bound<'_, PyAny>>,
+    camera: Option<PyCamera>,
+) -> PyResult<Plan> {
+    let checked = request(
+        py,
+        scene.get(),
+        width,
+        height,
+        samples,
+        bounces,
+        threads,
+        region,
+        dtype,
+        camera,
+    )?;
+    let TileRect { x, y, width, height } = checked.rect;
+    Ok((
+        checked.settings.width,
+        checked.settings.height,
+        (x, y, x + width, y + height),
+        checked.pixels.name(),
+    ))
+}
+
+/// The bytes of the file `minirt render` writes for `scene` with these
+/// settings, in `format` (`"png"` or `"ppm"`): the same function, so the
+/// same bytes. For `minirt.distributed.render_frames(out=...)`.
+#[pyfunction]
+#[pyo3(
+    name = "_render_file",
+    signature = (scene, format, width=None, height=None, samples=None, bounces=None, threads=None, camera=None)
+)]
+#[allow(clippy::too_many_arguments)]
+pub fn render_file<'py>(
+    py: Python<'py>,
+    scene: &Bound<'py, PyScene>,
+    format: &str,
+    width: Option<i64>,
+    height: Option<i64>,
+    samples: Option<i64>,
+    bounces: Option<i64>,
+    threads: Option<i64>,
+    camera: Option<PyCamera>,
+) -> PyResult<Bound<'py, PyBytes>> {
+    let image_format = ImageFormat::from_path(std::path::Path::new(&format!("picture.{format}")))
+        .filter(|&chosen| chosen != ImageFormat::Exr)
+        .ok_or_else(|| PyValueError::new_err(format!("format must be \"png\" or \"ppm\", got {format:?}")))?;
+    let scene = scene.get();
+    let checked = request(py, scene, width, height, samples, bounces, threads, None, None, camera)?;
+    let total = checked.rect.pixel_count();
+    let bytes = watched(py, total, None, |shared| {
+        let prepared = scene.prepared_for(&checked.camera);
+        let mut bytes = Vec::new();
+        match render_to(&prepared, &checked.settings, image_format, &mut bytes, shared) {
+            Ok(_) => Ok(bytes),
+            Err(RenderToError::Cancelled) => Err(PyRuntimeError::new_err("render cancelled")),
+            Err(RenderToError::Io(error)) => Err(PyRuntimeError::new_err(format!("cannot encode: {error}"))),
+        }
+    })?;
+    Ok(PyBytes::new(py, &bytes))
 }
 
 /// The picture of `rect` through `camera` (on the render thread).
@@ -188,101 +305,6 @@ fn render_in_bands<T>(
         Ok::<(), Cancelled>(())
     })?;
     Ok(values)
-}
-
-/// Waits for the render to finish, without the GIL except every [`POLL`]:
-/// then runs Python's signal handlers and reports progress. The first
-/// exception either raises cancels the render and is returned once the
-/// render has stopped.
-fn watch(py: Python<'_>, shared: &Shared, progress: Option<&Bound<'_, PyAny>>) -> Option<PyErr> {
-    let mut failure: Option<PyErr> = None;
-    let mut reported = None;
-    loop {
-        let finished = py.detach(|| shared.wait_finished(POLL));
-        if failure.is_some() {
-            if finished {
-                return failure;
-            }
-            continue;
-        }
-        let outcome = py.check_signals().and_then(|()| match progress {
-            Some(callback) => {
-                let done = shared.done.load(Ordering::Relaxed);
-                let cancelled = shared.cancelled.load(Ordering::Relaxed);
-                if reported != Some(done) && !cancelled {
-                    reported = Some(done);
-                    callback.call1((done, shared.total)).map(drop)
-                } else {
-                    Ok(())
-                }
-            }
-            None => Ok(()),
-        });
-        if let Err(error) = outcome {
-            shared.cancelled.store(true, Ordering::Relaxed);
-            failure = Some(error);
-        }
-        if finished {
-            return failure;
-        }
-    }
-}
-
-/// What the render thread and the waiting caller share: progress, the
-/// cancel flag, and whether the render is over.
-struct Shared {
-    /// Pixels finished (the largest count reported so far).
-    done: AtomicU64,
-    /// Pixels in the picture or region.
-    total: u64,
-    /// Set by the caller to stop the render.
-    cancelled: AtomicBool,
-    /// True once the render thread is done (finished, cancelled or panicked).
-    finished: Mutex<bool>,
-    wake: Condvar,
-}
-
-impl Shared {
-    fn new(total: u64) -> Shared {
-        Shared {
-            done: AtomicU64::new(0),
-            total,
-            cancelled: AtomicBool::new(false),
-            finished: Mutex::new(false),
-            wake: Condvar::new(),
-        }
-    }
-
-    /// True when the render is over; waits up to `timeout` for it.
-    fn wait_finished(&self, timeout: Duration) -> bool {
-        let finished = self.finished.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
-        let (finished, _) = self
-            .wake
-            .wait_timeout_while(finished, timeout, |finished| !*finished)
-            .unwrap_or_else(|poisoned| poisoned.into_inner());
-        *finished
-    }
-}
-
-impl Progress for Shared {
-    fn advance(&self, done_pixels: u64, _total_pixels: u64) {
-        // Tiles finish on several threads: keep the count monotone.
-        self.done.fetch_max(done_pixels, Ordering::Relaxed);
-    }
-
-    fn is_cancelled(&self) -> bool {
-        self.cancelled.load(Ordering::Relaxed)
-    }
-}
-
-/// Marks the render over when the render thread ends, even by a panic.
-struct FinishOnDrop<'a>(&'a Shared);
-
-impl Drop for FinishOnDrop<'_> {
-    fn drop(&mut self) {
-        *self.0.finished.lock().unwrap_or_else(|poisoned| poisoned.into_inner()) = true;
-        self.0.wake.notify_all();
-    }
 }
 
 /// `"uint8"` or `"float32"`, as a string or anything `numpy.dtype` takes
@@ -334,14 +356,4 @@ fn region_of(region: &Bound<'_, PyAny>, width: u32, height: u32) -> PyResult<Til
         width: at(x1 - x0),
         height: at(y1 - y0),
     })
-}
-
-/// The text of a panic's payload.
-fn panic_message(panic: &Box<dyn std::any::Any + Send>) -> String {
-    let detail = panic
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| panic.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".to_string());
-    format!("minirt panicked while rendering: {detail}")
 }

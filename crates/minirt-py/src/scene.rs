@@ -1,16 +1,20 @@
-//! `minirt.Scene`, `minirt.load` and `minirt.loads`.
+//! `minirt.Scene`, `minirt.load` and `minirt.loads`. A scene keeps its
+//! text and the bytes of the files it read, so that it pickles (to send it
+//! to another process or machine) as `minirt.loads(text, name, assets)`
+//! and its camera.
 
 use crate::arguments::shown;
+use crate::assets::Recording;
 use crate::camera::PyCamera;
 use crate::diagnostics::{scene_error, PyDiagnostic};
 use minirt::{
-    Diagnostic, FileLoader, LoadOptions, LoadedScene, MemoryLoader, PreparedScene, RenderSettings, Scene, SceneError,
-    SizeOverride,
+    FileLoader, LoadOptions, LoadedScene, MemoryLoader, PreparedScene, RenderSettings, Scene, SceneError, SizeOverride,
 };
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::pybacked::PyBackedBytes;
-use pyo3::types::{PyByteArray, PyBytes, PyDict, PyMemoryView};
+use pyo3::types::{PyByteArray, PyBytes, PyDict, PyMemoryView, PyTuple};
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex, MutexGuard};
 
@@ -22,11 +26,17 @@ use std::sync::{Arc, Mutex, MutexGuard};
 /// CPU; all CPUs without). `camera` can be replaced; the scene's samples,
 /// bounces and threads stay. The acceleration structure is built once, at
 /// the first render, and kept for the next ones (a new camera does not
-/// rebuild it).
+/// rebuild it). A scene pickles as its text, its name, the bytes of the
+/// files it read and its camera, so it can be sent to other processes and
+/// machines (Dask workers), which need none of its files.
 #[pyclass(name = "Scene", module = "minirt", frozen)]
 pub struct PyScene {
     /// The resolved scene as loaded (its camera is the file's).
     scene: Scene,
+    /// The scene's text.
+    source: Arc<str>,
+    /// The files it read, by the path it wrote.
+    files: BTreeMap<String, Vec<u8>>,
     /// Problems found that did not stop the load.
     warnings: Vec<PyDiagnostic>,
     /// The camera renders use (the file's, or the last one assigned).
@@ -36,11 +46,20 @@ pub struct PyScene {
 }
 
 impl PyScene {
-    fn new(scene: Scene, file: &str, warnings: &[Diagnostic]) -> PyScene {
-        let warnings = warnings.iter().map(|w| PyDiagnostic::new(file, w)).collect();
+    fn new(loaded: LoadedScene, files: BTreeMap<String, Vec<u8>>) -> PyScene {
+        let LoadedScene {
+            scene,
+            warnings,
+            file,
+            source,
+            ..
+        } = loaded;
+        let warnings = warnings.iter().map(|w| PyDiagnostic::new(&file, w)).collect();
         PyScene {
             camera: Mutex::new(scene.camera().clone()),
             scene,
+            source,
+            files,
             warnings,
             prepared: Mutex::new(None),
         }
@@ -49,6 +68,11 @@ impl PyScene {
     /// The scene's settings at `size` (no side: the scene's own).
     pub fn settings(&self, size: SizeOverride) -> RenderSettings {
         RenderSettings::from_scene_sized(&self.scene, size)
+    }
+
+    /// The resolved scene as loaded.
+    pub fn model(&self) -> &Scene {
+        &self.scene
     }
 
     /// The camera renders use now.
@@ -84,10 +108,19 @@ fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
     mutex.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
-/// The Python scene of a load's result: the one place that reads where the
-/// library puts the scene's warnings and name.
-fn loaded(result: Result<LoadedScene, SceneError>) -> Result<PyScene, SceneError> {
-    result.map(|loaded| PyScene::new(loaded.scene, &loaded.file, &loaded.warnings))
+/// Loads with `options`' loader recording what it serves, then makes the
+/// Python scene of the result.
+fn load_recording(
+    loader: &dyn minirt::AssetLoader,
+    options: LoadOptions<'_>,
+    load: impl FnOnce(LoadOptions<'_>) -> Result<LoadedScene, SceneError>,
+) -> Result<PyScene, SceneError> {
+    let recording = Recording::new(loader);
+    let loaded = load(LoadOptions {
+        loader: &recording,
+        ..options
+    })?;
+    Ok(PyScene::new(loaded, recording.into_files()))
 }
 
 #[pymethods]
@@ -146,6 +179,25 @@ impl PyScene {
         *current = camera.applied_to(&current);
     }
 
+    /// `pickle` support: `minirt.loads(text, name, assets)` with the files
+    /// the scene read, then the camera if it was moved.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let assets = PyDict::new(py);
+        for (path, bytes) in &self.files {
+            assets.set_item(path, PyBytes::new(py, bytes))?;
+        }
+        let loads = py.import("minirt._minirt")?.getattr("loads")?;
+        let arguments = (&*self.source, &self.scene.name, assets);
+        let current = self.current_camera();
+        let state = (current != *self.scene.camera()).then(|| PyCamera::of(&current));
+        (loads, arguments, state).into_pyobject(py)
+    }
+
+    /// Restores the camera of a pickled scene.
+    fn __setstate__(&self, camera: PyCamera) {
+        self.set_camera(camera);
+    }
+
     fn __repr__(&self) -> String {
         let settings = self.settings(SizeOverride::default());
         format!(
@@ -170,11 +222,9 @@ impl PyScene {
 pub fn load(py: Python<'_>, path: PathBuf) -> PyResult<PyScene> {
     let result = py.detach(|| {
         let loader = FileLoader::for_scene_file(&path);
-        let options = LoadOptions {
-            loader: &loader,
-            ..LoadOptions::default()
-        };
-        loaded(Scene::from_file_with(&path, options))
+        load_recording(&loader, LoadOptions::default(), |options| {
+            Scene::from_file_with(&path, options)
+        })
     });
     result.map_err(|error| scene_error(py, &error))
 }
@@ -205,11 +255,9 @@ pub fn loads(py: Python<'_>, text: String, name: String, assets: Option<&Bound<'
         }
     }
     let result = py.detach(|| {
-        let options = LoadOptions {
-            loader: &loader,
-            ..LoadOptions::default()
-        };
-        loaded(Scene::from_str_with(&text, &name, options))
+        load_recording(&loader, LoadOptions::default(), |options| {
+            Scene::from_str_with(&text, &name, options)
+        })
     });
     result.map_err(|error| scene_error(py, &error))
 }

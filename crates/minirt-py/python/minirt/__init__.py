@@ -16,6 +16,9 @@ Scenes in, numpy pictures out, with the ``minirt`` command's exact bytes::
   ``float32`` linear values; ``region`` renders part of the picture;
   ``progress`` is called as it goes; Ctrl-C stops it. The GIL is released
   while rendering.
+- :func:`orbit_cameras` gives the cameras of a turntable (``minirt render
+  --orbit``'s); :mod:`minirt.distributed` renders stills by tiles and
+  frames on a Dask cluster (``pip install "./crates/minirt-py[dask]"``).
 - A scene with errors raises :class:`SceneError`, whose ``diagnostics`` are
   :class:`Diagnostic` values with ``severity``, ``file``, ``line``,
   ``column``, ``message`` and ``help``.
@@ -31,6 +34,7 @@ from ._minirt import (
     __version__,
     load,
     loads,
+    orbit_cameras,
     render,
 )
 
@@ -42,5 +46,6 @@ __all__ = [
     "__version__",
     "load",
     "loads",
+    "orbit_cameras",
     "render",
 ]
