@@ -14,14 +14,16 @@
 
 - Workers need no shared file system and no copy of the scene's files: a
   :class:`minirt.Scene` pickles as its text, its name, the bytes of every
-  file it read and its camera, and is sent once per job (each worker then
-  fetches it once and keeps it while the job runs).
+  file it read and its camera, and is copied to every worker once per job
+  (a worker that joins later fetches it from the others).
 - Every task is a pure function of its inputs (the scene, a region or a
   camera, the settings): a task retried after a failure, or recomputed after
   its worker died, gives the same pixels, so the picture is the same bytes
   as :func:`minirt.render`'s whatever happens to the workers. ``retries``
   counts the times a task that raised is tried again; a worker that dies
-  mid-job costs only a new run of its tasks (Dask reschedules them).
+  mid-job costs only a new run of its tasks (Dask reschedules them), as
+  long as one worker holding the scene is left (if every worker dies at
+  once, the job raises and can be run again).
 - A scene with errors (a path given as ``scene``) raises
   :class:`minirt.SceneError`, and a bad setting ``ValueError`` or
   ``TypeError``, here, before anything is sent to the cluster.
@@ -178,23 +180,25 @@ def _render_frame_file(scene: Scene, camera: Camera, file_format: str, settings:
     return _minirt._render_file(scene, file_format, camera=camera, **settings)
 
 
-def _scene_on_worker(scene: Scene) -> Scene:
-    """The scene as a task's result: kept on a worker, fetched by the
-    others, recomputed from the task (which holds it) if its worker dies."""
-    return scene
-
-
 class _Job:
-    """One job's tasks on the cluster: the scene sent once, as a task of its
-    own, then tasks that depend on it; everything left is cancelled when
-    the job ends, however it ends."""
+    """One job's tasks on the cluster: the scene copied once to every worker,
+    then tasks that take it; everything left is cancelled, and the scene
+    released, when the job ends, however it ends.
+
+    The scene is scattered to all workers (not computed by a task on one of
+    them) so that the scheduler, which sends a task where its inputs are,
+    spreads the tasks over all of them, few or many; a worker that dies
+    takes only its copy, and a worker that joins fetches one from the
+    others."""
 
     def __init__(self, client: Client, scene: Scene, retries: int, kind: str) -> None:
         self.client = client
         self.retries = retries
-        self.name = f"minirt-{kind}-{uuid.uuid4().hex[:12]}"
+        job = uuid.uuid4().hex[:12]
+        self.name = f"minirt-{kind}-{job}"
         self.futures: List[Future] = []
-        self.scene = client.submit(_scene_on_worker, scene, key=f"{self.name}-scene", retries=retries)
+        scene_key = f"minirt-scene-{job}"
+        self.scene = client.scatter({scene_key: scene}, broadcast=True)[scene_key]
         self.futures.append(self.scene)
 
     def submit(self, function: Callable[..., Any], *arguments: Any) -> Future:
