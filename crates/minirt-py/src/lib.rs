@@ -40,8 +40,14 @@ fn _minirt(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(scene::loads, module)?)?;
     module.add_function(wrap_pyfunction!(render::render, module)?)?;
     module.add_function(wrap_pyfunction!(orbit::orbit_cameras, module)?)?;
-    module.add_function(wrap_pyfunction!(render::plan, module)?)?;
-    module.add_function(wrap_pyfunction!(render::render_file, module)?)?;
-    module.add_function(wrap_pyfunction!(camera::exact_camera, module)?)?;
+    // Private helpers (of `minirt.distributed` and pickling): set as
+    // attributes, so they stay out of `__all__`.
+    for (name, helper) in [
+        ("_plan", wrap_pyfunction!(render::plan, module)?),
+        ("_render_file", wrap_pyfunction!(render::render_file, module)?),
+        ("_camera", wrap_pyfunction!(camera::exact_camera, module)?),
+    ] {
+        module.setattr(name, helper)?;
+    }
     Ok(())
 }

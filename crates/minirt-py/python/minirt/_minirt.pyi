@@ -1,13 +1,13 @@
 """Type stubs for minirt's compiled module (re-exported by ``minirt``)."""
 
 import os
-from typing import Callable, Literal, Mapping, Optional, Sequence, Tuple, Type, Union, final, overload
+from typing import Callable, Dict, List, Literal, Mapping, Optional, Sequence, Tuple, Type, Union, final, overload
 
 import numpy as np
 import numpy.typing as npt
 
 __version__: str
-__all__ = ["Camera", "Diagnostic", "Scene", "SceneError", "__version__", "load", "loads", "render"]
+__all__ = ["Camera", "Diagnostic", "Scene", "SceneError", "__version__", "load", "loads", "orbit_cameras", "render"]
 
 _Vector = Union[Sequence[float], npt.NDArray[np.floating]]
 """Three numbers (x, y, z): a tuple, a list or a numpy array."""
@@ -86,6 +86,8 @@ class Camera:
     ) -> Camera:
         """A copy with the given fields changed."""
     def __eq__(self, value: object, /) -> bool: ...
+    def __reduce__(self) -> Tuple[Callable[..., Camera], Tuple[Tuple[float, float, float], Tuple[float, float, float], float]]:
+        """Pickles bit for bit (the orientation is not normalized again)."""
 
 @final
 class Scene:
@@ -118,6 +120,11 @@ class Scene:
         (the scene's samples, bounces and threads stay)."""
     @camera.setter
     def camera(self, camera: Camera) -> None: ...
+    def __reduce__(self) -> Tuple[Callable[..., Scene], Tuple[str, str, Dict[str, bytes]], Optional[Camera]]:
+        """Pickles as ``loads(text, name, assets)`` with the bytes of every file
+        the scene read, and its camera if it was moved: the copy needs no files."""
+    def __setstate__(self, camera: Camera, /) -> None:
+        """Restores the camera of a pickled scene."""
 
 def load(path: Union[str, os.PathLike[str]]) -> Scene:
     """Loads the scene file at ``path``; images are found beside it, then in the
@@ -144,6 +151,7 @@ def render(
     region: Optional[_Region] = None,
     dtype: Union[Literal["uint8"], Type[np.uint8]] = "uint8",
     progress: Optional[_Progress] = None,
+    camera: Optional[Camera] = None,
 ) -> npt.NDArray[np.uint8]:
     """Renders ``scene`` to a C-contiguous (height, width, 3) array.
 
@@ -155,8 +163,10 @@ def render(
     part of the full picture (equal to ``full[y0:y1, x0:x1]``).
     ``progress(done, total)`` is called from the calling thread as pixels
     finish; an exception it raises stops the render and is re-raised.
-    The GIL is released while rendering; Ctrl-C raises KeyboardInterrupt
-    within a fraction of a second. A bad argument raises ValueError naming it.
+    ``camera`` looks through that camera instead of ``scene.camera`` (the
+    scene is not changed). The GIL is released while rendering; Ctrl-C
+    raises KeyboardInterrupt within a fraction of a second. A bad argument
+    raises ValueError naming it.
     """
 @overload
 def render(
@@ -170,4 +180,41 @@ def render(
     *,
     dtype: Union[Literal["float32"], Type[np.float32]],
     progress: Optional[_Progress] = None,
+    camera: Optional[Camera] = None,
 ) -> npt.NDArray[np.float32]: ...
+
+def orbit_cameras(scene: Scene, degrees: float, frames: int, pivot: Optional[_Vector] = None) -> List[Camera]:
+    """The ``frames`` cameras of a turntable of ``degrees`` about the vertical
+    (+Y) through ``pivot``: camera ``k`` is ``scene.camera`` turned by
+    ``degrees * k / frames``, position and orientation, so it keeps looking
+    at the pivot (positive turns +Z towards +X). Without ``pivot``: the
+    point on the camera's viewing axis nearest to the centre of the bounding
+    box of the scene's objects, planes left out (ValueError for a scene of
+    planes alone). The cameras of ``minirt render --orbit DEGREES --frames N``."""
+
+# For minirt.distributed.
+def _plan(
+    scene: Scene,
+    width: Optional[int] = None,
+    height: Optional[int] = None,
+    samples: Optional[int] = None,
+    bounces: Optional[int] = None,
+    threads: Optional[int] = None,
+    region: Optional[_Region] = None,
+    dtype: Union[str, Type[np.generic], None] = None,
+    camera: Optional[Camera] = None,
+) -> Tuple[int, int, Tuple[int, int, int, int], Literal["uint8", "float32"]]:
+    """(width, height, region, dtype) of a render with these arguments, checked as ``render`` checks them."""
+def _render_file(
+    scene: Scene,
+    format: str,
+    width: Optional[int] = None,
+    height: Optional[int] = None,
+    samples: Optional[int] = None,
+    bounces: Optional[int] = None,
+    threads: Optional[int] = None,
+    camera: Optional[Camera] = None,
+) -> bytes:
+    """The bytes of the file ``minirt render`` writes with these settings."""
+def _camera(position: Sequence[float], direction: Sequence[float], fov: float) -> Camera:
+    """A pickled camera's exact numbers back into a Camera."""

@@ -48,11 +48,11 @@ import numpy as np
 
 try:
     from dask.distributed import Client, Future, as_completed
-except ImportError as error:  # pragma: no cover - depends on the environment
+except ImportError:  # pragma: no cover - depends on the environment
     raise ImportError(
         'minirt.distributed needs Dask: pip install "./crates/minirt-py[dask]" '
         '(or pip install "dask[distributed]")'
-    ) from error
+    )
 
 from . import _minirt
 from ._minirt import Camera, Scene
@@ -196,18 +196,18 @@ class _Job:
         self.retries = retries
         job = uuid.uuid4().hex[:12]
         self.name = f"minirt-{kind}-{job}"
-        self.futures: List[Future] = []
+        self.futures: List[Future[Any]] = []
         scene_key = f"minirt-scene-{job}"
         self.scene = client.scatter({scene_key: scene}, broadcast=True)[scene_key]
         self.futures.append(self.scene)
 
-    def submit(self, function: Callable[..., Any], *arguments: Any) -> Future:
+    def submit(self, function: Callable[..., Any], *arguments: Any) -> Future[Any]:
         key = f"{self.name}-{len(self.futures) - 1}"
         future = self.client.submit(function, self.scene, *arguments, key=key, retries=self.retries)
         self.futures.append(future)
         return future
 
-    def results(self, futures: Iterable[Future], timeout: Optional[float]) -> Iterable[Tuple[Future, Any]]:
+    def results(self, futures: Iterable[Future[Any]], timeout: Optional[float]) -> Iterable[Tuple[Future[Any], Any]]:
         """(future, result) as each completes; a task's exception is raised."""
         try:
             for future, result in as_completed(list(futures), with_results=True, timeout=timeout):
