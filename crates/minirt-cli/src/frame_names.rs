@@ -29,9 +29,7 @@ impl FramePattern {
         let rest = &text[start + 1..];
         let digits = rest.bytes().take_while(u8::is_ascii_digit).count();
         let bad = || {
-            format!(
-                "the output name {text} has a `%` that is not a frame number: write one %d or %04d (frame 7 → 7 or 0007)"
-            )
+            format!("the output name {text} needs one frame number, %d or %04d (frame 7 → 7 or 0007), and no other `%`")
         };
         if rest.as_bytes().get(digits) != Some(&b'd') {
             return Err(bad());

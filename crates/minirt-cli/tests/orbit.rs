@@ -155,7 +155,11 @@ fn flags_that_do_not_fit_together_are_usage_errors_that_say_why() {
         "--orbit 360 --frames 4 --frame 1 -o t.gif",
         "--frame writes one picture",
     );
-    refused("--orbit 360 --frames 4 -o t_%s.png", "not a frame number");
+    refused(
+        "--orbit 360 --frames 4 -o t_%s.png",
+        "needs one frame number, %d or %04d",
+    );
+    refused("--orbit 360 --frames 4 -o t_%d_%d.png", "and no other `%`");
     refused("--orbit full --frames 4", "finite number of degrees");
     refused("--orbit 360 --frames 4 --pivot 1,2", "three finite numbers");
     refused("--orbit 360 --frames 4 -o t_%04d.jpg", "unsupported output format");

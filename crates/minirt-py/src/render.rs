@@ -17,7 +17,7 @@ use numpy::ndarray::Array3;
 use numpy::IntoPyArray;
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyBytes;
+use pyo3::types::{PyBytes, PyDict};
 
 /// Samples per pixel allowed, as on the command line and the camera line.
 const SAMPLES: std::ops::RangeInclusive<i64> = 1..=4096;
@@ -181,43 +181,63 @@ pub fn render<'py>(
     array.map_err(|error| PyRuntimeError::new_err(format!("picture of the wrong size: {error}")))
 }
 
+/// The checked arguments of a render given as keywords named as
+/// [`render`]'s, only those in `allowed` (a `TypeError` for others).
+fn request_of(
+    py: Python<'_>,
+    scene: &PyScene,
+    settings: Option<&Bound<'_, PyDict>>,
+    allowed: &[&str],
+) -> PyResult<Request> {
+    let empty = PyDict::new(py);
+    let settings = settings.unwrap_or(&empty);
+    for name in settings.keys() {
+        let name: String = name.extract()?;
+        if !allowed.contains(&name.as_str()) {
+            return Err(PyTypeError::new_err(format!("unexpected keyword argument {name:?}")));
+        }
+    }
+    let given = |name: &str| -> PyResult<Option<Bound<'_, PyAny>>> {
+        Ok(settings.get_item(name)?.filter(|value| !value.is_none()))
+    };
+    let integer = |name: &str| -> PyResult<Option<i64>> {
+        given(name)?
+            .map(|value| {
+                value.extract::<i64>().map_err(|_| {
+                    PyTypeError::new_err(format!("{name} must be an integer, got {}", shown(&value)))
+                })
+            })
+            .transpose()
+    };
+    let camera = given("camera")?
+        .map(|value| value.extract::<PyCamera>().map_err(PyErr::from))
+        .transpose()?;
+    request(
+        py,
+        scene,
+        integer("width")?,
+        integer("height")?,
+        integer("samples")?,
+        integer("bounces")?,
+        integer("threads")?,
+        given("region")?.as_ref(),
+        given("dtype")?.as_ref(),
+        camera,
+    )
+}
+
 /// `_plan`'s answer: full width and height, region corners, dtype name.
 type Plan = (u32, u32, (u32, u32, u32, u32), &'static str);
 
-/// The checked picture of a render with these arguments, without rendering:
+/// `_plan(scene, **settings)`: the checked picture of a render with these
+/// settings (`render`'s keywords but `progress`), without rendering:
 /// `(width, height, (x0, y0, x1, y1), dtype)` — the full picture's size, the
 /// region rendered and the element type. Raises as `render` would.
 #[pyfunction]
-#[pyo3(
-    name = "_plan",
-    signature = (scene, width=None, height=None, samples=None, bounces=None, threads=None,
-                 region=None, dtype=None, camera=None)
-)]
-#[allow(clippy::too_many_arguments)]
-pub fn plan(
-    py: Python<'_>,
-    scene: &Bound<'_, PyScene>,
-    width: Option<i64>,
-    height: Option<i64>,
-    samples: Option<i64>,
-    bounces: Option<i64>,
-    threads: Option<i64>,
-    region: Option<&Bound<'_, PyAny>>,
-    dtype: Option<&Bound<'_, PyAny>>,
-    camera: Option<PyCamera>,
-) -> PyResult<Plan> {
-    let checked = request(
-        py,
-        scene.get(),
-        width,
-        height,
-        samples,
-        bounces,
-        threads,
-        region,
-        dtype,
-        camera,
-    )?;
+#[pyo3(name = "_plan", signature = (scene, **settings))]
+pub fn plan(py: Python<'_>, scene: &Bound<'_, PyScene>, settings: Option<&Bound<'_, PyDict>>) -> PyResult<Plan> {
+    let allowed = ["width", "height", "samples", "bounces", "threads", "region", "dtype", "camera"];
+    let checked = request_of(py, scene.get(), settings, &allowed)?;
     let TileRect { x, y, width, height } = checked.rect;
     Ok((
         checked.settings.width,
@@ -227,31 +247,25 @@ pub fn plan(
     ))
 }
 
-/// The bytes of the file `minirt render` writes for `scene` with these
-/// settings, in `format` (`"png"` or `"ppm"`): the same function, so the
-/// same bytes. For `minirt.distributed.render_frames(out=...)`.
+/// `_render_file(scene, format, **settings)`: the bytes of the file
+/// `minirt render` writes for `scene` with these settings (`width`,
+/// `height`, `samples`, `bounces`, `threads`, `camera`), in `format`
+/// (`"png"` or `"ppm"`): the same function, so the same bytes. For
+/// `minirt.distributed.render_frames(out=...)`.
 #[pyfunction]
-#[pyo3(
-    name = "_render_file",
-    signature = (scene, format, width=None, height=None, samples=None, bounces=None, threads=None, camera=None)
-)]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(name = "_render_file", signature = (scene, format, **settings))]
 pub fn render_file<'py>(
     py: Python<'py>,
     scene: &Bound<'py, PyScene>,
     format: &str,
-    width: Option<i64>,
-    height: Option<i64>,
-    samples: Option<i64>,
-    bounces: Option<i64>,
-    threads: Option<i64>,
-    camera: Option<PyCamera>,
+    settings: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyBytes>> {
     let image_format = ImageFormat::from_path(std::path::Path::new(&format!("picture.{format}")))
         .filter(|&chosen| chosen != ImageFormat::Exr)
         .ok_or_else(|| PyValueError::new_err(format!("format must be \"png\" or \"ppm\", got {format:?}")))?;
     let scene = scene.get();
-    let checked = request(py, scene, width, height, samples, bounces, threads, None, None, camera)?;
+    let allowed = ["width", "height", "samples", "bounces", "threads", "camera"];
+    let checked = request_of(py, scene, settings, &allowed)?;
     let total = checked.rect.pixel_count();
     let bytes = watched(py, total, None, |shared| {
         let prepared = scene.prepared_for(&checked.camera);

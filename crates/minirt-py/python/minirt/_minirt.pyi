@@ -192,29 +192,11 @@ def orbit_cameras(scene: Scene, degrees: float, frames: int, pivot: Optional[_Ve
     box of the scene's objects, planes left out (ValueError for a scene of
     planes alone). The cameras of ``minirt render --orbit DEGREES --frames N``."""
 
-# For minirt.distributed.
-def _plan(
-    scene: Scene,
-    width: Optional[int] = None,
-    height: Optional[int] = None,
-    samples: Optional[int] = None,
-    bounces: Optional[int] = None,
-    threads: Optional[int] = None,
-    region: Optional[_Region] = None,
-    dtype: Union[str, Type[np.generic], None] = None,
-    camera: Optional[Camera] = None,
-) -> Tuple[int, int, Tuple[int, int, int, int], Literal["uint8", "float32"]]:
-    """(width, height, region, dtype) of a render with these arguments, checked as ``render`` checks them."""
-def _render_file(
-    scene: Scene,
-    format: str,
-    width: Optional[int] = None,
-    height: Optional[int] = None,
-    samples: Optional[int] = None,
-    bounces: Optional[int] = None,
-    threads: Optional[int] = None,
-    camera: Optional[Camera] = None,
-) -> bytes:
-    """The bytes of the file ``minirt render`` writes with these settings."""
+# For minirt.distributed: render's keywords (``_plan`` all but ``progress``;
+# ``_render_file`` width, height, samples, bounces, threads, camera).
+def _plan(scene: Scene, **settings: object) -> Tuple[int, int, Tuple[int, int, int, int], Literal["uint8", "float32"]]:
+    """(width, height, region, dtype) of a render with these settings, checked as ``render`` checks them."""
+def _render_file(scene: Scene, format: str, **settings: object) -> bytes:
+    """The bytes of the file ``minirt render`` writes with these settings (``format``: ``"png"`` or ``"ppm"``)."""
 def _camera(position: Sequence[float], direction: Sequence[float], fov: float) -> Camera:
     """A pickled camera's exact numbers back into a Camera."""
