@@ -307,7 +307,7 @@ pub struct OrbitArgs {
     #[arg(long, value_name = "N", requires = "orbit")]
     #[arg(value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub frames: Option<u32>,
-    /// The point the --orbit turns about (default: see below)
+    /// The point the --orbit turns about (default: on the camera's axis, by the objects' centre)
     ///
     /// Default: the point on the camera's viewing axis nearest to the
     /// centre of the bounding box of the scene's objects (planes left

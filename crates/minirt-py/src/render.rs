@@ -203,9 +203,9 @@ fn request_of(
     let integer = |name: &str| -> PyResult<Option<i64>> {
         given(name)?
             .map(|value| {
-                value.extract::<i64>().map_err(|_| {
-                    PyTypeError::new_err(format!("{name} must be an integer, got {}", shown(&value)))
-                })
+                value
+                    .extract::<i64>()
+                    .map_err(|_| PyTypeError::new_err(format!("{name} must be an integer, got {}", shown(&value))))
             })
             .transpose()
     };
@@ -236,7 +236,9 @@ type Plan = (u32, u32, (u32, u32, u32, u32), &'static str);
 #[pyfunction]
 #[pyo3(name = "_plan", signature = (scene, **settings))]
 pub fn plan(py: Python<'_>, scene: &Bound<'_, PyScene>, settings: Option<&Bound<'_, PyDict>>) -> PyResult<Plan> {
-    let allowed = ["width", "height", "samples", "bounces", "threads", "region", "dtype", "camera"];
+    let allowed = [
+        "width", "height", "samples", "bounces", "threads", "region", "dtype", "camera",
+    ];
     let checked = request_of(py, scene.get(), settings, &allowed)?;
     let TileRect { x, y, width, height } = checked.rect;
     Ok((
