@@ -11,6 +11,7 @@ import logging
 import os
 import signal
 import subprocess
+import time
 from pathlib import Path
 from typing import Any, Dict, Iterator, List
 
@@ -110,6 +111,23 @@ def test_progress_counts_tiles_as_they_complete(client: Client) -> None:
                        timeout=JOB_TIMEOUT)
     total = len(distributed.tiles((0, 0, 60, 40), 20))
     assert calls == [(done, total) for done in range(total + 1)]
+
+
+def test_an_exception_in_progress_cancels_the_job(client: Client) -> None:
+    scene = minirt.load(SCENES / "showcase.rt")
+
+    def stop(done: int, total: int) -> None:
+        if done == 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        distributed.render(scene, client, tile=16, width=160, samples=4, progress=stop, timeout=JOB_TIMEOUT)
+    # Nothing of the job is left on the cluster (the scheduler forgets
+    # cancelled keys within moments).
+    deadline = time.monotonic() + 30
+    while submissions(client)["minirt_keys"] and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert submissions(client)["minirt_keys"] == 0
 
 
 def run_cli(cli: Path, folder: Path, *arguments: str) -> None:
