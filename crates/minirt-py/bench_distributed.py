@@ -8,7 +8,8 @@ Needs the package with its [dask] extra and Pillow. In one run, so both
 see the same machine (the load average is printed before and after):
 
 1. `minirt render SCENE --width W -o big.png --stats`: the whole process's
-   wall time, and its render stage from `--stats`.
+   wall time, and its render stage from `--stats` (again at the end, to
+   see whether the machine stayed as quiet).
 2. A LocalCluster(n_workers, threads_per_worker=1, processes=True) is
    started (timed apart) and warmed up with a small job (the workers import
    minirt and receive the scene once).
@@ -63,13 +64,13 @@ def main() -> None:
     scene = minirt.load(args.scene)
     print(f"load average before: {load_average()} ({os.cpu_count()} CPUs)")
 
-    with tempfile.TemporaryDirectory() as folder:
-        png = Path(folder) / "big.png"
-        command = [args.minirt, "render", args.scene, "--width", str(args.width), "-o", str(png), "--stats", "-q"]
-        wall, stage = time_command(command)
-        print(f"minirt render --width {args.width}: {wall:.2f} s wall, render stage {stage:.2f} s")
-        with Image.open(png) as image:
-            expected = np.asarray(image).copy()
+    folder = tempfile.TemporaryDirectory()
+    png = Path(folder.name) / "big.png"
+    command = [args.minirt, "render", args.scene, "--width", str(args.width), "-o", str(png), "--stats", "-q"]
+    wall, stage = time_command(command)
+    print(f"minirt render --width {args.width}: {wall:.2f} s wall, render stage {stage:.2f} s")
+    with Image.open(png) as image:
+        expected = np.asarray(image).copy()
 
     started = time.perf_counter()
     cluster = LocalCluster(
@@ -112,6 +113,9 @@ def main() -> None:
     )
     client.close()
     cluster.close()
+    wall, stage = time_command(command)
+    print(f"minirt render --width {args.width} again: {wall:.2f} s wall, render stage {stage:.2f} s")
+    folder.cleanup()
     print(f"load average after: {load_average()}")
 
 
