@@ -175,6 +175,8 @@ def test_a_broken_scene_raises_here_and_sends_nothing(client: Client, tmp_path: 
         distributed.render(scene, client, colour="red")
     with pytest.raises(ValueError, match="out must be a file name with one frame number"):
         distributed.render_frames(scene, client, cameras, out=str(tmp_path / "same.png"))
+    with pytest.raises(TypeError, match="progress must be"):
+        distributed.render(scene, client, progress="yes")
     with pytest.raises(TypeError, match="cameras\\[1\\] must be a minirt.Camera"):
         distributed.render_frames(scene, client, [cameras[0], "camera"])
     assert submissions(client) == before, "something reached the scheduler"

@@ -88,13 +88,14 @@ def render(
     tile = _count("tile", tile, 1)
     retries = _count("retries", retries, 0)
     settings = _settings(render_kwargs, allowed=_SETTINGS + ("region", "camera"))
-    width, height, region, dtype = _minirt._plan(scene, **settings)
+    _, _, region, dtype = _minirt._plan(scene, **settings)
     settings.pop("region", None)
     x0, y0, x1, y1 = region
     image = np.empty((y1 - y0, x1 - x0, 3), dtype=dtype)
     regions = tiles(region, tile)
+    reporter = _Reporter(progress, len(regions), "tiles")
     job = _Job(client, scene, retries, "tile")
-    with _Reporter(progress, len(regions), "tiles") as reporter:
+    with reporter:
         futures = {job.submit(_render_tile, region, settings): region for region in regions}
         for done, (future, pixels) in enumerate(job.results(futures, timeout), 1):
             tx0, ty0, tx1, ty1 = futures[future]
@@ -135,8 +136,9 @@ def render_frames(
     frames: List[Any] = [None] * len(cameras)
     if not cameras:
         return frames
+    reporter = _Reporter(progress, len(cameras), "frames")
     job = _Job(client, scene, retries, "frame")
-    with _Reporter(progress, len(cameras), "frames") as reporter:
+    with reporter:
         if names is None:
             futures = {job.submit(_render_frame, camera, settings): k for k, camera in enumerate(cameras)}
         else:
