@@ -130,6 +130,12 @@ def test_an_exception_in_progress_cancels_the_job(client: Client) -> None:
     assert submissions(client)["minirt_keys"] == 0
 
 
+def test_a_job_past_its_timeout_raises_and_says_how_far_it_got(client: Client) -> None:
+    scene = minirt.load(SCENES / "showcase.rt")
+    with pytest.raises(TimeoutError, match=r"minirt-tile-\w+: \d+ of 60 tasks done in 0.3 s"):
+        distributed.render(scene, client, tile=32, width=320, samples=64, threads=1, timeout=0.3)
+
+
 def run_cli(cli: Path, folder: Path, *arguments: str) -> None:
     command = [str(cli), "render", *arguments, "--quiet"]
     done = subprocess.run(command, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

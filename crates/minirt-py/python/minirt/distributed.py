@@ -85,6 +85,7 @@ def render(
     its worker; default the worker's CPUs), ``region``, ``dtype``, ``camera``.
     Tiles are placed in the result as they complete."""
     scene = _scene_of(scene)
+    _check_client(client)
     tile = _count("tile", tile, 1)
     retries = _count("retries", retries, 0)
     settings = _settings(render_kwargs, allowed=_SETTINGS + ("region", "camera"))
@@ -124,7 +125,10 @@ def render_frames(
     returned. ``render_kwargs``: ``width``, ``height``, ``samples``,
     ``bounces``, ``threads``, ``dtype``."""
     scene = _scene_of(scene)
+    _check_client(client)
     retries = _count("retries", retries, 0)
+    if isinstance(cameras, Camera):
+        raise TypeError("cameras must be a list of minirt.Camera, one per frame, got one Camera: write [camera]")
     cameras = list(cameras)
     for index, camera in enumerate(cameras):
         if not isinstance(camera, Camera):
@@ -211,10 +215,17 @@ class _Job:
 
     def results(self, futures: Iterable[Future[Any]], timeout: Optional[float]) -> Iterable[Tuple[Future[Any], Any]]:
         """(future, result) as each completes; a task's exception is raised."""
+        futures = list(futures)
+        done = 0
         try:
-            for future, result in as_completed(list(futures), with_results=True, timeout=timeout):
+            for future, result in as_completed(futures, with_results=True, timeout=timeout):
                 yield future, result
                 future.release()
+                done += 1
+                if done == len(futures):
+                    break  # (as_completed's timer may fire once nothing is left)
+        except TimeoutError:
+            raise TimeoutError(f"{self.name}: {done} of {len(futures)} tasks done in {timeout} s") from None
         finally:
             self.client.cancel(self.futures)
 
@@ -259,6 +270,11 @@ def _scene_of(scene: SceneLike) -> Scene:
     if isinstance(scene, (str, os.PathLike)):
         return _minirt.load(scene)
     raise TypeError(f"scene must be a minirt.Scene or the path of a scene file, got {scene!r}")
+
+
+def _check_client(client: object) -> None:
+    if not isinstance(client, Client):
+        raise TypeError(f"client must be a dask.distributed.Client (such as Client() or Client(\"tcp://host:8786\")), got {client!r}")
 
 
 def _count(name: str, value: object, least: int) -> int:
