@@ -222,6 +222,8 @@ def test_a_worker_killed_mid_job_costs_a_retry_not_the_job() -> None:
 
         image = distributed.render(scene, client, tile=40, progress=kill_one_worker, timeout=JOB_TIMEOUT, **settings)
         assert killed, "no worker was running a tile when the job was a few tiles in"
+        print(f"killed worker {killed['address']} (PID {killed['pid']}) running {killed['running']} "
+              f"with {killed['done']} of {killed['total']} tiles done")
         assert 8 <= killed["done"] < killed["total"], killed
         assert all(key.startswith("minirt-tile-") for key in killed["running"]), killed
         # The killed process is gone (its nanny started a new one, with a new PID).
@@ -236,4 +238,5 @@ def test_a_worker_killed_mid_job_costs_a_retry_not_the_job() -> None:
         assert ("processing", "released") in transitions, transitions
         lost = transitions.index(("processing", "released"))
         assert ("processing", "memory") in transitions[lost:], transitions
+        print(f"story of {killed['running'][0]}: {transitions}")
     assert np.array_equal(image, expected)
