@@ -86,7 +86,11 @@ impl PyDiagnostic {
             },
             kind: kind_name(diagnostic.kind),
             // A model's error points into the model file (its note, at the `mesh` line).
-            file: diagnostic.file.as_ref().map_or(file, |other| other.name.as_str()).to_string(),
+            file: diagnostic
+                .file
+                .as_ref()
+                .map_or(file, |other| other.name.as_str())
+                .to_string(),
             line: diagnostic.span.map(|span| span.line),
             column: diagnostic.span.map(|span| span.column),
             length: diagnostic.span.map(|span| span.len),
