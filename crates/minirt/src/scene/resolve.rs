@@ -81,41 +81,8 @@ fn objects(
         let (Some(geometry), Ok(slots)) = (geometry, slots) else {
             continue;
         };
-        let mesh = match geometry {
-            Geometry::Shape(_) => None,
-            Geometry::Triangles { first, count } => {
-                let run = desc
-                    .triangles
-                    .get(first as usize..(first + count) as usize)
-                    .unwrap_or(&[]);
-                Some(TriangleMesh::from_triangles(
-                    run.iter().map(|corners| corners.map(Vec3::from_array)),
-                ))
-            }
-            Geometry::Model { path, placement } => {
-                let Some(&path) = desc.mesh_paths.get(path as usize) else {
-                    continue;
-                };
-                let Some(model) = models.get(path, object.span, diagnostics) else {
-                    continue;
-                };
-                Some(placement.place(&model))
-            }
-        };
-        let shape = match (geometry, mesh) {
-            (Geometry::Shape(shape), _) => shape,
-            (_, Some(mesh)) => {
-                let Ok(id) = u32::try_from(meshes.len()) else {
-                    continue;
-                };
-                meshes.push(Arc::new(mesh));
-                let kind = match geometry {
-                    Geometry::Triangles { .. } => MeshKind::Triangles,
-                    _ => MeshKind::Model,
-                };
-                Shape::Mesh { mesh: MeshId(id), kind }
-            }
-            (_, None) => continue,
+        let Some(shape) = shape_of(geometry, desc, object.span, models, &mut meshes, diagnostics) else {
+            continue;
         };
         if let (Some((_, texture_span)), Some(material)) = (slots.texture, slots.material) {
             if names.reflection(material) >= 1.0 {
@@ -136,6 +103,35 @@ fn objects(
         });
     }
     (objects, meshes)
+}
+
+/// The scene shape of checked `geometry`: an analytic shape as it is, a run
+/// of `tr` lines or a `mesh` line's placed model as a new entry of `meshes`;
+/// `None` when the model could not be had (reported).
+fn shape_of(
+    geometry: Geometry,
+    desc: &SceneDesc<'_>,
+    line: crate::diagnostic::Span,
+    models: &mut ModelCache<'_>,
+    meshes: &mut Vec<Arc<TriangleMesh>>,
+    diagnostics: &mut Diagnostics,
+) -> Option<Shape> {
+    let (mesh, kind) = match geometry {
+        Geometry::Shape(shape) => return Some(shape),
+        Geometry::Triangles { first, count } => {
+            let run = desc.triangles.get(first as usize..(first + count) as usize)?;
+            let corners = run.iter().map(|corners| corners.map(Vec3::from_array));
+            (TriangleMesh::from_triangles(corners), MeshKind::Triangles)
+        }
+        Geometry::Model { path, placement } => {
+            let path = *desc.mesh_paths.get(path as usize)?;
+            let model = models.get(path, line, diagnostics)?;
+            (placement.place(&model), MeshKind::Model)
+        }
+    };
+    let id = MeshId(u32::try_from(meshes.len()).ok()?);
+    meshes.push(Arc::new(mesh));
+    Some(Shape::Mesh { mesh: id, kind })
 }
 
 /// The warning for a color texture on a perfect mirror (reflection 1), whose
