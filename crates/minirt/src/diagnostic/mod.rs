@@ -145,30 +145,27 @@ pub struct Diagnostic {
 }
 
 impl Diagnostic {
-    /// An error of `kind` at `span`.
-    pub fn error(kind: DiagnosticKind, span: Option<Span>, message: impl Into<String>) -> Self {
+    /// A diagnostic of `severity` and `kind` at `span`, without help or notes.
+    fn new(severity: Severity, kind: DiagnosticKind, span: Option<Span>, message: String) -> Self {
         Diagnostic {
-            severity: Severity::Error,
+            severity,
             kind,
             span,
-            message: message.into(),
+            message,
             help: None,
             notes: Vec::new(),
             file: None,
         }
     }
 
+    /// An error of `kind` at `span`.
+    pub fn error(kind: DiagnosticKind, span: Option<Span>, message: impl Into<String>) -> Self {
+        Diagnostic::new(Severity::Error, kind, span, message.into())
+    }
+
     /// A warning of `kind` at `span`.
     pub fn warning(kind: DiagnosticKind, span: Option<Span>, message: impl Into<String>) -> Self {
-        Diagnostic {
-            severity: Severity::Warning,
-            kind,
-            span,
-            message: message.into(),
-            help: None,
-            notes: Vec::new(),
-            file: None,
-        }
+        Diagnostic::new(Severity::Warning, kind, span, message.into())
     }
 
     /// The same diagnostic with a suggested fix.

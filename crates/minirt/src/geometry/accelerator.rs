@@ -126,13 +126,13 @@ impl Accelerator {
             }
         }
         let limits = |nearest: &[Nearest; PACKET_SIZE]| Vec4::from_array(nearest.each_ref().map(Nearest::search_limit));
+        let frames = nearest.each_ref().map(|lane| lane.frame);
         self.bvh
             .traverse_packet(rays, limits(&nearest), |first, count, wanted| {
                 for position in first..first + count {
                     let index = self.ordered_index[position];
                     if let Shape::Mesh(mesh) = &self.ordered[position] {
                         // A mesh's own BVH is traversed as a packet too.
-                        let frames = nearest.each_ref().map(|lane| lane.frame);
                         let search = std::array::from_fn(|lane| {
                             if wanted & (1 << lane) != 0 {
                                 nearest[lane].search_limit()
