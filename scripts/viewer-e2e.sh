@@ -3,9 +3,9 @@
 # a small scene, wait until it converges, press Ctrl+S, check the saved PNG has
 # exactly the pixels `minirt render` writes; save the scene by rename (write
 # e2e.rt.tmp, mv it over e2e.rt, as vim and many editors do) and check it is
-# reloaded exactly once and the new picture is again `minirt render`'s; press
-# Escape, expect status 0. First, check that without any display
-# `minirt view` exits with status 2.
+# reloaded exactly once and the new picture is again `minirt render`'s; drag
+# the mouse and expect the `--stats` line; press Escape, expect status 0.
+# First, check that without any display `minirt view` exits with status 2.
 # Installs xvfb, xdotool and imagemagick with apt-get when they are missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -84,7 +84,7 @@ done
 [[ -e "/tmp/.X11-unix/X${display_number}" ]] || fail "Xvfb socket never appeared"
 
 cd "$work"
-"$minirt" view e2e.rt >"$work/viewer.out" 2>"$work/viewer.err" &
+"$minirt" view e2e.rt --stats >"$work/viewer.out" 2>"$work/viewer.err" &
 viewer_pid=$!
 
 count_lines() { # pattern
@@ -137,6 +137,17 @@ reloads=$(count_lines "^reloaded ")
 "$minirt" render e2e.rt -o "$work/reference2.png" -q || fail "minirt render failed"
 same_pixels "$work/e2e.png" "$work/reference2.png" "the reloaded picture"
 echo "viewer-e2e: ok: a save by rename reloads once and shows the new scene"
+
+# 4. --stats: a drag across the window turns the camera; when it settles the
+# viewer reports the coarse frames it drew.
+eval "$(xdotool getwindowgeometry --shell "$window")"
+drag=(mousemove --sync $((X + 10)) $((Y + HEIGHT / 2)) mousedown 1)
+for step in $(seq 1 40); do
+    drag+=(mousemove $((X + 10 + step)) $((Y + HEIGHT / 2)) sleep 0.01)
+done
+xdotool "${drag[@]}" mouseup 1
+wait_for_line "^moving: [0-9]* coarse frames in " 20 "the --stats line after a drag"
+echo "viewer-e2e: ok: --stats reports the frames drawn while moving: $(grep "^moving:" "$work/viewer.out" | head -n 1)"
 
 xdotool key Escape
 deadline=$((SECONDS + 20))

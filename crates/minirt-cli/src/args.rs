@@ -156,6 +156,13 @@ pub struct ViewArgs {
     pub scene: SceneArgs,
     #[command(flatten)]
     pub trace: TraceArgs,
+    /// Print the preview's frame rate after each camera move
+    ///
+    /// When the camera stops moving (a drag, held keys, the wheel), print
+    /// `moving: N coarse frames in T s, F per second; M ms to render each`:
+    /// the coarse previews the window showed during the move.
+    #[arg(long, verbatim_doc_comment)]
+    pub stats: bool,
 }
 
 /// The samples, bounces and threads flags of `render` and `view`.

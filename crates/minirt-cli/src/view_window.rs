@@ -25,6 +25,7 @@ pub fn open(args: &ViewArgs) -> Result<(), Failure> {
             apply_overrides(&mut settings, &overrides);
             settings
         }),
+        stats: args.stats,
     };
     minirt_view::run(options).map_err(|error| match error {
         ViewError::NoDisplay(reason) => no_display(&reason),

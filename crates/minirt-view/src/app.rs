@@ -7,6 +7,7 @@
 use crate::console::say;
 use crate::display::{blit, fit_window};
 use crate::input::{key_action, wheel_action, Action, Drag};
+use crate::motion_stats::MotionStats;
 use crate::navigation::Navigator;
 use crate::reload::{Outcome, Reloader};
 use crate::snapshot::{save, snapshot_path};
@@ -58,6 +59,7 @@ struct App {
     drag: Drag,
     modifiers: ModifiersState,
     announced: u64,
+    motion: MotionStats,
     error: Option<ViewError>,
 }
 
@@ -127,6 +129,7 @@ impl App {
             drag: Drag::default(),
             modifiers: ModifiersState::empty(),
             announced: 0,
+            motion: MotionStats::default(),
             error: None,
             options,
         }
@@ -198,11 +201,21 @@ impl App {
             return;
         }
         let Ok(mut buffer) = surface.buffer_mut() else { return };
-        match self.frame.lock().unwrap_or_else(PoisonError::into_inner).as_ref() {
-            Some(frame) => blit(&frame.film, &mut buffer, width.get(), height.get()),
-            None => buffer.fill(0),
+        let shown = match self.frame.lock().unwrap_or_else(PoisonError::into_inner).as_ref() {
+            Some(frame) => {
+                blit(&frame.film, &mut buffer, width.get(), height.get());
+                (frame.samples_done == 0).then_some((frame.generation, frame.elapsed))
+            }
+            None => {
+                buffer.fill(0);
+                None
+            }
+        };
+        if buffer.present().is_ok() && self.settle_at.is_some() {
+            if let Some((generation, render_time)) = shown {
+                self.motion.drawn(generation, render_time, Instant::now());
+            }
         }
-        let _ = buffer.present();
     }
 
     /// Writes the current picture as `<scene stem>.png` in the working directory.
@@ -355,6 +368,9 @@ impl ApplicationHandler<Wake> for App {
     fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
         self.check_files();
         if self.settle_at.is_some_and(|at| Instant::now() >= at) {
+            if let Some(report) = self.motion.finish().filter(|_| self.options.stats) {
+                say(report);
+            }
             self.send_job(false);
         }
         let wake = match (self.settle_at, self.reloader.next_poll()) {

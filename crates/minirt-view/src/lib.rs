@@ -9,6 +9,7 @@ pub mod camera_control;
 mod console;
 pub mod display;
 mod input;
+mod motion_stats;
 mod navigation;
 mod reload;
 mod snapshot;
@@ -38,6 +39,8 @@ pub struct ViewOptions {
     pub reload: LoadScene,
     /// The settings for a scene.
     pub settings_for: SettingsFor,
+    /// Print the coarse frame rate after each camera gesture (`--stats`).
+    pub stats: bool,
 }
 
 /// Why the viewer could not run.
