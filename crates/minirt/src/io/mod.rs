@@ -4,6 +4,7 @@
 
 #[cfg(feature = "exr")]
 mod exr_file;
+mod png_file;
 mod ppm;
 mod streaming;
 
@@ -50,7 +51,7 @@ impl ImageFormat {
 /// Writes `film` to `out` in `format`.
 pub fn encode(film: &Film, format: ImageFormat, out: &mut dyn Write) -> std::io::Result<()> {
     match format {
-        ImageFormat::Png => encode_png(film, out),
+        ImageFormat::Png => png_file::encode_png(film, out),
         ImageFormat::Ppm => ppm::encode_ppm(film, out),
         #[cfg(feature = "exr")]
         ImageFormat::Exr => exr_file::encode_exr(film, out),
@@ -63,15 +64,6 @@ pub fn encode(film: &Film, format: ImageFormat, out: &mut dyn Write) -> std::io:
             ))
         }
     }
-}
-
-/// PNG through the `image` crate's encoder, 8-bit RGB.
-fn encode_png(film: &Film, out: &mut dyn Write) -> std::io::Result<()> {
-    use image::ImageEncoder;
-    let bytes = film.to_rgb8();
-    image::codecs::png::PngEncoder::new(out)
-        .write_image(&bytes, film.width, film.height, image::ExtendedColorType::Rgb8)
-        .map_err(std::io::Error::other)
 }
 
 #[cfg(test)]

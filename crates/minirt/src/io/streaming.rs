@@ -6,6 +6,7 @@
 //! one band and the encoder, not 3 GB. EXR keeps linear floats of the whole
 //! picture and is rendered whole.
 
+use crate::io::png_file::png_writer;
 use crate::io::ImageFormat;
 use crate::render::{render, render_bands, Cancelled, PreparedScene, Progress, RenderSettings, RenderStats, TileRect};
 use std::fmt;
@@ -68,10 +69,7 @@ pub fn render_to(
             Ok(stats)
         }
         ImageFormat::Png => {
-            let mut encoder = png::Encoder::new(out, width, height);
-            encoder.set_color(png::ColorType::Rgb);
-            encoder.set_depth(png::BitDepth::Eight);
-            let mut writer = encoder.write_header().map_err(std::io::Error::other)?;
+            let mut writer = png_writer(out, width, height)?;
             let mut stream = writer.stream_writer().map_err(std::io::Error::other)?;
             let stats = render_rows(prepared, settings, progress, |rows| stream.write_all(rows))?;
             stream.finish().map_err(std::io::Error::other)?;
@@ -139,6 +137,9 @@ mod tests {
             decoded.into_raw() == expected,
             "PNG pixels differ from the whole render"
         );
+        let mut whole_png = Vec::new();
+        crate::io::encode(&film, ImageFormat::Png, &mut whole_png).unwrap();
+        assert!(whole_png == png, "a streamed PNG and an encoded film are different files");
     }
 
     #[test]
