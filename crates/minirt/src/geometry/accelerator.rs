@@ -256,10 +256,14 @@ impl Accelerator {
 
     /// The first blocker of a shadow ray outside the BVH: shape `hint` (an
     /// index into [`Accelerator::shapes`]; anything else is ignored), then
-    /// the unbounded shapes; `blocks` tests one shape.
+    /// the unbounded shapes; `blocks` tests one shape. A mesh is not tried
+    /// as a hint: testing it is a traversal of its own BVH, which the
+    /// scene's traversal (as a packet, for packets) does anyway when it
+    /// gets there, so a ray that passes the mesh would pay for it twice.
     #[inline]
     fn blocked_outside_bvh(&self, hint: u32, blocks: impl Fn(&Shape) -> bool) -> Option<u32> {
-        if self.shapes.get(hint as usize).is_some_and(&blocks) {
+        let hinted = self.shapes.get(hint as usize).filter(|shape| !matches!(shape, Shape::Mesh(_)));
+        if hinted.is_some_and(&blocks) {
             return Some(hint);
         }
         self.unbounded
