@@ -96,7 +96,9 @@ mod tests {
     fn powf_is_at_least_as_accurate_as_libm_powf_against_an_f64_reference() {
         let mut ours_off = 0;
         let mut libm_off = 0;
-        let exponents = [0.5f32, 1.0, 2.0, 2.5, 5.0, 10.0, 37.0, 60.0, 100.0, 1000.0, 10000.0, 70000.0];
+        let exponents = [
+            0.5f32, 1.0, 2.0, 2.5, 5.0, 10.0, 37.0, 60.0, 100.0, 1000.0, 10000.0, 70000.0,
+        ];
         for exponent in exponents {
             for base in bases(20_000) {
                 let reference = (f64::from(base)).powf(f64::from(exponent)) as f32;
@@ -119,7 +121,10 @@ mod tests {
                 squared_off += usize::from(powf(base, exponent as f32) != reference);
                 exp2_off += usize::from(exp2_form != reference);
             }
-            assert!(squared_off <= exp2_off, "exponent {exponent}: {squared_off} against {exp2_off}");
+            assert!(
+                squared_off <= exp2_off,
+                "exponent {exponent}: {squared_off} against {exp2_off}"
+            );
         }
         assert_eq!(powf(0.5, 3.0), 0.125);
         assert_eq!(powf(0.9, 10000.0), 0.0, "underflows to zero like the reference");

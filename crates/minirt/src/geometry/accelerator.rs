@@ -262,7 +262,10 @@ impl Accelerator {
     /// gets there, so a ray that passes the mesh would pay for it twice.
     #[inline]
     fn blocked_outside_bvh(&self, hint: u32, blocks: impl Fn(&Shape) -> bool) -> Option<u32> {
-        let hinted = self.shapes.get(hint as usize).filter(|shape| !matches!(shape, Shape::Mesh(_)));
+        let hinted = self
+            .shapes
+            .get(hint as usize)
+            .filter(|shape| !matches!(shape, Shape::Mesh(_)));
         if hinted.is_some_and(&blocks) {
             return Some(hint);
         }

@@ -139,7 +139,10 @@ mod tests {
         );
         let mut whole_png = Vec::new();
         crate::io::encode(&film, ImageFormat::Png, &mut whole_png).unwrap();
-        assert!(whole_png == png, "a streamed PNG and an encoded film are different files");
+        assert!(
+            whole_png == png,
+            "a streamed PNG and an encoded film are different files"
+        );
     }
 
     #[test]

@@ -18,6 +18,7 @@
 //! share one [`TriangleMesh`] through an `Arc`.
 
 pub mod obj;
+mod obj_chunks;
 mod placement;
 
 pub use obj::{read_obj, ObjError, ObjModel, MAX_OBJ_TRIANGLES, MAX_OBJ_VERTICES};

@@ -56,18 +56,24 @@ pub struct ObjError {
     pub help: Option<String>,
 }
 
-/// Reads the OBJ model in `bytes`.
+/// Reads the OBJ model in `bytes`: a well-formed model in chunks on all
+/// threads ([`super::obj_chunks`]), anything else (or a model that turns out
+/// to have a fault) line by line, which says where and what.
 pub fn read_obj(bytes: &[u8]) -> Result<ObjModel, ObjError> {
-    read_obj_within(bytes, Limits::default())
+    let limits = Limits::default();
+    match super::obj_chunks::read_well_formed(bytes, limits) {
+        Some(model) => Ok(model),
+        None => read_obj_within(bytes, limits),
+    }
 }
 
 /// How much a model may hold.
 #[derive(Debug, Clone, Copy)]
-struct Limits {
+pub(super) struct Limits {
     /// Most `v`, and separately `vt` and `vn`.
-    vertices: usize,
+    pub vertices: usize,
     /// Most triangles.
-    triangles: usize,
+    pub triangles: usize,
 }
 
 impl Default for Limits {
@@ -79,8 +85,8 @@ impl Default for Limits {
     }
 }
 
-/// [`read_obj`] with other limits (small ones, in tests).
-fn read_obj_within(bytes: &[u8], limits: Limits) -> Result<ObjModel, ObjError> {
+/// The line-by-line reader, with `limits` (small ones, in tests).
+pub(super) fn read_obj_within(bytes: &[u8], limits: Limits) -> Result<ObjModel, ObjError> {
     let mut reader = Reader {
         limits,
         ..Reader::default()
@@ -88,10 +94,9 @@ fn read_obj_within(bytes: &[u8], limits: Limits) -> Result<ObjModel, ObjError> {
     for (index, raw) in bytes.split(|&b| b == b'\n').enumerate() {
         let number = u32::try_from(index + 1).unwrap_or(u32::MAX);
         let raw = raw.strip_suffix(b"\r").unwrap_or(raw);
-        let text = match std::str::from_utf8(raw) {
-            Ok(text) => text,
-            // Comments may hold anything; statements are ASCII.
-            Err(_) if raw.trim_ascii_start().starts_with(b"#") => continue,
+        let text = match line_text(raw) {
+            Ok(Some(text)) => text,
+            Ok(None) => continue,
             Err(error) => {
                 let text = String::from_utf8_lossy(raw);
                 let at = error.valid_up_to();
@@ -111,8 +116,18 @@ fn read_obj_within(bytes: &[u8], limits: Limits) -> Result<ObjModel, ObjError> {
     Ok(reader.model)
 }
 
+/// A line's text (`raw` without its `\r\n`); `Ok(None)` for a comment that is
+/// not UTF-8 (comments may hold anything; statements are ASCII).
+pub(super) fn line_text(raw: &[u8]) -> Result<Option<&str>, std::str::Utf8Error> {
+    match std::str::from_utf8(raw) {
+        Ok(text) => Ok(Some(text)),
+        Err(_) if raw.trim_ascii_start().starts_with(b"#") => Ok(None),
+        Err(error) => Err(error),
+    }
+}
+
 /// A problem on one line: the byte range of the field and what is wrong.
-struct Fault {
+pub(super) struct Fault {
     start: usize,
     end: usize,
     message: String,
@@ -151,13 +166,13 @@ impl Fault {
 
 /// One blank-separated field of a line and its byte offset.
 #[derive(Debug, Clone, Copy)]
-struct Field<'a> {
-    text: &'a str,
+pub(super) struct Field<'a> {
+    pub text: &'a str,
     start: usize,
 }
 
 /// The fields of `text` up to a `#` comment.
-fn fields(text: &str) -> impl Iterator<Item = Field<'_>> {
+pub(super) fn fields(text: &str) -> impl Iterator<Item = Field<'_>> {
     let content = text.split('#').next().unwrap_or("");
     let base = content.as_ptr() as usize;
     content.split_ascii_whitespace().map(move |piece| Field {
@@ -168,9 +183,9 @@ fn fields(text: &str) -> impl Iterator<Item = Field<'_>> {
 
 /// How the corners of one face are written.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-struct CornerForm {
-    uv: bool,
-    normal: bool,
+pub(super) struct CornerForm {
+    pub uv: bool,
+    pub normal: bool,
 }
 
 impl CornerForm {
@@ -186,10 +201,10 @@ impl CornerForm {
 
 /// One corner of a face: indices (0-based) into positions, (u, v), normals.
 #[derive(Debug, Clone, Copy)]
-struct Corner {
-    position: u32,
-    uv: u32,
-    normal: u32,
+pub(super) struct Corner {
+    pub position: u32,
+    pub uv: u32,
+    pub normal: u32,
 }
 
 #[derive(Default)]
@@ -203,6 +218,14 @@ struct Reader {
 
 const STATEMENTS: &str = "`v`, `vt`, `vn`, `f` (and `o`, `g`, `s`, `usemtl`, `mtllib`, which are ignored)";
 
+/// The statements that are read and ignored.
+pub(super) const IGNORED_STATEMENTS: [&str; 5] = ["o", "g", "s", "usemtl", "mtllib"];
+
+/// The syntax of the number statements, for [`numbers`]: minimum and allowed counts.
+pub(super) const VERTEX_NUMBERS: (usize, &[usize], &str) = (3, &[3, 4, 6], "a vertex `v x y z`");
+pub(super) const NORMAL_NUMBERS: (usize, &[usize], &str) = (3, &[3], "a normal `vn x y z`");
+pub(super) const UV_NUMBERS: (usize, &[usize], &str) = (1, &[1, 2, 3], "texture coordinates `vt u v`");
+
 impl Reader {
     fn line(&mut self, text: &str) -> Result<(), Fault> {
         let mut fields = fields(text);
@@ -211,7 +234,7 @@ impl Reader {
         };
         match keyword.text {
             "v" => {
-                let values = numbers(keyword, fields, 3, &[3, 4, 6], "a vertex `v x y z`")?;
+                let values = numbers(keyword, fields, VERTEX_NUMBERS)?;
                 check_count(
                     keyword,
                     self.model.positions.len(),
@@ -221,9 +244,9 @@ impl Reader {
                 self.model.positions.push(DVec3::new(values[0], values[1], values[2]));
             }
             "vn" => {
-                let values = numbers(keyword, fields, 3, &[3], "a normal `vn x y z`")?;
+                let values = numbers(keyword, fields, NORMAL_NUMBERS)?;
                 let normal = DVec3::new(values[0], values[1], values[2]);
-                if normal.length() == 0.0 {
+                if !is_usable_normal(normal) {
                     return Err(Fault::new(keyword, "this normal has zero length")
                         .help("write a direction such as `vn 0 1 0`, or leave the faces' normals out"));
                 }
@@ -236,20 +259,17 @@ impl Reader {
                 self.model.normals.push(normal);
             }
             "vt" => {
-                let values = numbers(keyword, fields, 1, &[1, 2, 3], "texture coordinates `vt u v`")?;
+                let values = numbers(keyword, fields, UV_NUMBERS)?;
                 check_count(
                     keyword,
                     self.model.uvs.len(),
                     self.limits.vertices,
                     "texture coordinates (`vt`)",
                 )?;
-                self.model.uvs.push(Vec2::new(
-                    values[0] as f32,
-                    values.get(1).copied().unwrap_or(0.0) as f32,
-                ));
+                self.model.uvs.push(uv_of(&values));
             }
             "f" => self.face(keyword, fields)?,
-            "o" | "g" | "s" | "usemtl" | "mtllib" => {}
+            ignored if IGNORED_STATEMENTS.contains(&ignored) => {}
             other => {
                 return Err(Fault::new(keyword, format!("unknown OBJ statement `{other}`"))
                     .help(format!("minirt reads {STATEMENTS}")));
@@ -294,46 +314,24 @@ impl Reader {
             uv: false,
             normal: false,
         });
-        for k in 1..self.corners.len() - 1 {
-            let triangle = [self.corners[0], self.corners[k], self.corners[k + 1]];
-            let corners = triangle.map(|c| self.model.positions[c.position as usize]);
-            if is_flat(corners) {
-                self.model.degenerate += 1;
-                self.model.first_degenerate_line.get_or_insert(self.line_number);
-                continue;
-            }
-            if self.model.triangles.len() >= self.limits.triangles {
-                return Err(Fault::new(
-                    keyword,
-                    format!(
-                        "the model has more than {} triangles, the most minirt reads",
-                        self.limits.triangles
-                    ),
-                ));
-            }
-            let kept = self.model.triangles.len();
-            self.model.triangles.push(triangle.map(|c| c.position));
-            add_attribute(
-                &mut self.model.normal_triangles,
-                kept,
-                form.normal,
-                triangle.map(|c| c.normal),
-            );
-            add_attribute(&mut self.model.uv_triangles, kept, form.uv, triangle.map(|c| c.uv));
+        if add_face(&mut self.model, &self.corners, form, self.line_number, self.limits).is_err() {
+            return Err(Fault::new(
+                keyword,
+                format!(
+                    "the model has more than {} triangles, the most minirt reads",
+                    self.limits.triangles
+                ),
+            ));
         }
         Ok(())
     }
 
     /// One corner `v`, `v/t`, `v//n` or `v/t/n`.
     fn corner(&self, field: Field<'_>) -> Result<(Corner, CornerForm), Fault> {
-        let mut pieces = field.text.split('/');
-        let position = pieces.next().unwrap_or("");
-        let uv = pieces.next().filter(|piece| !piece.is_empty());
-        let normal = pieces.next();
-        if pieces.next().is_some() || normal == Some("") {
+        let Some((position, uv, normal)) = corner_pieces(field.text) else {
             return Err(Fault::new(field, format!("`{}` is not a face corner", field.text))
                 .help("a corner is `v`, `v/t`, `v//n` or `v/t/n` (1-based indices; negative ones count back)"));
-        }
+        };
         let index = |piece: &str, count: usize, what: &str| resolve_index(field, piece, count, what);
         let corner = Corner {
             position: index(position, self.model.positions.len(), "vertex")?,
@@ -350,6 +348,63 @@ impl Reader {
         };
         Ok((corner, form))
     }
+}
+
+/// A corner's pieces: the vertex index, the (u, v) index (`None` when not
+/// written), the normal index; `None` for text that is no corner.
+pub(super) fn corner_pieces(text: &str) -> Option<(&str, Option<&str>, Option<&str>)> {
+    let mut pieces = text.split('/');
+    let position = pieces.next().unwrap_or("");
+    let uv = pieces.next().filter(|piece| !piece.is_empty());
+    let normal = pieces.next();
+    if pieces.next().is_some() || normal == Some("") {
+        return None;
+    }
+    Some((position, uv, normal))
+}
+
+/// A `vn` that can be normalized.
+pub(super) fn is_usable_normal(normal: DVec3) -> bool {
+    normal.length() != 0.0
+}
+
+/// The (u, v) of a `vt` line's numbers (v is 0 when not written).
+pub(super) fn uv_of(values: &[f64]) -> Vec2 {
+    Vec2::new(values[0] as f32, values.get(1).copied().unwrap_or(0.0) as f32)
+}
+
+/// Fans the face `corners` (written `form`, on line `line`) into triangles
+/// and adds those with an area to `model`, counting the others;
+/// `Err(())` when that passes `limits.triangles`.
+pub(super) fn add_face(
+    model: &mut ObjModel,
+    corners: &[Corner],
+    form: CornerForm,
+    line: u32,
+    limits: Limits,
+) -> Result<(), ()> {
+    for k in 1..corners.len() - 1 {
+        let triangle = [corners[0], corners[k], corners[k + 1]];
+        let vertices = triangle.map(|c| model.positions[c.position as usize]);
+        if is_flat(vertices) {
+            model.degenerate += 1;
+            model.first_degenerate_line.get_or_insert(line);
+            continue;
+        }
+        if model.triangles.len() >= limits.triangles {
+            return Err(());
+        }
+        let kept = model.triangles.len();
+        model.triangles.push(triangle.map(|c| c.position));
+        add_attribute(
+            &mut model.normal_triangles,
+            kept,
+            form.normal,
+            triangle.map(|c| c.normal),
+        );
+        add_attribute(&mut model.uv_triangles, kept, form.uv, triangle.map(|c| c.uv));
+    }
+    Ok(())
 }
 
 /// Appends one triangle's attribute indices, creating the list (with
@@ -369,20 +424,13 @@ fn resolve_index(field: Field<'_>, piece: &str, count: usize, what: &str) -> Res
         return Err(Fault::new(field, format!("`{piece}` is not a {what} index"))
             .help("indices are whole numbers: 1 is the first, -1 the last read so far"));
     };
-    let resolved = if written > 0 {
-        Some(written - 1)
-    } else if written < 0 {
-        Some(count as i64 + written)
-    } else {
-        None
-    };
-    match resolved {
-        Some(index) if index >= 0 && (index as u64) < count as u64 => Ok(index as u32),
-        _ if written == 0 => Err(Fault::new(
+    match resolved_index(written, count) {
+        Some(index) => Ok(index),
+        None if written == 0 => Err(Fault::new(
             field,
             format!("{what} index 0 does not exist: OBJ counts from 1"),
         )),
-        _ => Err(Fault::new(
+        None => Err(Fault::new(
             field,
             format!("{what} index {written} is out of range: {count} read so far"),
         )
@@ -390,13 +438,22 @@ fn resolve_index(field: Field<'_>, piece: &str, count: usize, what: &str) -> Res
     }
 }
 
+/// The 0-based index a `written` OBJ index names among `count` items read
+/// so far (1 is the first, −1 the last), or `None` for 0 or one out of range.
+pub(super) fn resolved_index(written: i64, count: usize) -> Option<u32> {
+    let index = match written {
+        0 => return None,
+        written if written > 0 => written - 1,
+        written => count as i64 + written,
+    };
+    (index >= 0 && (index as u64) < count as u64).then_some(index as u32)
+}
+
 /// The numbers after `keyword`: at least `min`, exactly one of `allowed` counts, all finite.
-fn numbers<'a>(
+pub(super) fn numbers<'a>(
     keyword: Field<'a>,
     fields: impl Iterator<Item = Field<'a>>,
-    min: usize,
-    allowed: &[usize],
-    syntax: &str,
+    (min, allowed, syntax): (usize, &[usize], &str),
 ) -> Result<Vec<f64>, Fault> {
     let mut values = Vec::with_capacity(6);
     let mut last = keyword;
