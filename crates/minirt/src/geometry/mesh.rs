@@ -12,6 +12,7 @@
 //! (u, v) gradient over the face.
 
 use super::bvh::{Bvh, Visit, PACKET_SIZE};
+use super::triangle_packet::TrianglePacket;
 use super::{Aabb, Hit, Ray, SurfacePoint, Triangle, TriangleRay, UvMapping};
 use crate::mesh::TriangleMesh;
 use glam::{Vec2, Vec3, Vec4};
@@ -126,11 +127,31 @@ impl Mesh {
         limits: [f32; PACKET_SIZE],
     ) -> [Option<MeshHit>; PACKET_SIZE] {
         let mut closest = limits.map(Closest::new);
+        let packet = TrianglePacket::new(rays, frames);
         self.bvh
             .traverse_packet(rays, Vec4::from_array(limits), |first, count, wanted| {
-                for lane in (0..PACKET_SIZE).filter(|&lane| wanted & (1 << lane) != 0) {
-                    for position in first..first + count {
-                        closest[lane].test(self, position, &rays[lane], &frames[lane], t_min);
+                match &packet {
+                    // Triangle by triangle, four rays at a time (each ray's
+                    // tests still come in leaf order, so its answer is the same).
+                    Some(packet) => {
+                        for position in first..first + count {
+                            let limits = Vec4::from_array(closest.each_ref().map(Closest::limit));
+                            let hits = self
+                                .leaf_triangle(position)
+                                .intersect_packet(packet, rays, frames, t_min, limits, wanted);
+                            for (lane, hit) in hits.into_iter().enumerate() {
+                                if let Some(hit) = hit {
+                                    closest[lane].offer(hit, self.ordered_ids[position]);
+                                }
+                            }
+                        }
+                    }
+                    None => {
+                        for lane in (0..PACKET_SIZE).filter(|&lane| wanted & (1 << lane) != 0) {
+                            for position in first..first + count {
+                                closest[lane].test(self, position, &rays[lane], &frames[lane], t_min);
+                            }
+                        }
                     }
                 }
                 Vec4::from_array(closest.each_ref().map(Closest::limit))
@@ -161,15 +182,39 @@ impl Mesh {
                 }
             }))
         };
+        let packet = TrianglePacket::new(rays, frames);
         self.bvh.traverse_packet(rays, limits(0), |first, count, wanted| {
             let open = wanted & !blocked;
-            for lane in (0..PACKET_SIZE).filter(|&lane| open & (1 << lane) != 0) {
-                if (first..first + count).any(|position| {
-                    self.leaf_triangle(position)
-                        .intersect_with(&rays[lane], &frames[lane], t_min, t_max[lane])
-                        .is_some()
-                }) {
-                    blocked |= 1 << lane;
+            match &packet {
+                Some(packet) => {
+                    let mut open = open;
+                    for position in first..first + count {
+                        if open == 0 {
+                            break;
+                        }
+                        let hits = self.leaf_triangle(position).intersect_packet(
+                            packet,
+                            rays,
+                            frames,
+                            t_min,
+                            Vec4::from_array(t_max),
+                            open,
+                        );
+                        let newly = super::lane_mask(hits.map(|hit| hit.is_some()));
+                        blocked |= newly;
+                        open &= !newly;
+                    }
+                }
+                None => {
+                    for lane in (0..PACKET_SIZE).filter(|&lane| open & (1 << lane) != 0) {
+                        if (first..first + count).any(|position| {
+                            self.leaf_triangle(position)
+                                .intersect_with(&rays[lane], &frames[lane], t_min, t_max[lane])
+                                .is_some()
+                        }) {
+                            blocked |= 1 << lane;
+                        }
+                    }
                 }
             }
             limits(blocked)
@@ -258,15 +303,21 @@ impl Closest {
         let found = mesh
             .leaf_triangle(position)
             .intersect_with(ray, frame, t_min, self.limit());
-        if let Some((t, barycentrics)) = found {
-            let id = mesh.ordered_ids[position];
-            let better = match self.best {
-                Some((best_t, best_id, _)) => t < best_t || (t == best_t && id < best_id),
-                None => true,
-            };
-            if better {
-                self.best = Some((t, id, barycentrics));
-            }
+        if let Some(hit) = found {
+            self.offer(hit, mesh.ordered_ids[position]);
+        }
+    }
+
+    /// A hit `(t, barycentrics)` on triangle `id` below [`Closest::limit`]:
+    /// kept when nearer, or as near with a lower index.
+    #[inline(always)]
+    fn offer(&mut self, (t, barycentrics): (f32, Vec2), id: u32) {
+        let better = match self.best {
+            Some((best_t, best_id, _)) => t < best_t || (t == best_t && id < best_id),
+            None => true,
+        };
+        if better {
+            self.best = Some((t, id, barycentrics));
         }
     }
 }

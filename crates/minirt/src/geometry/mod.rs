@@ -25,6 +25,7 @@ mod square;
 #[cfg(test)]
 mod testing;
 mod triangle;
+mod triangle_packet;
 
 pub use aabb::{safe_inverse, Aabb};
 pub use accelerator::{lane_mask, Accelerator, NO_HINT};

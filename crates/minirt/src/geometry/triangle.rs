@@ -67,6 +67,20 @@ impl TriangleRay {
     }
 }
 
+impl TriangleRay {
+    /// The frame's axes: the two across the ray in winding order, then the one along it.
+    #[inline]
+    pub(super) fn axes(&self) -> [usize; 3] {
+        [self.x, self.y, self.z]
+    }
+
+    /// The shear along the frame's three axes.
+    #[inline]
+    pub(super) fn shear(&self) -> [f32; 3] {
+        [self.shear_x, self.shear_y, self.shear_z]
+    }
+}
+
 /// A triangle in f32.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Triangle {
