@@ -25,6 +25,11 @@ pub const BAND_PIXELS: u32 = 262_144;
 /// within `region`. `progress` sees the pixels done over the whole region.
 /// Stops at the first error `band` returns, or with `Cancelled` (converted
 /// into `E`) when `progress` asks.
+///
+/// With the `parallel` feature the next band renders while `band` handles
+/// the last one (on the calling thread: `band` need not be `Send`), so
+/// quantising and encoding a band costs no render time; at most three
+/// bands are alive at once.
 pub fn render_bands<E: From<Cancelled>>(
     prepared: &PreparedScene,
     settings: &RenderSettings,
@@ -34,22 +39,52 @@ pub fn render_bands<E: From<Cancelled>>(
 ) -> Result<RenderStats, E> {
     let region = region.clipped_to(settings.width, settings.height);
     let rows = (BAND_PIXELS / region.width.max(1)).max(1).div_ceil(TILE_SIZE) * TILE_SIZE;
-    let pool = Pool::new(settings.worker_threads());
-    let mut stats = RenderStats::default();
-    for top in (0..region.height).step_by(rows as usize) {
-        let rect = TileRect {
+    let bands: Vec<TileRect> = (0..region.height)
+        .step_by(rows as usize)
+        .map(|top| TileRect {
             y: region.y + top,
             height: rows.min(region.height - top),
             ..region
-        };
+        })
+        .collect();
+    let pool = Pool::new(settings.worker_threads());
+    let render_band = |rect: TileRect| {
         let offset = OffsetProgress {
             inner: progress,
-            before: u64::from(region.width) * u64::from(top),
+            before: u64::from(region.width) * u64::from(rect.y - region.y),
             total: region.pixel_count(),
         };
-        let (film, band_stats) = render_region_on(Threads::Pool(&pool), prepared, settings, rect, &offset)?;
+        render_region_on(Threads::Pool(&pool), prepared, settings, rect, &offset)
+    };
+    let mut stats = RenderStats::default();
+    let mut hand_on = |rect: TileRect, rendered: Result<(Film, RenderStats), Cancelled>| {
+        let (film, band_stats) = rendered?;
         stats.add(&band_stats);
-        band(&film, top)?;
+        band(&film, rect.y - region.y)
+    };
+    #[cfg(feature = "parallel")]
+    if bands.len() > 1 {
+        std::thread::scope(|scope| {
+            // One band waits in the channel while the next one renders.
+            let (finished, arrived) = std::sync::mpsc::sync_channel(1);
+            scope.spawn(move || {
+                for rect in bands {
+                    let rendered = render_band(rect);
+                    let stop = rendered.is_err();
+                    if finished.send((rect, rendered)).is_err() || stop {
+                        break;
+                    }
+                }
+            });
+            // Returning early drops `arrived`: the render thread stops after its band.
+            arrived
+                .into_iter()
+                .try_for_each(|(rect, rendered)| hand_on(rect, rendered))
+        })?;
+        return Ok(stats);
+    }
+    for rect in bands {
+        hand_on(rect, render_band(rect))?;
     }
     Ok(stats)
 }
