@@ -7,6 +7,7 @@
 
 use super::bvh::{Bvh, Visit, PACKET_SIZE};
 use super::offset::MIN_DISTANCE;
+use super::plane::plane_distances;
 use super::{next_above, Hit, Ray, Shape, TriangleRay};
 use glam::{BVec4A, Vec2, Vec4};
 
@@ -120,12 +121,23 @@ impl Accelerator {
             };
             Nearest::new(&rays[lane], self.frame(&rays[lane]), limit)
         });
+        let limits = |nearest: &[Nearest; PACKET_SIZE]| Vec4::from_array(nearest.each_ref().map(Nearest::search_limit));
         for &index in &self.unbounded {
-            for lane in lanes(cast) {
-                nearest[lane].consider(&self.shapes[index as usize], index);
+            match &self.shapes[index as usize] {
+                // Planes (most unbounded shapes) four rays at a time.
+                Shape::Plane(plane) => {
+                    let (hits, distances) = plane_distances(plane, rays, MIN_DISTANCE, limits(&nearest));
+                    for lane in lanes(hits & cast) {
+                        nearest[lane].offer((distances[lane], 0, Vec2::ZERO, 0), index);
+                    }
+                }
+                shape => {
+                    for lane in lanes(cast) {
+                        nearest[lane].consider(shape, index);
+                    }
+                }
             }
         }
-        let limits = |nearest: &[Nearest; PACKET_SIZE]| Vec4::from_array(nearest.each_ref().map(Nearest::search_limit));
         let frames = nearest.each_ref().map(|lane| lane.frame);
         self.bvh
             .traverse_packet(rays, limits(&nearest), |first, count, wanted| {
@@ -214,10 +226,31 @@ impl Accelerator {
         let frames = rays.each_ref().map(|ray| self.frame(ray));
         let blocks = |lane: usize, shape: &Shape| shape.blocks(&rays[lane], &frames[lane], MIN_DISTANCE, t_max[lane]);
         let mut found = [None; PACKET_SIZE];
-        for lane in lanes(cast) {
-            found[lane] = self.blocked_outside_bvh(*hint, |shape| blocks(lane, shape));
-        }
         let blocked_mask = |found: &[Option<u32>; PACKET_SIZE]| lane_mask(found.each_ref().map(Option::is_some));
+        if let Some(hinted) = self.hinted(*hint) {
+            for lane in lanes(cast) {
+                if blocks(lane, hinted) {
+                    found[lane] = Some(*hint);
+                }
+            }
+        }
+        // The unbounded shapes in order, each for the rays still open (planes
+        // four at a time), so each ray's first blocker is the single ray's.
+        for &index in &self.unbounded {
+            let open = cast & !blocked_mask(&found);
+            if open == 0 {
+                break;
+            }
+            let newly = match &self.shapes[index as usize] {
+                Shape::Plane(plane) => plane_distances(plane, rays, MIN_DISTANCE, Vec4::from_array(t_max)).0 & open,
+                shape => lane_mask(std::array::from_fn(|lane| {
+                    open & (1 << lane) != 0 && blocks(lane, shape)
+                })),
+            };
+            for lane in lanes(newly) {
+                found[lane] = Some(index);
+            }
+        }
         let open = cast & !blocked_mask(&found);
         if open != 0 {
             let limits = Vec4::from_array(std::array::from_fn(|lane| {
@@ -262,17 +295,21 @@ impl Accelerator {
     /// gets there, so a ray that passes the mesh would pay for it twice.
     #[inline]
     fn blocked_outside_bvh(&self, hint: u32, blocks: impl Fn(&Shape) -> bool) -> Option<u32> {
-        let hinted = self
-            .shapes
-            .get(hint as usize)
-            .filter(|shape| !matches!(shape, Shape::Mesh(_)));
-        if hinted.is_some_and(&blocks) {
+        if self.hinted(hint).is_some_and(&blocks) {
             return Some(hint);
         }
         self.unbounded
             .iter()
             .copied()
             .find(|&index| blocks(&self.shapes[index as usize]))
+    }
+
+    /// The shape a hint names, unless it is a mesh (see [`Accelerator::blocked_outside_bvh`]).
+    #[inline]
+    fn hinted(&self, hint: u32) -> Option<&Shape> {
+        self.shapes
+            .get(hint as usize)
+            .filter(|shape| !matches!(shape, Shape::Mesh(_)))
     }
 
     /// [`Accelerator::nearest`] by testing every shape (reference for tests).

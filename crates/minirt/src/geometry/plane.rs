@@ -7,8 +7,8 @@
 //! (a floor, normal +Y, has u along +X and v along −Z).
 
 use super::frame::tangent_frame;
-use super::{Hit, Ray, SurfacePoint, UvMapping};
-use glam::{Vec2, Vec3};
+use super::{Hit, Ray, SurfacePoint, UvMapping, PACKET_SIZE};
+use glam::{Vec2, Vec3, Vec4};
 
 /// An infinite plane in f32.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -52,6 +52,28 @@ pub(crate) fn plane_distance(point: Vec3, normal: Vec3, ray: &Ray) -> Option<f32
     }
     let t = (point - ray.origin).dot(normal) / facing;
     t.is_finite().then_some(t)
+}
+
+/// [`Plane::intersect`] for four rays at once, one SIMD lane each, with
+/// the operations of [`plane_distance`] in the same order (so each lane's
+/// answer is the single ray's, bit for bit; a parallel ray's distance is
+/// not finite, as there): lane `i` holds ray `i`'s distance when it is in
+/// `(t_min, t_max[i])`, and the mask of those lanes is returned with them.
+#[inline]
+pub(crate) fn plane_distances(plane: &Plane, rays: &[Ray; PACKET_SIZE], t_min: f32, t_max: Vec4) -> (u32, Vec4) {
+    let lanes = |value: &dyn Fn(&Ray) -> f32| Vec4::from_array(rays.each_ref().map(value));
+    let [nx, ny, nz] = plane.normal.to_array().map(Vec4::splat);
+    let [px, py, pz] = plane.point.to_array().map(Vec4::splat);
+    let facing =
+        nx * lanes(&|ray| ray.direction.x) + ny * lanes(&|ray| ray.direction.y) + nz * lanes(&|ray| ray.direction.z);
+    let (dx, dy, dz) = (
+        px - lanes(&|ray| ray.origin.x),
+        py - lanes(&|ray| ray.origin.y),
+        pz - lanes(&|ray| ray.origin.z),
+    );
+    let t = (dx * nx + dy * ny + dz * nz) / facing;
+    let hit = t.abs().cmplt(Vec4::INFINITY) & t.cmpgt(Vec4::splat(t_min)) & t.cmplt(t_max);
+    (hit.bitmask(), t)
 }
 
 /// The surface point at `raw` (a hit on or next to the plane through
@@ -115,6 +137,46 @@ mod tests {
             Vec3::NEG_Y,
             0.0,
         );
+    }
+
+    #[test]
+    fn four_lanes_give_each_ray_its_single_ray_distance() {
+        let plane = Plane::new(Vec3::new(0.3, -1.0, 0.2), Vec3::new(0.1, 1.0, -0.2).normalize());
+        let mut state = 0x853C_49E6_748F_EA9Bu64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 40) as f32 / (1u64 << 23) as f32 - 1.0
+        };
+        let mut hits = 0;
+        for round in 0..20_000 {
+            let rays: [Ray; PACKET_SIZE] = std::array::from_fn(|lane| {
+                let direction = if round % 9 == 0 && lane == 1 {
+                    // Parallel to the plane.
+                    plane.normal.any_orthonormal_vector()
+                } else {
+                    Vec3::new(next(), next(), next()).normalize()
+                };
+                Ray {
+                    origin: Vec3::new(next(), next(), next()) * 4.0,
+                    direction,
+                }
+            });
+            let t_max = Vec4::new(f32::INFINITY, 3.0, 1.0, 8.0);
+            let (mask, distances) = plane_distances(&plane, &rays, 1e-4, t_max);
+            for lane in 0..PACKET_SIZE {
+                let single = plane.intersect(&rays[lane], 1e-4, t_max[lane]);
+                let packet = (mask & (1 << lane) != 0).then(|| distances[lane]);
+                assert_eq!(
+                    packet.map(f32::to_bits),
+                    single.map(f32::to_bits),
+                    "round {round}, lane {lane}"
+                );
+                hits += usize::from(single.is_some());
+            }
+        }
+        assert!(hits > 10_000, "{hits}");
     }
 
     #[test]
