@@ -7,7 +7,6 @@
 
 use super::bvh::{Bvh, Visit, PACKET_SIZE};
 use super::offset::MIN_DISTANCE;
-use super::plane::plane_distances;
 use super::{next_above, Hit, Ray, Shape, TriangleRay};
 use glam::{BVec4A, Vec2, Vec4};
 
@@ -123,20 +122,7 @@ impl Accelerator {
         });
         let limits = |nearest: &[Nearest; PACKET_SIZE]| Vec4::from_array(nearest.each_ref().map(Nearest::search_limit));
         for &index in &self.unbounded {
-            match &self.shapes[index as usize] {
-                // Planes (most unbounded shapes) four rays at a time.
-                Shape::Plane(plane) => {
-                    let (hits, distances) = plane_distances(plane, rays, MIN_DISTANCE, limits(&nearest));
-                    for lane in lanes(hits & cast) {
-                        nearest[lane].offer((distances[lane], 0, Vec2::ZERO, 0), index);
-                    }
-                }
-                shape => {
-                    for lane in lanes(cast) {
-                        nearest[lane].consider(shape, index);
-                    }
-                }
-            }
+            consider_packet(&mut nearest, cast, &self.shapes[index as usize], index, rays);
         }
         let frames = nearest.each_ref().map(|lane| lane.frame);
         self.bvh
@@ -160,9 +146,7 @@ impl Accelerator {
                         }
                         continue;
                     }
-                    for lane in lanes(wanted) {
-                        nearest[lane].consider(&self.ordered[position], index);
-                    }
+                    consider_packet(&mut nearest, wanted, &self.ordered[position], index, rays);
                 }
                 limits(&nearest)
             });
@@ -225,6 +209,14 @@ impl Accelerator {
         }
         let frames = rays.each_ref().map(|ray| self.frame(ray));
         let blocks = |lane: usize, shape: &Shape| shape.blocks(&rays[lane], &frames[lane], MIN_DISTANCE, t_max[lane]);
+        // The `open` rays `shape` blocks: four at a time where the shape can.
+        let blocking_lanes =
+            |shape: &Shape, open: u32| match shape.distances_packet(rays, MIN_DISTANCE, Vec4::from_array(t_max)) {
+                Some((hits, _)) => hits & open,
+                None => lane_mask(std::array::from_fn(|lane| {
+                    open & (1 << lane) != 0 && blocks(lane, shape)
+                })),
+            };
         let mut found = [None; PACKET_SIZE];
         let blocked_mask = |found: &[Option<u32>; PACKET_SIZE]| lane_mask(found.each_ref().map(Option::is_some));
         if let Some(hinted) = self.hinted(*hint) {
@@ -241,12 +233,7 @@ impl Accelerator {
             if open == 0 {
                 break;
             }
-            let newly = match &self.shapes[index as usize] {
-                Shape::Plane(plane) => plane_distances(plane, rays, MIN_DISTANCE, Vec4::from_array(t_max)).0 & open,
-                shape => lane_mask(std::array::from_fn(|lane| {
-                    open & (1 << lane) != 0 && blocks(lane, shape)
-                })),
-            };
+            let newly = blocking_lanes(&self.shapes[index as usize], open);
             for lane in lanes(newly) {
                 found[lane] = Some(index);
             }
@@ -268,9 +255,7 @@ impl Accelerator {
                     let newly = match shape {
                         // A mesh's own BVH is traversed as a packet too.
                         Shape::Mesh(mesh) => mesh.occludes_packet(rays, &frames, MIN_DISTANCE, t_max, open),
-                        _ => lane_mask(std::array::from_fn(|lane| {
-                            open & (1 << lane) != 0 && blocks(lane, shape)
-                        })),
+                        _ => blocking_lanes(shape, open),
                     };
                     for lane in lanes(newly) {
                         found[lane] = Some(index);
@@ -326,6 +311,32 @@ impl Accelerator {
         self.shapes
             .iter()
             .any(|shape| shape.blocks(ray, &TriangleRay::new(ray.direction), MIN_DISTANCE, t_max))
+    }
+}
+
+/// Offers `shape` (index `index`) to the `cast` lanes of `nearest`, the
+/// trackers of `rays`: four at a time where the shape can, each lane up to
+/// its own search limit, else ray by ray.
+#[inline(always)]
+fn consider_packet(
+    nearest: &mut [Nearest; PACKET_SIZE],
+    cast: u32,
+    shape: &Shape,
+    index: u32,
+    rays: &[Ray; PACKET_SIZE],
+) {
+    let limits = Vec4::from_array(nearest.each_ref().map(Nearest::search_limit));
+    match shape.distances_packet(rays, MIN_DISTANCE, limits) {
+        Some((hits, distances)) => {
+            for lane in lanes(hits & cast) {
+                nearest[lane].offer((distances[lane], 0, Vec2::ZERO, 0), index);
+            }
+        }
+        None => {
+            for lane in lanes(cast) {
+                nearest[lane].consider(shape, index);
+            }
+        }
     }
 }
 

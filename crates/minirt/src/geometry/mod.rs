@@ -40,7 +40,7 @@ pub use sphere::Sphere;
 pub use square::Square;
 pub use triangle::{Triangle, TriangleRay};
 
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 use std::sync::Arc;
 
 /// A ray `origin + t * direction`; `direction` is unit length.
@@ -175,6 +175,20 @@ impl Shape {
             Shape::Mesh(mesh) => mesh
                 .intersect(ray, frame, t_min, t_max)
                 .map(|(t, triangle, barycentrics)| (t, 0, barycentrics, triangle)),
+        }
+    }
+
+    /// For the shapes with a four-lane test (spheres, planes): the mask of
+    /// `rays` that hit in `(t_min, t_max[i])` and their distances, each
+    /// lane exactly [`Shape::intersect_primitive`]'s distance for that ray
+    /// (these shapes hit with part 0, no extra and primitive 0); `None` for
+    /// the other shapes, which are tested ray by ray.
+    #[inline]
+    pub fn distances_packet(&self, rays: &[Ray; PACKET_SIZE], t_min: f32, t_max: Vec4) -> Option<(u32, Vec4)> {
+        match self {
+            Shape::Sphere(sphere) => Some(sphere.intersect_packet(rays, t_min, t_max)),
+            Shape::Plane(plane) => Some(plane::plane_distances(plane, rays, t_min, t_max)),
+            _ => None,
         }
     }
 

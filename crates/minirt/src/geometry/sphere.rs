@@ -7,9 +7,9 @@
 //! i.e. southwards) is `tangent × n`; at the poles the tangent is +X.
 
 use super::quadratic::{first_root_in, quadratic_roots};
-use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping};
+use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping, PACKET_SIZE};
 use crate::maths;
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 use std::f32::consts::PI;
 
 /// A sphere in f32.
@@ -39,6 +39,46 @@ impl Sphere {
         let discriminant = a * (self.radius * self.radius - closest.length_squared());
         let roots = quadratic_roots(a, half_b, c, discriminant)?;
         first_root_in(roots, t_min, t_max, |_| true)
+    }
+
+    /// [`Sphere::intersect`] for four rays at once, one SIMD lane each, with
+    /// its operations (and [`quadratic_roots`]') in the same order, so each
+    /// lane's answer is the single ray's, bit for bit: lane `i` holds ray
+    /// `i`'s distance when it hits in `(t_min, t_max[i])`, and the mask of
+    /// those lanes is returned with them.
+    #[inline]
+    pub fn intersect_packet(&self, rays: &[Ray; PACKET_SIZE], t_min: f32, t_max: Vec4) -> (u32, Vec4) {
+        let lanes = |value: &dyn Fn(&Ray) -> f32| Vec4::from_array(rays.each_ref().map(value));
+        let [cx, cy, cz] = self.center.to_array().map(Vec4::splat);
+        let (ox, oy, oz) = (
+            lanes(&|ray| ray.origin.x) - cx,
+            lanes(&|ray| ray.origin.y) - cy,
+            lanes(&|ray| ray.origin.z) - cz,
+        );
+        let (dx, dy, dz) = (
+            lanes(&|ray| ray.direction.x),
+            lanes(&|ray| ray.direction.y),
+            lanes(&|ray| ray.direction.z),
+        );
+        let radius_squared = Vec4::splat(self.radius * self.radius);
+        let a = dx * dx + dy * dy + dz * dz;
+        let half_b = ox * dx + oy * dy + oz * dz;
+        let c = (ox * ox + oy * oy + oz * oz) - radius_squared;
+        let along = half_b / a;
+        let (px, py, pz) = (ox - dx * along, oy - dy * along, oz - dz * along);
+        let discriminant = a * (radius_squared - (px * px + py * py + pz * pz));
+        let real = discriminant.cmpge(Vec4::ZERO) & discriminant.abs().cmplt(Vec4::INFINITY);
+        // Lane by lane: the square root is exact in every form.
+        let root = Vec4::from_array(discriminant.to_array().map(f32::sqrt));
+        let q = -(half_b + root.copysign(half_b));
+        let double_zero = q.cmpeq(Vec4::ZERO);
+        let (first, second) = (c / q, q / a);
+        let ordered = first.cmple(second);
+        let low = Vec4::select(double_zero, Vec4::ZERO, Vec4::select(ordered, first, second));
+        let high = Vec4::select(double_zero, Vec4::ZERO, Vec4::select(ordered, second, first));
+        let within = |t: Vec4| real & t.cmpgt(Vec4::splat(t_min)) & t.cmplt(t_max);
+        let (low_in, high_in) = (within(low), within(high));
+        ((low_in | high_in).bitmask(), Vec4::select(low_in, low, high))
     }
 
     /// Surface information at `hit`; the point is projected back onto the sphere.
@@ -79,6 +119,46 @@ mod tests {
 
     fn unit_sphere() -> Sphere {
         Sphere::new(Vec3::ZERO, 1.0)
+    }
+
+    #[test]
+    fn four_lanes_give_each_ray_its_single_ray_distance() {
+        let sphere = Sphere::new(Vec3::new(0.5, -0.25, 3.0), 1.5);
+        let mut state = 0xDA94_2042_E4DD_58B5u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 40) as f32 / (1u64 << 23) as f32 - 1.0
+        };
+        let mut hits = [0; 2];
+        for round in 0..20_000 {
+            let rays: [Ray; PACKET_SIZE] = std::array::from_fn(|lane| {
+                // Inside, outside, grazing and away from the sphere.
+                let origin = match (round + lane) % 3 {
+                    0 => sphere.center + Vec3::new(next(), next(), next()) * 0.5,
+                    _ => Vec3::new(next(), next(), next()) * 6.0,
+                };
+                let target = sphere.center + Vec3::new(next(), next(), next()) * 2.0;
+                Ray {
+                    origin,
+                    direction: (target - origin).normalize(),
+                }
+            });
+            let t_max = Vec4::new(f32::INFINITY, 4.0, 2.0, 9.0);
+            let (mask, distances) = sphere.intersect_packet(&rays, 1e-4, t_max);
+            for lane in 0..PACKET_SIZE {
+                let single = sphere.intersect(&rays[lane], 1e-4, t_max[lane]);
+                let packet = (mask & (1 << lane) != 0).then(|| distances[lane]);
+                assert_eq!(
+                    packet.map(f32::to_bits),
+                    single.map(f32::to_bits),
+                    "round {round}, lane {lane}"
+                );
+                hits[usize::from(single.is_some())] += 1;
+            }
+        }
+        assert!(hits[0] > 5_000 && hits[1] > 5_000, "{hits:?}");
     }
 
     fn surface_towards(sphere: &Sphere, origin: [f32; 3], direction: [f32; 3]) -> SurfacePoint {
