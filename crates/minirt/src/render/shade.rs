@@ -184,21 +184,32 @@ impl<'a> SurfaceHit<'a> {
         bounces_left: u32,
         context: &mut TraceContext,
     ) -> Vec3 {
-        let look = self.look;
-        if look.reflection <= 0.0 {
+        let reflected = match self.mirror_ray(ray, bounces_left) {
+            Some(mirror) => {
+                context.stats.reflection_rays += 1;
+                trace(scene, &mirror, bounces_left - 1, context)
+            }
+            None => Vec3::ZERO,
+        };
+        self.mixed(local, reflected)
+    }
+
+    /// The mirror ray of `ray` off a reflective surface (r > 0), while a bounce is left.
+    pub fn mirror_ray(&self, ray: &Ray, bounces_left: u32) -> Option<Ray> {
+        (self.look.reflection > 0.0 && bounces_left > 0).then(|| Ray {
+            origin: self.origin,
+            direction: reflect(ray.direction, self.normal).normalize(),
+        })
+    }
+
+    /// `local` mixed with the `reflected` color by the surface's reflection
+    /// r: `(1 − r)·local + r·reflected`, or `local` itself when r = 0.
+    pub fn mixed(&self, local: Vec3, reflected: Vec3) -> Vec3 {
+        let reflection = self.look.reflection;
+        if reflection <= 0.0 {
             return local;
         }
-        let reflected = if bounces_left > 0 {
-            let mirror = Ray {
-                origin: self.origin,
-                direction: reflect(ray.direction, self.normal).normalize(),
-            };
-            context.stats.reflection_rays += 1;
-            trace(scene, &mirror, bounces_left - 1, context)
-        } else {
-            Vec3::ZERO
-        };
-        (1.0 - look.reflection) * local + look.reflection * reflected
+        (1.0 - reflection) * local + reflection * reflected
     }
 }
 

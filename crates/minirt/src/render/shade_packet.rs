@@ -4,8 +4,10 @@
 //!
 //! Each ray's color is exactly what [`shade`](super::shade::shade) gives it:
 //! the same terms, added in the same light order; only the occlusion tests
-//! are batched, and a packet answers each ray as a single ray would. Mirror
-//! rays are traced one by one.
+//! are batched, and a packet answers each ray as a single ray would. The
+//! mirror rays of the reflective lanes go on as a packet too (the same
+//! function, one bounce less), so their hits' shadow rays are packets as
+//! well.
 
 use crate::geometry::{lane_mask, Hit, Ray, NO_HINT, PACKET_SIZE};
 use crate::render::context::TraceContext;
@@ -60,8 +62,26 @@ pub fn shade_packet(
             }
         }
     }
+    let mirrors: [Option<Ray>; PACKET_SIZE] = std::array::from_fn(|lane| {
+        surfaces[lane]
+            .as_ref()
+            .and_then(|surface| surface.mirror_ray(&rays[lane], bounces_left))
+    });
+    let reflected = match mirrors.iter().flatten().next() {
+        Some(&any) => {
+            // Lanes without a mirror ray carry a copy of one that has, uncast.
+            let mirror_cast = lane_mask(mirrors.each_ref().map(Option::is_some));
+            let mirror_rays = mirrors.map(|mirror| mirror.unwrap_or(any));
+            context.stats.reflection_rays += u64::from(mirror_cast.count_ones());
+            let hits = scene
+                .accelerator
+                .nearest_packet(&mirror_rays, mirror_cast, f32::INFINITY);
+            shade_packet(scene, &mirror_rays, hits, mirror_cast, bounces_left - 1, context)
+        }
+        None => [Vec3::ZERO; PACKET_SIZE],
+    };
     std::array::from_fn(|lane| match &surfaces[lane] {
-        Some(surface) => surface.with_reflection(scene, &rays[lane], local[lane], bounces_left, context),
+        Some(surface) => surface.mixed(local[lane], reflected[lane]),
         None => Vec3::ZERO,
     })
 }
