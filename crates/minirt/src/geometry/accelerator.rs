@@ -9,6 +9,7 @@ use super::bvh::{Bvh, Visit, PACKET_SIZE};
 use super::offset::MIN_DISTANCE;
 use super::{next_above, Hit, Ray, Shape, TriangleRay};
 use glam::{BVec4A, Vec2, Vec4};
+use std::cell::OnceCell;
 
 /// Shapes prepared for ray queries. Read-only once built; `Send + Sync`.
 #[derive(Debug, Clone)]
@@ -118,18 +119,31 @@ impl Accelerator {
             } else {
                 f32::NEG_INFINITY
             };
-            Nearest::new(&rays[lane], self.frame(&rays[lane]), limit)
+            // The triangle frames are worked out when a triangle is first met.
+            Nearest::new(&rays[lane], TriangleRay::UNUSED, limit)
         });
+        let mut framed = false;
+        let mut frame_for = |nearest: &mut [Nearest; PACKET_SIZE], shape: &Shape| {
+            if !framed && shape.has_triangles() {
+                framed = true;
+                for (tracker, ray) in nearest.iter_mut().zip(rays) {
+                    tracker.frame = TriangleRay::new(ray.direction);
+                }
+            }
+        };
         let limits = |nearest: &[Nearest; PACKET_SIZE]| Vec4::from_array(nearest.each_ref().map(Nearest::search_limit));
         for &index in &self.unbounded {
-            consider_packet(&mut nearest, cast, &self.shapes[index as usize], index, rays);
+            let shape = &self.shapes[index as usize];
+            frame_for(&mut nearest, shape);
+            consider_packet(&mut nearest, cast, shape, index, rays);
         }
-        let frames = nearest.each_ref().map(|lane| lane.frame);
         self.bvh
             .traverse_packet(rays, limits(&nearest), |first, count, wanted| {
                 for position in first..first + count {
                     let index = self.ordered_index[position];
+                    frame_for(&mut nearest, &self.ordered[position]);
                     if let Shape::Mesh(mesh) = &self.ordered[position] {
+                        let frames = nearest.each_ref().map(|lane| lane.frame);
                         // A mesh's own BVH is traversed as a packet too.
                         let search = std::array::from_fn(|lane| {
                             if wanted & (1 << lane) != 0 {
@@ -207,8 +221,17 @@ impl Accelerator {
             }
             return blocked;
         }
-        let frames = rays.each_ref().map(|ray| self.frame(ray));
-        let blocks = |lane: usize, shape: &Shape| shape.blocks(&rays[lane], &frames[lane], MIN_DISTANCE, t_max[lane]);
+        // The rays' triangle frames, worked out when a triangle is first met.
+        let frames = OnceCell::new();
+        let frames = || frames.get_or_init(|| rays.each_ref().map(|ray| self.frame(ray)));
+        let blocks = |lane: usize, shape: &Shape| {
+            let frame = if shape.has_triangles() {
+                frames()[lane]
+            } else {
+                TriangleRay::UNUSED
+            };
+            shape.blocks(&rays[lane], &frame, MIN_DISTANCE, t_max[lane])
+        };
         // The `open` rays `shape` blocks: four at a time where the shape can.
         let blocking_lanes =
             |shape: &Shape, open: u32| match shape.distances_packet(rays, MIN_DISTANCE, Vec4::from_array(t_max)) {
@@ -254,7 +277,7 @@ impl Accelerator {
                     let shape = &self.ordered[position];
                     let newly = match shape {
                         // A mesh's own BVH is traversed as a packet too.
-                        Shape::Mesh(mesh) => mesh.occludes_packet(rays, &frames, MIN_DISTANCE, t_max, open),
+                        Shape::Mesh(mesh) => mesh.occludes_packet(rays, frames(), MIN_DISTANCE, t_max, open),
                         _ => blocking_lanes(shape, open),
                     };
                     for lane in lanes(newly) {
