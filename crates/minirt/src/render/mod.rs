@@ -13,6 +13,7 @@ pub mod context;
 pub mod film;
 pub mod kernel;
 pub mod light;
+mod light_lanes;
 pub mod material;
 pub(crate) mod pool;
 pub mod prepared;

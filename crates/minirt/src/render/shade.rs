@@ -72,16 +72,16 @@ pub fn shade(
 /// A hit made ready for lighting: where it is, which way it faces (towards
 /// the viewer), its color and how it is shaded.
 pub(super) struct SurfaceHit<'a> {
-    point: Vec3,
+    pub(super) point: Vec3,
     /// The geometric normal, facing the incoming ray.
-    geometric_normal: Vec3,
+    pub(super) geometric_normal: Vec3,
     /// The shading normal (the geometric one, or tilted by a bump map).
-    normal: Vec3,
-    base_color: Vec3,
-    view: Vec3,
+    pub(super) normal: Vec3,
+    pub(super) base_color: Vec3,
+    pub(super) view: Vec3,
     /// Where shadow and mirror rays leave from, on the viewer's side.
-    origin: Vec3,
-    look: &'a SurfaceLook,
+    pub(super) origin: Vec3,
+    pub(super) look: &'a SurfaceLook,
 }
 
 /// A shadow ray towards one light, how far it goes, and the direction to

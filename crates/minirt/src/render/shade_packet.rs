@@ -3,16 +3,18 @@
 //! points of a 2×2 block of pixels, towards one light, are coherent rays).
 //!
 //! Each ray's color is exactly what [`shade`](super::shade::shade) gives it:
-//! the same terms, added in the same light order; only the occlusion tests
-//! are batched, and a packet answers each ray as a single ray would. The
+//! the same terms, added in the same light order, worked out four lanes at
+//! a time (`light_lanes`); the occlusion tests are batched, and a packet
+//! answers each ray as a single ray would. The
 //! mirror rays of the reflective lanes go on as a packet too (the same
 //! function, one bounce less), so their hits' shadow rays are packets as
 //! well.
 
 use crate::geometry::{lane_mask, Hit, Ray, NO_HINT, PACKET_SIZE};
 use crate::render::context::TraceContext;
+use crate::render::light_lanes::{LightLanes, SurfaceLanes};
 use crate::render::prepared::PreparedScene;
-use crate::render::shade::{ShadowRay, SurfaceHit};
+use crate::render::shade::SurfaceHit;
 use glam::Vec3;
 
 /// The colors seen along `rays` whose nearest hits are `hits`, lane by lane
@@ -35,31 +37,20 @@ pub fn shade_packet(
     let mut local = surfaces
         .each_ref()
         .map(|surface| surface.as_ref().map_or(Vec3::ZERO, |surface| surface.ambient(scene)));
+    let lanes = SurfaceLanes::new(&surfaces);
     for (light_index, light) in scene.lights.iter().enumerate() {
-        let shadows: [Option<ShadowRay>; PACKET_SIZE] = surfaces
-            .each_ref()
-            .map(|surface| surface.as_ref().and_then(|surface| surface.shadow_ray(light)));
-        let Some(any) = shadows.iter().flatten().next() else {
+        let shadows = LightLanes::new(&lanes, light);
+        if shadows.cast == 0 {
             continue;
-        };
-        // Lanes without a shadow ray carry a copy of one that has, uncast.
-        let shadow_cast = lane_mask(shadows.each_ref().map(Option::is_some));
-        let shadow_rays = shadows.each_ref().map(|shadow| shadow.as_ref().unwrap_or(any).ray);
-        let distances = shadows
-            .each_ref()
-            .map(|shadow| shadow.as_ref().map_or(0.0, |shadow| shadow.distance));
-        context.stats.shadow_rays += u64::from(shadow_cast.count_ones());
+        }
+        context.stats.shadow_rays += u64::from(shadows.cast.count_ones());
         let mut no_hint = NO_HINT;
         let hint = context.occluder_hint(light_index).unwrap_or(&mut no_hint);
         let blocked = scene
             .accelerator
-            .occluded_packet(&shadow_rays, distances, shadow_cast, hint);
-        for (lane, (shadow, surface)) in shadows.iter().zip(&surfaces).enumerate() {
-            if let (Some(shadow), Some(surface)) = (shadow, surface) {
-                if blocked & (1 << lane) == 0 {
-                    local[lane] += surface.lit_by(shadow);
-                }
-            }
+            .occluded_packet(&shadows.rays, shadows.distances, shadows.cast, hint);
+        for (color, added) in local.iter_mut().zip(shadows.added(&lanes, !blocked)) {
+            *color += added;
         }
     }
     let mirrors: [Option<Ray>; PACKET_SIZE] = std::array::from_fn(|lane| {

@@ -52,10 +52,31 @@ fn all_passes_equal_the_batch_render_bit_for_bit() {
     assert_eq!(accumulator.film(), batch);
 }
 
+/// A scene of every shape, several materials (no highlight, whole and
+/// fractional shininess, mirrors), a checker texture and a light lying on
+/// the floor, for the packets-against-single-rays test.
+const MIXED: &str = "R 41 27\nA 0.15 255,255,255\nC 0,2.5,9 0,-0.25,-1 60 3 3 2\n\
+L -4,5,3 0.7 255,230,200\nL 3,0,2 0.5 180,200,255\nL 0,6,-3 0.4\n\
+MA dull 200,90,40 0 0.8 0 5\nMA shiny 90,200,90 0.2 0.6 0.9 37.5\nMA glossy 220,220,250 0.5 0.5 0.5 120\n\
+M floor 230,230,230 0.2\nTC check 255,255,255 30,30,30 1.5\n\
+pl 0,0,0 0,1,0 230,230,230 floor check\npl 0,0,-12 0,0,1 120,140,160\n\
+sp -2,1,0 2 255,0,0 shiny\nsp 2,0.75,1 1.5 0,0,255 glossy\ncy -3.5,0,2 0,1,0 1 2 60,90,220 dull\n\
+co 3.5,2.5,-1 0,-1,0 1.2 2.5 180,60,200\nsq 0,1.5,-4 0,0,1 2 250,250,0 glossy\n\
+tr -1,0,3 1,0,3 0,1.5,3.5 250,250,250 shiny\ntr 1,0,3 0,1.5,3.5 0.5,0,4 250,250,250 shiny\n";
+
 #[test]
 fn packets_give_the_picture_of_single_rays_bit_for_bit() {
     let (scene, settings) = settings_and_scene();
-    let prepared = PreparedScene::new(&scene);
+    packets_equal_single_rays(&scene, &settings);
+    let mixed = Scene::from_str(MIXED, "mixed.rt").expect("the mixed scene is valid");
+    packets_equal_single_rays(&mixed, &RenderSettings::from_scene(&mixed));
+}
+
+/// The batch render (2×2 packets, shadow and mirror packets) of `scene`
+/// equals tracing every sample ray by ray, bit for bit, and counts the same rays.
+fn packets_equal_single_rays(scene: &Scene, settings: &RenderSettings) {
+    let settings = *settings;
+    let prepared = PreparedScene::new(scene);
     let (batch, batch_stats) = render(&prepared, &settings, &NoProgress).expect("not cancelled");
     let pattern = SamplePattern::new(settings.samples_per_pixel());
     let mut context = TraceContext::new();
