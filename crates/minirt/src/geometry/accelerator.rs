@@ -270,24 +270,25 @@ impl Accelerator {
                     f32::NEG_INFINITY
                 }
             }));
-            self.bvh.traverse_packet(rays, limits, |first, count, wanted| {
-                for position in first..first + count {
-                    let open = wanted & !blocked_mask(&found);
-                    let index = self.ordered_index[position];
-                    let shape = &self.ordered[position];
-                    let newly = match shape {
-                        // A mesh's own BVH is traversed as a packet too.
-                        Shape::Mesh(mesh) => mesh.occludes_packet(rays, frames(), MIN_DISTANCE, t_max, open),
-                        _ => blocking_lanes(shape, open),
-                    };
-                    for lane in lanes(newly) {
-                        found[lane] = Some(index);
+            self.bvh
+                .traverse_packet_any_order(rays, limits, |first, count, wanted| {
+                    for position in first..first + count {
+                        let open = wanted & !blocked_mask(&found);
+                        let index = self.ordered_index[position];
+                        let shape = &self.ordered[position];
+                        let newly = match shape {
+                            // A mesh's own BVH is traversed as a packet too.
+                            Shape::Mesh(mesh) => mesh.occludes_packet(rays, frames(), MIN_DISTANCE, t_max, open),
+                            _ => blocking_lanes(shape, open),
+                        };
+                        for lane in lanes(newly) {
+                            found[lane] = Some(index);
+                        }
                     }
-                }
-                // A blocked ray is done: no box passes a negative limit.
-                let [a, b, c, d] = found.map(|found| found.is_some());
-                Vec4::select(BVec4A::new(a, b, c, d), Vec4::NEG_INFINITY, limits)
-            });
+                    // A blocked ray is done: no box passes a negative limit.
+                    let [a, b, c, d] = found.map(|found| found.is_some());
+                    Vec4::select(BVec4A::new(a, b, c, d), Vec4::NEG_INFINITY, limits)
+                });
         }
         if cast != 0 {
             *hint = found[31 - cast.leading_zeros() as usize].unwrap_or(NO_HINT);

@@ -183,42 +183,43 @@ impl Mesh {
             }))
         };
         let packet = TrianglePacket::new(rays, frames);
-        self.bvh.traverse_packet(rays, limits(0), |first, count, wanted| {
-            let open = wanted & !blocked;
-            match &packet {
-                Some(packet) => {
-                    let mut open = open;
-                    for position in first..first + count {
-                        if open == 0 {
-                            break;
-                        }
-                        let hits = self.leaf_triangle(position).intersect_packet(
-                            packet,
-                            rays,
-                            frames,
-                            t_min,
-                            Vec4::from_array(t_max),
-                            open,
-                        );
-                        let newly = super::lane_mask(hits.map(|hit| hit.is_some()));
-                        blocked |= newly;
-                        open &= !newly;
-                    }
-                }
-                None => {
-                    for lane in (0..PACKET_SIZE).filter(|&lane| open & (1 << lane) != 0) {
-                        if (first..first + count).any(|position| {
-                            self.leaf_triangle(position)
-                                .intersect_with(&rays[lane], &frames[lane], t_min, t_max[lane])
-                                .is_some()
-                        }) {
-                            blocked |= 1 << lane;
+        self.bvh
+            .traverse_packet_any_order(rays, limits(0), |first, count, wanted| {
+                let open = wanted & !blocked;
+                match &packet {
+                    Some(packet) => {
+                        let mut open = open;
+                        for position in first..first + count {
+                            if open == 0 {
+                                break;
+                            }
+                            let hits = self.leaf_triangle(position).intersect_packet(
+                                packet,
+                                rays,
+                                frames,
+                                t_min,
+                                Vec4::from_array(t_max),
+                                open,
+                            );
+                            let newly = super::lane_mask(hits.map(|hit| hit.is_some()));
+                            blocked |= newly;
+                            open &= !newly;
                         }
                     }
+                    None => {
+                        for lane in (0..PACKET_SIZE).filter(|&lane| open & (1 << lane) != 0) {
+                            if (first..first + count).any(|position| {
+                                self.leaf_triangle(position)
+                                    .intersect_with(&rays[lane], &frames[lane], t_min, t_max[lane])
+                                    .is_some()
+                            }) {
+                                blocked |= 1 << lane;
+                            }
+                        }
+                    }
                 }
-            }
-            limits(blocked)
-        });
+                limits(blocked)
+            });
         blocked & cast
     }
 

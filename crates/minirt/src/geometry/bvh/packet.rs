@@ -126,18 +126,43 @@ impl Bvh {
         limits: Vec4,
         leaf: impl FnMut(usize, usize, u32) -> Vec4,
     ) {
+        self.traverse_packet_in::<true>(rays, limits, leaf)
+    }
+
+    /// [`Bvh::traverse_packet`] without ordering the children nearer
+    /// first, for questions whose answer does not depend on the order
+    /// (is anything in the way?): the same leaves, for the same rays, minus
+    /// the sorting.
+    #[inline]
+    pub fn traverse_packet_any_order(
+        &self,
+        rays: &[Ray; PACKET_SIZE],
+        limits: Vec4,
+        leaf: impl FnMut(usize, usize, u32) -> Vec4,
+    ) {
+        self.traverse_packet_in::<false>(rays, limits, leaf)
+    }
+
+    /// [`Bvh::traverse_packet`], children sorted nearer first when `SORTED`.
+    #[inline]
+    fn traverse_packet_in<const SORTED: bool>(
+        &self,
+        rays: &[Ray; PACKET_SIZE],
+        limits: Vec4,
+        leaf: impl FnMut(usize, usize, u32) -> Vec4,
+    ) {
         if self.stack_need <= SMALL_STACK {
-            self.traverse_packet_with_stack::<SMALL_STACK>(rays, limits, leaf)
+            self.traverse_packet_with_stack::<SMALL_STACK, SORTED>(rays, limits, leaf)
         } else if self.stack_need <= MEDIUM_STACK {
-            self.traverse_packet_with_stack::<MEDIUM_STACK>(rays, limits, leaf)
+            self.traverse_packet_with_stack::<MEDIUM_STACK, SORTED>(rays, limits, leaf)
         } else {
-            self.traverse_packet_with_stack::<STACK_SIZE>(rays, limits, leaf)
+            self.traverse_packet_with_stack::<STACK_SIZE, SORTED>(rays, limits, leaf)
         }
     }
 
     /// [`Bvh::traverse_packet`] with a stack of `N ≥ stack_need` entries.
     #[inline]
-    fn traverse_packet_with_stack<const N: usize>(
+    fn traverse_packet_with_stack<const N: usize, const SORTED: bool>(
         &self,
         rays: &[Ray; PACKET_SIZE],
         mut limits: Vec4,
@@ -193,7 +218,7 @@ impl Bvh {
                 // Sorted in, the nearest on top.
                 let subtree = pending(node.child(lane), crossed, near);
                 let mut position = depth;
-                while position > bottom && stack[position - 1].nearest < subtree.nearest {
+                while SORTED && position > bottom && stack[position - 1].nearest < subtree.nearest {
                     stack[position] = stack[position - 1];
                     position -= 1;
                 }
