@@ -265,6 +265,17 @@ mod tests {
             Vec4::INFINITY
         });
         assert_eq!(visits, [64, 0, 64, 64]);
+        // Without the sorting: the same leaves for the same rays.
+        let mut unordered = [0; PACKET_SIZE];
+        bvh.traverse_packet_any_order(&rays, Vec4::INFINITY, |_, count, wanted| {
+            for (lane, visit) in unordered.iter_mut().enumerate() {
+                if wanted & (1 << lane) != 0 {
+                    *visit += count;
+                }
+            }
+            Vec4::INFINITY
+        });
+        assert_eq!(unordered, visits);
         // Once every limit is negative the traversal stops.
         let mut calls = 0;
         bvh.traverse_packet(&rays, Vec4::INFINITY, |_, _, _| {
