@@ -42,8 +42,10 @@ impl Lanes {
         }
     }
 
-    fn lane(&self, lane: usize) -> Vec3 {
-        Vec3::new(self.x[lane], self.y[lane], self.z[lane])
+    /// The four vectors, lane by lane.
+    fn vectors(&self) -> [Vec3; PACKET_SIZE] {
+        let (x, y, z) = (self.x.to_array(), self.y.to_array(), self.z.to_array());
+        std::array::from_fn(|lane| Vec3::new(x[lane], y[lane], z[lane]))
     }
 
     /// `Vec3::dot` lane by lane: `(x·x' + y·y') + z·z'`.
@@ -169,20 +171,22 @@ impl LightLanes {
         // From the ray's start: where the shadow ray goes, and how far.
         let to_light_from_origin = position.minus(&surfaces.origin);
         let distance_from_origin = to_light_from_origin.length();
-        let direction_from_origin = to_light_from_origin.divided_by(distance_from_origin);
+        let directions_from_origin = to_light_from_origin.divided_by(distance_from_origin).vectors();
+        let distances_from_origin = distance_from_origin.to_array();
+        let (directions, origins) = (direction.vectors(), surfaces.origin.vectors());
         let ray_of = |lane: usize| {
             // A light exactly at the ray's start has nothing in between: a zero-length ray.
-            let (direction, distance) = if distance_from_origin[lane] <= 0.0 {
-                (direction.lane(lane), 0.0)
+            let (direction, distance) = if distances_from_origin[lane] <= 0.0 {
+                (directions[lane], 0.0)
             } else {
                 (
-                    direction_from_origin.lane(lane),
-                    shadow_ray_limit(distance_from_origin[lane], light.position),
+                    directions_from_origin[lane],
+                    shadow_ray_limit(distances_from_origin[lane], light.position),
                 )
             };
             (
                 Ray {
-                    origin: surfaces.origin.lane(lane),
+                    origin: origins[lane],
                     direction,
                 },
                 distance,
@@ -220,7 +224,8 @@ impl LightLanes {
         let diffuse = surfaces.base_color.scaled(surfaces.diffuse * lambert);
         let against = self.direction.negated();
         let mirrored = against.minus(&normal.scaled(Vec4::splat(2.0) * against.dot(normal)));
-        let highlight = mirrored.dot(&surfaces.view).max(Vec4::ZERO);
+        let highlight = mirrored.dot(&surfaces.view).max(Vec4::ZERO).to_array();
+        let diffuse = diffuse.vectors();
         std::array::from_fn(|lane| {
             if lit & facing & (1 << lane) == 0 {
                 return Vec3::ZERO;
@@ -231,7 +236,7 @@ impl LightLanes {
             } else {
                 0.0
             };
-            self.radiance * (diffuse.lane(lane) + Vec3::splat(specular))
+            self.radiance * (diffuse[lane] + Vec3::splat(specular))
         })
     }
 }
