@@ -5,10 +5,9 @@
 //! Each ray's color is exactly what [`shade`](super::shade::shade) gives it:
 //! the same terms, added in the same light order, worked out four lanes at
 //! a time (`light_lanes`); the occlusion tests are batched, and a packet
-//! answers each ray as a single ray would. The
-//! mirror rays of the reflective lanes go on as a packet too (the same
-//! function, one bounce less), so their hits' shadow rays are packets as
-//! well.
+//! answers each ray as a single ray would. The mirror rays of the
+//! reflective lanes go on as a packet too (the same function, one bounce
+//! less), so their hits' shadow rays are packets as well.
 
 use crate::geometry::{lane_mask, Hit, Ray, NO_HINT, PACKET_SIZE};
 use crate::render::context::TraceContext;
@@ -49,8 +48,11 @@ pub fn shade_packet(
         let blocked = scene
             .accelerator
             .occluded_packet(&shadows.rays, shadows.distances, shadows.cast, hint);
-        for (color, added) in local.iter_mut().zip(shadows.added(&lanes, !blocked)) {
-            *color += added;
+        // Added where the shadow ray got through, as `shade` adds it (even a zero).
+        let lit = shadows.cast & !blocked;
+        let added = shadows.added(&lanes, lit);
+        for lane in (0..PACKET_SIZE).filter(|&lane| lit & (1 << lane) != 0) {
+            local[lane] += added[lane];
         }
     }
     let mirrors: [Option<Ray>; PACKET_SIZE] = std::array::from_fn(|lane| {
