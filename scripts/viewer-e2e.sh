@@ -10,6 +10,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
+source scripts/xvfb.sh
 
 fail() {
     echo "viewer-e2e: FAIL: $*" >&2
@@ -68,20 +69,7 @@ grep -q "display" "$work/nodisplay.err" || fail "without a display the message d
 echo "viewer-e2e: ok: no display → status 2"
 
 # 2. The window under Xvfb.
-display_number=99
-while [[ -e "/tmp/.X${display_number}-lock" || -e "/tmp/.X11-unix/X${display_number}" ]]; do
-    display_number=$((display_number + 1))
-done
-Xvfb ":$display_number" -screen 0 1024x768x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
-xvfb_pid=$!
-export DISPLAY=":$display_number"
-unset WAYLAND_DISPLAY
-for _ in $(seq 1 100); do
-    [[ -e "/tmp/.X11-unix/X${display_number}" ]] && break
-    kill -0 "$xvfb_pid" 2>/dev/null || fail "Xvfb did not start: $(cat "$work/xvfb.log")"
-    sleep 0.1
-done
-[[ -e "/tmp/.X11-unix/X${display_number}" ]] || fail "Xvfb socket never appeared"
+start_xvfb 1024x768x24 "$work/xvfb.log" || fail "Xvfb did not start: $(cat "$work/xvfb.log")"
 
 cd "$work"
 "$minirt" view e2e.rt --stats >"$work/viewer.out" 2>"$work/viewer.err" &

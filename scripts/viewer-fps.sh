@@ -14,6 +14,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
+source scripts/xvfb.sh
 scene=${1:-scenes/showcase.rt}
 width=${2:-640}
 height=${3:-360}
@@ -43,18 +44,7 @@ scene_dir=$(cd "$(dirname "$scene")" && pwd)
 sized="$work/$(basename "$scene")"
 sed -E "s/^R[[:space:]].*/R $width $height/" "$scene" >"$sized"
 
-display_number=99
-while [[ -e "/tmp/.X${display_number}-lock" || -e "/tmp/.X11-unix/X${display_number}" ]]; do
-    display_number=$((display_number + 1))
-done
-Xvfb ":$display_number" -screen 0 1280x1024x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
-xvfb_pid=$!
-export DISPLAY=":$display_number"
-unset WAYLAND_DISPLAY
-for _ in $(seq 1 100); do
-    [[ -e "/tmp/.X11-unix/X${display_number}" ]] && break
-    sleep 0.1
-done
+start_xvfb 1280x1024x24 "$work/xvfb.log" || { echo "viewer-fps: Xvfb did not start: $(cat "$work/xvfb.log")" >&2; exit 1; }
 
 (cd "$scene_dir" && exec "$minirt" view "$sized" --stats --samples 1) >"$work/viewer.out" 2>"$work/viewer.err" &
 viewer_pid=$!

@@ -103,7 +103,7 @@ pub(crate) fn project_onto_plane(position: Vec3, point: Vec3, normal: Vec3) -> V
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::testing::{assert_close, assert_near, ray};
+    use crate::geometry::testing::{assert_close, assert_near, numbers, ray};
 
     fn floor() -> Plane {
         Plane::new(Vec3::new(0.0, -1.0, 0.0), Vec3::Y)
@@ -142,13 +142,7 @@ mod tests {
     #[test]
     fn four_lanes_give_each_ray_its_single_ray_distance() {
         let plane = Plane::new(Vec3::new(0.3, -1.0, 0.2), Vec3::new(0.1, 1.0, -0.2).normalize());
-        let mut state = 0x853C_49E6_748F_EA9Bu64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 40) as f32 / (1u64 << 23) as f32 - 1.0
-        };
+        let mut next = numbers(0x853C_49E6_748F_EA9Bu64);
         let mut hits = 0;
         for round in 0..20_000 {
             let rays: [Ray; PACKET_SIZE] = std::array::from_fn(|lane| {

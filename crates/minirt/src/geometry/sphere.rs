@@ -115,7 +115,7 @@ impl Sphere {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::testing::{assert_close, assert_near, assert_unit_frame, ray};
+    use crate::geometry::testing::{assert_close, assert_near, assert_unit_frame, numbers, ray};
 
     fn unit_sphere() -> Sphere {
         Sphere::new(Vec3::ZERO, 1.0)
@@ -124,13 +124,7 @@ mod tests {
     #[test]
     fn four_lanes_give_each_ray_its_single_ray_distance() {
         let sphere = Sphere::new(Vec3::new(0.5, -0.25, 3.0), 1.5);
-        let mut state = 0xDA94_2042_E4DD_58B5u64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 40) as f32 / (1u64 << 23) as f32 - 1.0
-        };
+        let mut next = numbers(0xDA94_2042_E4DD_58B5u64);
         let mut hits = [0; 2];
         for round in 0..20_000 {
             let rays: [Ray; PACKET_SIZE] = std::array::from_fn(|lane| {

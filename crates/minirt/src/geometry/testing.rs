@@ -3,6 +3,18 @@
 use super::{Hit, Ray, SurfacePoint};
 use glam::{Vec2, Vec3};
 
+/// A fixed xorshift sequence of numbers in [−1, 1), started from `seed`
+/// (for tests that compare a packet with single rays on many random rays).
+pub fn numbers(seed: u64) -> impl FnMut() -> f32 {
+    let mut state = seed;
+    move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 40) as f32 / (1u64 << 23) as f32 - 1.0
+    }
+}
+
 /// A ray from `origin` along `direction` (normalized here).
 pub fn ray(origin: [f32; 3], direction: [f32; 3]) -> Ray {
     Ray {

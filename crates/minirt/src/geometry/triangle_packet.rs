@@ -101,21 +101,11 @@ fn lane_bits(mask: BVec4A) -> u32 {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// A fixed xorshift sequence in [−1, 1).
-    fn numbers() -> impl FnMut() -> f32 {
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
-        move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 40) as f32 / (1u64 << 23) as f32 - 1.0
-        }
-    }
+    use crate::geometry::testing::numbers;
 
     #[test]
     fn every_lane_gets_the_single_ray_answer_bit_for_bit() {
-        let mut next = numbers();
+        let mut next = numbers(0x2545_F491_4F6C_DD1D);
         let mut tested = [0usize; 2];
         for round in 0..20_000 {
             let triangle = Triangle::new(

@@ -9,9 +9,9 @@
 //! line by line, which says where and what: the fast path never has to
 //! describe a fault.
 //!
-//! A 1,000,000-triangle model (73 MB of text) read in 0.37 s on one thread;
-//! the parse is most of it and splits evenly over the threads
-//! (`docs/benchmarks.md`, session 6).
+//! A 1,000,000-triangle model (73 MB of text) took 0.37 s to read line by
+//! line and takes 0.26–0.30 s this way on two threads (`docs/benchmarks.md`,
+//! session 6).
 
 use super::obj::{
     add_face, corner_pieces, fields, is_usable_normal, line_text, numbers, resolved_index, uv_of, Corner, CornerForm,
@@ -45,7 +45,6 @@ fn read_in_chunks(bytes: &[u8], limits: Limits, chunk_bytes: usize) -> Option<Ob
         return Some(model);
     };
     let mut parsed = parse_chunks(bytes, first)?;
-    reserve_for_the_file(&mut model, &parsed, first, bytes.len());
     // Each group is added to the model while the next one is parsed.
     for group in groups.map(Some).chain([None]) {
         let (next, added) = both(
@@ -75,35 +74,6 @@ fn both<A: Send, B: Send>(left: impl FnOnce() -> A + Send, right: impl FnOnce() 
     #[cfg(not(feature = "parallel"))]
     {
         (left(), right())
-    }
-}
-
-/// Reserves room in `model` for the whole file of `file_bytes`, guessed
-/// from the first chunks (`first`, the `ranges` they were parsed from) with
-/// a tenth more: a model's vectors then grow once instead of doubling their
-/// way up, copying each time. Room never written is never touched, so a
-/// guess too large costs address space, not memory.
-fn reserve_for_the_file(model: &mut ObjModel, first: &[ParsedChunk], ranges: &[Range<usize>], file_bytes: usize) {
-    let parsed_bytes: usize = ranges.iter().map(ExactSizeIterator::len).sum();
-    if parsed_bytes == 0 || parsed_bytes == file_bytes {
-        return;
-    }
-    let scale = file_bytes as f64 / parsed_bytes as f64 * 1.1;
-    let guess = |count: usize| (count as f64 * scale) as usize;
-    let sum = |count: fn(&ParsedChunk) -> usize| guess(first.iter().map(count).sum());
-    let triangles = sum(|chunk| chunk.corners.len().saturating_sub(2 * chunk.faces.len()));
-    model.positions.reserve(sum(|chunk| chunk.positions.len()));
-    model.normals.reserve(sum(|chunk| chunk.normals.len()));
-    model.uvs.reserve(sum(|chunk| chunk.uvs.len()));
-    model.triangles.reserve(triangles);
-    if first
-        .iter()
-        .any(|chunk| chunk.faces.iter().any(|face| face.form.normal))
-    {
-        model.normal_triangles.reserve(triangles);
-    }
-    if first.iter().any(|chunk| chunk.faces.iter().any(|face| face.form.uv)) {
-        model.uv_triangles.reserve(triangles);
     }
 }
 

@@ -194,11 +194,12 @@ impl LightLanes {
         };
         // Lanes without a shadow ray carry a copy of one that has, uncast.
         let first = (0..PACKET_SIZE).find(|&lane| cast & (1 << lane) != 0).unwrap_or(0);
+        let copy = ray_of(first).0;
         let shadows: [(Ray, f32); PACKET_SIZE] = std::array::from_fn(|lane| {
             if cast & (1 << lane) != 0 {
                 ray_of(lane)
             } else {
-                (ray_of(first).0, 0.0)
+                (copy, 0.0)
             }
         });
         LightLanes {
