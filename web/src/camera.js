@@ -1,6 +1,6 @@
 // The camera moved with the mouse and keys, and written back as a `C` line.
 // A camera is {position: [x,y,z], direction: [x,y,z] (unit), fov} in world
-// units, right-handed with world +Y up, as FORMAT.md section 2 says. Pure
+// units, right-handed with world +Y up, as docs/format.md ("Scene-wide elements", "Objects") says. Pure
 // functions: each returns a new camera (tested in Node).
 
 /** How close to straight up or down a camera may turn, in degrees from the horizon. */

@@ -3,7 +3,9 @@
 // every error and warning at its line and column, or the scene's size,
 // samples and camera. In a worker of its own so that decoding a texture
 // after a keystroke never stalls typing, and so that checking a new text
-// never interrupts the picture being rendered.
+// never interrupts the picture being rendered. It also answers the editor's
+// hovers and completions (the element docs of `minirt lsp`, from the same
+// module).
 
 import { Engine } from './engine.js';
 
@@ -13,7 +15,9 @@ let queue = Promise.resolve();
 self.onmessage = (event) => {
   queue = queue.then(() => handle(event.data)).catch((error) => {
     const crashed = error instanceof WebAssembly.RuntimeError;
-    self.postMessage({ type: 'failed', id: event.data.id, crashed, reason: error?.message ?? String(error) });
+    const { id, type } = event.data;
+    if (type === 'hover' || type === 'complete') self.postMessage({ type: 'answered', id, answer: null, crashed });
+    else self.postMessage({ type: 'failed', id, crashed, reason: error?.message ?? String(error) });
   });
 };
 
@@ -25,5 +29,9 @@ async function handle(message) {
     for (const [name, bytes] of message.files) engine.addAsset(name, bytes);
   } else if (message.type === 'check') {
     self.postMessage({ type: 'checked', id: message.id, report: engine.check(message.text) });
+  } else if (message.type === 'hover') {
+    self.postMessage({ type: 'answered', id: message.id, answer: engine.hover(message.text, message.at) });
+  } else if (message.type === 'complete') {
+    self.postMessage({ type: 'answered', id: message.id, answer: engine.complete(message.text, message.at) });
   }
 }

@@ -2,7 +2,8 @@
 // answers with the library's report for the newest text only — an older
 // request still running when a newer one is made resolves to null, so a
 // slow check never overwrites the markers of a later keystroke. A worker
-// that dies is replaced and the newest text checked again.
+// that dies is replaced and the newest text checked again. The same worker
+// answers the editor's hovers and completions (`hover`, `complete`).
 
 export class Checker {
   constructor(module, workerUrl) {
@@ -11,7 +12,28 @@ export class Checker {
     this.files = [];
     this.latest = 0;
     this.waiting = new Map();
+    this.questions = new Map();
+    this.asked = 0;
     this.#spawn();
+  }
+
+  /** The hover at UTF-16 offset `at` of `text` ({from, to, markdown} or null). */
+  hover(text, at) {
+    return this.#ask('hover', text, at);
+  }
+
+  /** The completions at UTF-16 offset `at` of `text` (a list, empty when none). */
+  async complete(text, at) {
+    return (await this.#ask('complete', text, at)) ?? [];
+  }
+
+  #ask(type, text, at) {
+    this.asked += 1;
+    const id = `q${this.asked}`;
+    return new Promise((resolve) => {
+      this.questions.set(id, resolve);
+      this.worker.postMessage({ type, id, text, at });
+    });
   }
 
   /** Hands the checker the files scenes may name ([[name, ArrayBuffer]], copied). */
@@ -39,7 +61,16 @@ export class Checker {
   }
 
   #receive(message) {
+    if (message.type === 'answered') {
+      const resolve = this.questions.get(message.id);
+      this.questions.delete(message.id);
+      resolve?.(message.answer);
+      if (!message.crashed) return;
+      message = { type: 'failed', crashed: true, id: null, reason: 'a hover or completion stopped the checker' };
+    }
     if (message.type === 'failed' && message.crashed) {
+      for (const resolve of this.questions.values()) resolve(null);
+      this.questions.clear();
       // Every pending check died with the instance: ask again for the newest.
       this.worker.terminate();
       this.#spawn();

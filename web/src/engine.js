@@ -52,6 +52,22 @@ export class Engine {
     return this.#readScene(text, this.exports.minirt_load);
   }
 
+  /** The hover at UTF-16 offset `at` of `text`: {from, to, markdown} or null. */
+  hover(text, at) {
+    return this.#withBytes(encoder.encode(text), (pointer, length) => {
+      this.#status(this.exports.minirt_hover(pointer, length, at));
+      return JSON.parse(decoder.decode(this.#result()));
+    });
+  }
+
+  /** The completions at UTF-16 offset `at` of `text`: [{label, kind, detail, info, from, to, apply}]. */
+  complete(text, at) {
+    return this.#withBytes(encoder.encode(text), (pointer, length) => {
+      this.#status(this.exports.minirt_complete(pointer, length, at));
+      return JSON.parse(decoder.decode(this.#result()));
+    });
+  }
+
   /** Renders from now on through a camera at `position` looking along `direction`. */
   setCamera(position, direction) {
     this.#status(this.exports.minirt_set_camera(...position, ...direction));

@@ -105,7 +105,7 @@ async function start() {
 
   const initial = await initialScene(examples);
   if (initial.example) state.name = initial.example.file;
-  const editor = createEditor($('editor'), initial.text, edited);
+  const editor = createEditor($('editor'), initial.text, edited, checker);
   fillExamples(examples, initial.example, async (scene) => {
     state.name = scene.file;
     setEditorText(editor, await exampleText(examples, scene));

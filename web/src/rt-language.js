@@ -1,5 +1,5 @@
 // Syntax highlighting of `.rt` scenes for CodeMirror: a stream tokenizer
-// (no grammar to build) that knows FORMAT.md's lexical rules — one element
+// (no grammar to build) that knows docs/format.md's lexical rules — one element
 // per line, its identifier first, blank-separated fields, numbers and
 // comma-joined vectors and colors, names and file paths, `#` comments at
 // the start of a line or after a blank. What is right or wrong about a
@@ -7,7 +7,7 @@
 
 import { StreamLanguage } from '@codemirror/language';
 
-/** The identifiers FORMAT.md defines (and the older subject's aliases). */
+/** The identifiers docs/format.md defines (and the older subject's aliases). */
 export const IDENTIFIERS = new Set([
   'A', 'C', 'c', 'L', 'l', 'R', 'sp', 'pl', 'cy', 'co', 'tr', 'sq', 'mesh', 'M', 'MA', 'TF', 'TC', 'TUC', 'B',
 ]);

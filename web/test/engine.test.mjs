@@ -76,6 +76,23 @@ test('marker offsets are UTF-16 positions of the field in the text', () => {
   assert.equal(slice(report.diagnostics[2]), '1.5');
 });
 
+test('hover and completion come from the element docs, placed in UTF-16 units', () => {
+  const text = '# 😀\nsp 0,0,0 2 255,0,0 shiny\nM shiny 255,255,255 0.5\n';
+  const at = text.indexOf(' 2 ') + 1;
+  const hover = engine.hover(text, at);
+  assert.match(hover.markdown, /^\*\*sphere diameter — must be > 0\*\*/);
+  assert.equal(text.slice(hover.from, hover.to), '2');
+  assert.equal(engine.hover(text, 1), null, 'a comment has no docs');
+  const material = engine.hover(text, text.indexOf('shiny'));
+  assert.match(material.markdown, /defined on line 3/);
+  const lines = engine.complete('s', 1);
+  const sphere = lines.find((item) => item.label === 'sp');
+  assert.equal(sphere.apply, 'sp 0,0,0 1 255,255,255');
+  assert.deepEqual([sphere.from, sphere.to, sphere.kind], [0, 1, 'keyword']);
+  const names = engine.complete(`${text}pl 0,0,0 0,1,0 9,9,9 `, text.length + 21);
+  assert.deepEqual(names.map((item) => item.label), ['shiny']);
+});
+
 test('the listing is what `minirt check` prints', () => {
   const report = engine.check(BROKEN);
   const native = checkNative(BROKEN);

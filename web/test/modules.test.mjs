@@ -8,6 +8,7 @@ import { MAX_STEP, Schedule, nextEnd } from '../src/schedule.js';
 import { cLine, dolly, look, number, orbit, pivot } from '../src/camera.js';
 import { decodeScene, encodeScene, hashOf, sceneFromHash } from '../src/share.js';
 import { Engine } from '../src/engine.js';
+import { parseInline, parseMarkdown } from '../src/markdown.js';
 import { wasmBytes } from './native.mjs';
 
 test('sample ranges double up to MAX_STEP and end at the total', () => {
@@ -93,4 +94,16 @@ test('scenes survive the share link, whatever their characters', () => {
   assert.equal(sceneFromHash('#other=1&scene=' + encodeScene('A')), 'A');
   assert.equal(sceneFromHash('#nothing'), null);
   assert.equal(decodeScene('//not base64'), null);
+});
+
+test('the docs Markdown becomes paragraphs, lists, code blocks, code and bold', () => {
+  const blocks = parseMarkdown('**`sp`** — sphere\n\nA sphere.\n\n```\nsp center diameter\n```\n\n- `center` — V3\n- `diameter` — Number\n\nExample: `sp 0,0,0 1 9,9,9`');
+  assert.deepEqual(blocks.map((b) => b.type), ['p', 'p', 'pre', 'ul', 'p']);
+  assert.deepEqual(blocks[0].lines[0], [
+    { text: 'sp', bold: true, code: true },
+    { text: ' — sphere', bold: false },
+  ]);
+  assert.equal(blocks[2].text, 'sp center diameter');
+  assert.equal(blocks[3].items.length, 2);
+  assert.deepEqual(parseInline('a `b'), [{ text: 'a `b', bold: false }], 'an unclosed tick stays text');
 });

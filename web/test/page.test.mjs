@@ -111,6 +111,49 @@ test('an error is marked on its line with the library message, and the last pict
   await page.close();
 });
 
+test('hovering a field shows its docs and typing a line start offers the identifiers', async () => {
+  const page = await open(SMALL);
+  // The middle of the diameter field of line 7 (`sp -1,0,0 2 …`), found by a DOM range.
+  const spot = await page.evaluate(() => {
+    const line = document.querySelectorAll('.cm-content .cm-line')[6];
+    const target = line.textContent.indexOf(' 2 ') + 1;
+    const walker = document.createTreeWalker(line, NodeFilter.SHOW_TEXT);
+    let seen = 0;
+    for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+      if (target >= seen && target < seen + node.textContent.length) {
+        const range = document.createRange();
+        range.setStart(node, target - seen);
+        range.setEnd(node, target - seen + 1);
+        const box = range.getBoundingClientRect();
+        return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+      }
+      seen += node.textContent.length;
+    }
+    return null;
+  });
+  assert.ok(spot, 'the diameter field is on line 7');
+  await page.mouse.move(spot.x, spot.y);
+  const tooltip = page.locator('.cm-tooltip-hover .rt-docs');
+  await tooltip.waitFor({ timeout: 10_000 });
+  assert.match(await tooltip.textContent(), /^sphere diameter — must be > 0/);
+  const screenshot = path.join(process.env.MINIRT_WEB_SCREENSHOTS ?? os.tmpdir(), 'minirt-playground-hover.png');
+  await page.screenshot({ path: screenshot });
+  console.log(`screenshot of the hover: ${screenshot}`);
+  await page.mouse.move(0, 0);
+  await page.locator('.cm-content .cm-line').nth(12).click();
+  await page.keyboard.press('End');
+  await page.keyboard.type('\nc');
+  const option = page.locator('.cm-tooltip-autocomplete li', { hasText: 'cy' });
+  await option.first().waitFor({ timeout: 10_000 });
+  await page.keyboard.type('y');
+  await page.locator('.cm-tooltip-autocomplete li[aria-selected="true"]', { hasText: 'cy' }).waitFor({ timeout: 10_000 });
+  await page.keyboard.press('Enter');
+  assert.ok((await editorText(page)).includes('cy 0,0,0 0,1,0 1 2 255,255,255'), await editorText(page));
+  await waitForStatus(page, 'done');
+  assertNoProblems(page);
+  await page.close();
+});
+
 test('a texture added through the file input is used under its name', async () => {
   const scene = SMALL.replace('sp 1.3,0,-1 2 220,220,220 mirror', 'sp 1.3,0,-1 2 220,220,220 mirror grid') + 'TF grid my_grid.png\n';
   const page = await open(scene, 'error');

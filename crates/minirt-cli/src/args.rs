@@ -20,7 +20,7 @@ macro_rules! exit_status {
 #[derive(Debug, Parser)]
 #[command(name = "minirt", version)]
 #[command(override_usage = "minirt check|render|view [FLAGS] SCENE.rt\n       \
-minirt SCENE.rt [FLAGS]\n       minirt help [COMMAND]")]
+minirt SCENE.rt [FLAGS]\n       minirt lsp\n       minirt help [COMMAND]")]
 #[command(after_help = concat!(
     "Run `minirt help COMMAND` or `minirt COMMAND --help` to see a command's flags.\n\n",
     "`minirt SCENE.rt` is `minirt view SCENE.rt` when a display is available\n",
@@ -35,10 +35,20 @@ pub struct Cli {
 }
 
 /// The names that start a subcommand (or ask clap for help or the version).
-const COMMAND_WORDS: &[&str] = &["check", "render", "view", "help", "-h", "--help", "-V", "--version"];
+const COMMAND_WORDS: &[&str] = &[
+    "check",
+    "render",
+    "view",
+    "lsp",
+    "help",
+    "-h",
+    "--help",
+    "-V",
+    "--version",
+];
 
 /// The subcommands a misspelt first word is compared with.
-const COMMAND_NAMES: &[&str] = &["check", "render", "view", "help"];
+const COMMAND_NAMES: &[&str] = &["check", "render", "view", "lsp", "help"];
 
 /// A first word this far (in edits) from a command name is taken for a misspelling of it.
 const MAX_MISSPELLING: usize = 2;
@@ -138,6 +148,23 @@ pub enum Command {
     /// Open a live window on a scene: progressive render, fly the camera, reload on save.
     #[command(after_help = VIEW_KEYS)]
     View(ViewArgs),
+    /// Run the language server for editors (Language Server Protocol on stdin/stdout)
+    ///
+    /// Errors as you type (those of `minirt check`), field docs on hover,
+    /// completion of identifiers, names and paths, go to definition,
+    /// rename, outline, color swatches, quick fixes and formatting. Your
+    /// editor starts it; docs/editors.md has the set-ups for VS Code,
+    /// Neovim, Helix and Emacs.
+    #[command(verbatim_doc_comment)]
+    Lsp(LspArgs),
+}
+
+/// `minirt lsp`.
+#[derive(Debug, Args)]
+pub struct LspArgs {
+    /// Talk over stdin and stdout (the only way; accepted for clients that pass it)
+    #[arg(long)]
+    pub stdio: bool,
 }
 
 /// The keys of `minirt view`, for its `--help`.
@@ -165,9 +192,37 @@ pub struct ViewArgs {
     pub stats: bool,
 }
 
-/// The samples, bounces and threads flags of `render` and `view`.
+/// How a render is computed: the `--mode` flag's values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ModeArg {
+    /// The classic miniRT look: Phong shading, hard shadows, mirrors
+    Classic,
+    /// Physically based path tracing: soft shadows, glass, metal, light bouncing between surfaces
+    Path,
+}
+
+impl ModeArg {
+    /// The library's mode.
+    pub fn mode(self) -> minirt::scene::RenderMode {
+        match self {
+            ModeArg::Classic => minirt::scene::RenderMode::Classic,
+            ModeArg::Path => minirt::scene::RenderMode::Path,
+        }
+    }
+}
+
+/// The samples, bounces, mode and threads flags of `render` and `view`.
 #[derive(Debug, Args, Clone, Copy)]
 pub struct TraceArgs {
+    /// classic or path (replaces the scene's; default classic, path with a PT line)
+    ///
+    /// classic: the Phong look of miniRT, hard shadows from point lights,
+    /// mirrors. path: a physically based path tracer (light bouncing
+    /// between surfaces, soft shadows from sphere lights, glass, metal,
+    /// emission); it needs more samples to look clean (hundreds), and
+    /// writes sRGB-encoded PNG/PPM and linear EXR.
+    #[arg(long, value_name = "MODE", verbatim_doc_comment)]
+    pub mode: Option<ModeArg>,
     /// Rays per pixel, 1-4096 (replaces the camera's; default 100)
     ///
     /// Replaces the samples field of the camera line; without either,
@@ -176,10 +231,12 @@ pub struct TraceArgs {
     #[arg(long, value_name = "N", verbatim_doc_comment)]
     #[arg(value_parser = clap::value_parser!(u32).range(1..=4096))]
     pub samples: Option<u32>,
-    /// Mirror reflections followed, 0-64 (replaces the camera's; default 3)
+    /// Mirror reflections (path mode: scattering events) followed, 0-64 (default: the camera's, else 3)
     ///
     /// Replaces the bounces field of the camera line; without either, 3.
-    /// 0 turns reflections off (mirrors show only their own color).
+    /// Classic mode: 0 turns reflections off (mirrors show only their own
+    /// color). Path mode: the scattering events after the first hit (0 is
+    /// direct light only).
     #[arg(long, value_name = "N", verbatim_doc_comment)]
     #[arg(value_parser = clap::value_parser!(u32).range(0..=64))]
     pub bounces: Option<u32>,

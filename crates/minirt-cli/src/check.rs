@@ -1,6 +1,7 @@
 //! `minirt check`: validate a scene and end with a one-line summary: what it
-//! holds (`FILE: ok: 1 camera, …`) or, after its diagnostics, how many
-//! problems it has (`FILE: 2 errors, 1 warning`).
+//! holds (`FILE: ok: 1 camera, …`, or `FILE: ok, 2 warnings: 1 camera, …`
+//! after its warnings) or, after its diagnostics, how many problems it has
+//! (`FILE: 2 errors, 1 warning`).
 
 use crate::args::CheckArgs;
 use crate::exit::{Failure, SCENE_ERRORS};
@@ -10,12 +11,20 @@ use minirt::scene::{MeshKind, Scene, Shape, SizeOverride};
 /// Runs `minirt check`.
 pub fn run(args: &CheckArgs) -> Result<(), Failure> {
     let file = args.scene.scene.display();
-    let scene = read_scene(&args.scene, SizeOverride::default()).map_err(|problems| {
+    let (scene, warnings) = read_scene(&args.scene, SizeOverride::default()).map_err(|problems| {
         let counts = problem_counts(problems.errors, problems.warnings);
         Failure::new(SCENE_ERRORS, format!("{}{file}: {counts}", problems.report))
     })?;
-    println!("{file}: ok: {}", summary(&scene));
+    println!("{file}: {}: {}", verdict(warnings), summary(&scene));
     Ok(())
+}
+
+/// "ok" for a scene without warnings, "ok, 2 warnings" for one with.
+fn verdict(warnings: usize) -> String {
+    match warnings {
+        0 => "ok".to_string(),
+        n => format!("ok, {}", count(n, "warning", "warnings")),
+    }
 }
 
 /// "1 error, 0 warnings", "3 errors, 1 warning".
@@ -27,8 +36,9 @@ fn problem_counts(errors: usize, warnings: usize) -> String {
     )
 }
 
-/// "1 camera, 2 lights, 5 objects (3 spheres, 1 plane, 1 cylinder), 2 materials, 1 texture, 0 bump maps";
-/// a `mesh` line is one object, "1 mesh of 69,451 triangles".
+/// "1 camera, 2 lights, 5 objects (3 spheres, 1 plane, 1 cylinder), 2 materials, 1 texture, 0 bump maps,
+/// classic mode"; a `mesh` line is one object, "1 mesh of 69,451 triangles"; the mode is the
+/// scene's own (`path mode` with a `PT` line).
 pub fn summary(scene: &Scene) -> String {
     let mut kinds: Vec<(&str, &str, usize)> = vec![
         ("sphere", "spheres", 0),
@@ -85,6 +95,7 @@ pub fn summary(scene: &Scene) -> String {
         count(scene.materials.len(), "material", "materials"),
         count(scene.textures.len(), "texture", "textures"),
         count(scene.bumps.len(), "bump map", "bump maps"),
+        format!("{} mode", scene.mode.name()),
     ]
     .join(", ")
 }
@@ -96,6 +107,13 @@ fn count(n: usize, one: &str, many: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_verdict_counts_warnings() {
+        assert_eq!(verdict(0), "ok");
+        assert_eq!(verdict(1), "ok, 1 warning");
+        assert_eq!(verdict(3), "ok, 3 warnings");
+    }
 
     #[test]
     fn problem_counts_are_singular_or_plural() {

@@ -8,6 +8,8 @@ pub const SCENE_ERRORS: u8 = 1;
 pub const USAGE: u8 = 2;
 /// The output file could not be written.
 pub const OUTPUT_ERROR: u8 = 3;
+/// `minirt lsp`: the client exited without asking for `shutdown` first, or went away.
+pub const UNCLEAN_EXIT: u8 = 1;
 /// Stopped by Ctrl-C.
 pub const INTERRUPTED: u8 = 130;
 

@@ -6,8 +6,8 @@
 
 use crate::exit::{Failure, OUTPUT_ERROR};
 use crate::output::PendingOutput;
+use crate::picture::{interrupted_failure, Rendered};
 use crate::progress_bar::TerminalProgress;
-use crate::render_cmd::{interrupted_failure, Rendered};
 use minirt::orbit::Orbit;
 use minirt::render::{PreparedScene, RenderSettings, RenderStats};
 use std::io::Write;

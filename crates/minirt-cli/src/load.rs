@@ -29,11 +29,14 @@ pub fn load_scene(args: &SceneArgs) -> Result<Scene, Failure> {
 /// Like [`load_scene`], for a render at `size` instead of the scene's `R`
 /// (so an `R` above the size limit is no error).
 pub fn load_scene_sized(args: &SceneArgs, size: SizeOverride) -> Result<Scene, Failure> {
-    read_scene(args, size).map_err(|problems| Failure::new(SCENE_ERRORS, problems.report))
+    read_scene(args, size)
+        .map(|(scene, _)| scene)
+        .map_err(|problems| Failure::new(SCENE_ERRORS, problems.report))
 }
 
-/// Like [`load_scene_sized`], keeping the counts of a failure.
-pub fn read_scene(args: &SceneArgs, size: SizeOverride) -> Result<Scene, SceneProblems> {
+/// Like [`load_scene_sized`], keeping the counts: of the problems of a
+/// failure, of the warnings printed on success.
+pub fn read_scene(args: &SceneArgs, size: SizeOverride) -> Result<(Scene, usize), SceneProblems> {
     let loader = FileLoader::for_scene_file(&args.scene);
     let options = LoadOptions {
         camera: args.camera.map(|n| n as usize - 1),
@@ -67,5 +70,5 @@ pub fn read_scene(args: &SceneArgs, size: SizeOverride) -> Result<Scene, ScenePr
             report::warnings(&loaded.file, &loaded.source, &loaded.warnings, false)
         );
     }
-    Ok(loaded.scene)
+    Ok((loaded.scene, loaded.warnings.len()))
 }

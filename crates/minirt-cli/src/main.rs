@@ -10,11 +10,14 @@ mod gif_output;
 // `load::load_scene` serves only the window: unused without the `view` feature.
 #[cfg_attr(not(feature = "view"), allow(dead_code))]
 mod load;
+mod lsp_cmd;
 mod orbit_cmd;
 mod output;
+mod picture;
 mod progress_bar;
 mod render_cmd;
 mod report;
+mod settings;
 mod view_cmd;
 #[cfg(feature = "view")]
 mod view_window;
@@ -44,6 +47,7 @@ fn main() -> ExitCode {
             render_cmd::run(args)
         }
         Command::View(args) => view_cmd::run(args),
+        Command::Lsp(_) => lsp_cmd::run(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

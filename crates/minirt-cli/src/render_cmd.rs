@@ -2,16 +2,16 @@
 //! with a progress bar, and write the picture in the format its name asks for
 //! (or, with `--orbit`, the frames of a turntable: `orbit_cmd`).
 
-use crate::args::{RenderArgs, TraceArgs};
-use crate::exit::{Failure, INTERRUPTED, OUTPUT_ERROR, USAGE};
+use crate::args::RenderArgs;
+use crate::exit::Failure;
 use crate::load::load_scene_sized;
 use crate::orbit_cmd::OrbitPlan;
-use crate::output::PendingOutput;
+use crate::picture::{create_output, output_format, scene_stem, write_picture, Rendered};
 use crate::progress_bar::{interrupt_flag, TerminalProgress};
-use minirt::io::{render_to, ImageFormat, RenderToError};
+use crate::settings::{settings_for, size_override};
+use minirt::io::ImageFormat;
 use minirt::render::settings::ThreadChoice;
-use minirt::render::{PreparedScene, Progress as _, RenderSettings, RenderStats};
-use minirt::scene::{SizeOverride, MAX_THREADS};
+use minirt::render::{PreparedScene, RenderSettings, RenderStats};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -70,6 +70,11 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
     Ok(())
 }
 
+/// `scenes/room.rt` → `room.png` in the current directory.
+fn default_output(scene: &Path) -> PathBuf {
+    PathBuf::from(format!("{}.png", scene_stem(scene)))
+}
+
 /// What `minirt render` writes: one picture, or the frames of an orbit.
 enum Plan {
     /// One picture at this path, in this format.
@@ -82,149 +87,6 @@ enum Plan {
 fn prepare(scene: &minirt::Scene) -> (PreparedScene, Duration) {
     let started = Instant::now();
     (PreparedScene::new(scene), started.elapsed())
-}
-
-/// What was written, for the final line and `--stats`.
-pub struct Rendered {
-    /// The name written (an orbit's pattern and frame count).
-    pub label: String,
-    /// Rays traced.
-    pub stats: RenderStats,
-    /// Time spent rendering.
-    pub render_time: Duration,
-    /// Time spent writing beyond the render.
-    pub write_time: Duration,
-}
-
-/// The format `path`'s extension names, or a usage error.
-pub fn output_format(path: &Path) -> Result<ImageFormat, Failure> {
-    refuse_directory(path)?;
-    ImageFormat::from_path(path).ok_or_else(|| {
-        Failure::new(
-            USAGE,
-            format!(
-                "error: cannot write {}: unsupported output format; use .png, .ppm or .exr",
-                path.display()
-            ),
-        )
-    })
-}
-
-/// The temporary file that becomes `path` (exit status 3 when it cannot be made).
-pub fn create_output(path: &Path) -> Result<PendingOutput, Failure> {
-    PendingOutput::create(path).map_err(|m| Failure::new(OUTPUT_ERROR, format!("error: {m}")))
-}
-
-/// An error (exit status 3) when `path` names a directory.
-pub fn refuse_directory(path: &Path) -> Result<(), Failure> {
-    if names_a_directory(path) {
-        return Err(Failure::new(
-            OUTPUT_ERROR,
-            format!("error: cannot write {}: is a directory", path.display()),
-        ));
-    }
-    Ok(())
-}
-
-/// Renders `prepared` into `output` in `format` (a temporary file, renamed
-/// when complete; an interrupted render leaves no file).
-pub fn write_picture(
-    output: PendingOutput,
-    format: ImageFormat,
-    prepared: &PreparedScene,
-    settings: &RenderSettings,
-    progress: &TerminalProgress,
-) -> Result<Rendered, Failure> {
-    let path = output.path().to_path_buf();
-    // Rendered straight into the temporary file, band by band (PNG and PPM
-    // keep no whole-picture film); an interrupted render is never persisted.
-    let render_started = Instant::now();
-    let mut rendered: Option<Result<RenderStats, RenderToError>> = None;
-    let mut render_time = Duration::ZERO;
-    let committed = output.commit(|writer| {
-        let result = render_to(prepared, settings, format, writer, progress);
-        render_time = render_started.elapsed();
-        let written = match &result {
-            Ok(_) => Ok(()),
-            Err(RenderToError::Cancelled) => Err(std::io::Error::other("interrupted")),
-            Err(RenderToError::Io(error)) => Err(std::io::Error::new(error.kind(), error.to_string())),
-        };
-        rendered = Some(result);
-        written
-    });
-    let write_time = render_started.elapsed().saturating_sub(render_time);
-    let stats = match rendered {
-        Some(Err(RenderToError::Cancelled)) => return Err(interrupted_failure()),
-        Some(Ok(stats)) => stats,
-        _ => RenderStats::default(),
-    };
-    committed.map_err(|m| Failure::new(OUTPUT_ERROR, format!("error: {m}")))?;
-    if progress.is_cancelled() {
-        let _ = std::fs::remove_file(&path);
-        return Err(interrupted_failure());
-    }
-    Ok(Rendered {
-        label: path.display().to_string(),
-        stats,
-        render_time,
-        write_time,
-    })
-}
-
-/// A render stopped by Ctrl-C.
-pub fn interrupted_failure() -> Failure {
-    Failure::new(INTERRUPTED, "interrupted: no picture written")
-}
-
-/// True for an existing directory, or a name ending in a path separator
-/// (`renders/`, which can only mean a directory, existing or not).
-fn names_a_directory(path: &Path) -> bool {
-    let text = path.as_os_str().to_string_lossy();
-    path.is_dir() || text.ends_with('/') || text.ends_with(std::path::MAIN_SEPARATOR)
-}
-
-/// `scenes/room.rt` → `room.png` in the current directory.
-fn default_output(scene: &Path) -> PathBuf {
-    PathBuf::from(format!("{}.png", scene_stem(scene)))
-}
-
-/// `scenes/room.rt` → `room`.
-pub fn scene_stem(scene: &Path) -> String {
-    scene
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "render".into())
-}
-
-/// `--width` and `--height`: either replaces `R`'s side, one alone keeps `R`'s aspect ratio.
-fn size_override(args: &RenderArgs) -> SizeOverride {
-    SizeOverride {
-        width: args.width,
-        height: args.height,
-    }
-}
-
-/// The scene's settings with the command line's overrides.
-fn settings_for(scene: &minirt::Scene, args: &RenderArgs) -> RenderSettings {
-    let mut settings = RenderSettings::from_scene_sized(scene, size_override(args));
-    apply_overrides(&mut settings, &args.trace);
-    settings
-}
-
-/// The samples, bounces and threads flags (shared with `minirt view`).
-pub fn apply_overrides(settings: &mut RenderSettings, overrides: &TraceArgs) {
-    if let Some(samples) = overrides.samples {
-        settings.samples = samples;
-    }
-    if let Some(bounces) = overrides.bounces {
-        settings.bounces = bounces;
-    }
-    if let Some(threads) = overrides.threads {
-        if threads > MAX_THREADS {
-            eprintln!("warning: --threads {threads} is above {MAX_THREADS}; using {MAX_THREADS}");
-        }
-        settings.threads = threads.min(MAX_THREADS) as usize;
-    }
 }
 
 fn rays_per_second(rays: u64, time: Duration) -> f64 {

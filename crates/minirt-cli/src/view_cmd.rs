@@ -3,7 +3,7 @@
 
 use crate::args::ViewArgs;
 use crate::exit::{Failure, USAGE};
-use crate::window_support::WindowSupport;
+use crate::window_support::{no_display, WindowSupport};
 
 /// Runs `minirt view`.
 pub fn run(args: &ViewArgs) -> Result<(), Failure> {
@@ -29,14 +29,6 @@ use crate::view_window::open as open_window;
 #[cfg(not(feature = "view"))]
 fn open_window(_args: &ViewArgs) -> Result<(), Failure> {
     Err(not_built())
-}
-
-/// The failure of `minirt view` without a display (`reason` says how that was found).
-pub fn no_display(reason: &str) -> Failure {
-    Failure::new(
-        USAGE,
-        format!("error: minirt view needs a display: {reason}; use `minirt render` to write the picture to a file"),
-    )
 }
 
 /// The failure of `minirt view` in a build without the viewer.

@@ -6,8 +6,8 @@
 use crate::args::ViewArgs;
 use crate::exit::{Failure, USAGE};
 use crate::load::load_scene;
-use crate::render_cmd::apply_overrides;
-use crate::view_cmd::no_display;
+use crate::settings::apply_overrides;
+use crate::window_support::no_display;
 use minirt::render::RenderSettings;
 use minirt_view::{ViewError, ViewOptions};
 

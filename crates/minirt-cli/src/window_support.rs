@@ -1,7 +1,10 @@
 //! Whether this `minirt` can open a window: it needs the viewer, which the
 //! `view` cargo feature (on by default) builds in, and a display. Both facts
 //! meet in [`WindowSupport::decide`], a plain function, so that every build
-//! tests the choice for builds with and without the viewer.
+//! tests the choice for builds with and without the viewer; and the failure
+//! a missing display is reported with.
+
+use crate::exit::{Failure, USAGE};
 
 /// What `minirt view` and a bare `minirt SCENE.rt` can do here.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -41,6 +44,14 @@ fn display_available() -> bool {
 #[cfg(not(feature = "view"))]
 fn display_available() -> bool {
     false
+}
+
+/// The failure of `minirt view` without a display (`reason` says how that was found).
+pub fn no_display(reason: &str) -> Failure {
+    Failure::new(
+        USAGE,
+        format!("error: minirt view needs a display: {reason}; use `minirt render` to write the picture to a file"),
+    )
 }
 
 #[cfg(test)]

@@ -18,6 +18,10 @@ fn check_accepts_a_valid_scene_and_summarises_it() {
         text.contains("1 camera, 1 light, 2 objects (1 sphere, 1 plane)"),
         "{text}"
     );
+    assert!(text.trim_end().ends_with(", classic mode"), "{text}");
+    write_scene(dir.path(), "path.rt", &format!("{SMALL_SCENE}PT\n"));
+    let out = minirt(&["check", "path.rt"], dir.path());
+    assert!(stdout(&out).trim_end().ends_with(", path mode"), "{}", stdout(&out));
 }
 
 #[test]
@@ -637,6 +641,21 @@ fn the_threads_warning_is_true_when_strict_makes_it_an_error() {
         "{text}"
     );
     assert!(!text.contains("using 32"), "nothing is rendered under --strict: {text}");
+}
+
+#[test]
+fn check_counts_the_warnings_of_a_scene_that_is_ok() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    // Two warnings: FOV 180 and the file name.
+    write_scene(dir.path(), "wide.txt", &SMALL_SCENE.replace(" 60 1 1", " 180 1 1"));
+    let out = minirt(&["check", "wide.txt"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.starts_with("wide.txt: ok, 2 warnings: 1 camera, 1 light,"),
+        "{text}"
+    );
+    assert_eq!(stderr(&out).matches(": warning: ").count(), 2, "{}", stderr(&out));
 }
 
 #[test]

@@ -11,7 +11,7 @@ use crate::camera::PyCamera;
 use crate::scene::PyScene;
 use crate::watch::{watched, Shared};
 use minirt::io::{render_to, RenderToError};
-use minirt::scene::{MAX_RESOLUTION, MAX_THREADS};
+use minirt::scene::{RenderMode, MAX_RESOLUTION, MAX_THREADS};
 use minirt::{Cancelled, Film, ImageFormat, PreparedScene, RenderSettings, SizeOverride, TileRect};
 use numpy::ndarray::Array3;
 use numpy::IntoPyArray;
@@ -67,6 +67,7 @@ fn request(
     samples: Option<i64>,
     bounces: Option<i64>,
     threads: Option<i64>,
+    mode: Option<&str>,
     region: Option<&Bound<'_, PyAny>>,
     dtype: Option<&Bound<'_, PyAny>>,
     camera: Option<PyCamera>,
@@ -90,6 +91,10 @@ fn request(
     if let Some(threads) = threads {
         settings.threads = integer_in("threads", threads, 1..=i64::from(MAX_THREADS))? as usize;
     }
+    if let Some(mode) = mode {
+        settings.mode = RenderMode::from_name(mode)
+            .ok_or_else(|| PyValueError::new_err(format!("mode must be \"classic\" or \"path\", got {mode:?}")))?;
+    }
     let rect = match region {
         Some(region) => region_of(region, settings.width, settings.height)?,
         None => TileRect::whole(settings.width, settings.height),
@@ -112,6 +117,10 @@ fn request(
 /// - `samples` (1–4096), `bounces` (0–64): default the scene's.
 /// - `threads` (1–32): default the scene's (at most one per CPU). The
 ///   picture does not depend on it.
+/// - `mode`: `"classic"` (Phong) or `"path"` (the path tracer), as the
+///   command's `--mode`; default the scene's (path with a `PT` line). Path
+///   mode's `uint8` pictures are sRGB-encoded, its `float32` values linear
+///   radiance.
 /// - `region=(x0, y0, x1, y1)`: render only columns x0..x1 and rows y0..y1
 ///   of the full picture (0 ≤ x0 < x1 ≤ width, 0 ≤ y0 < y1 ≤ height); the
 ///   result equals `full[y0:y1, x0:x1]`.
@@ -132,9 +141,9 @@ fn request(
 #[pyfunction]
 #[pyo3(
     signature = (scene, width=None, height=None, samples=None, bounces=None, threads=None,
-                 region=None, dtype=None, progress=None, camera=None),
+                 region=None, dtype=None, progress=None, camera=None, mode=None),
     text_signature = "(scene, width=None, height=None, samples=None, bounces=None, threads=None, \
-                      region=None, dtype='uint8', progress=None, camera=None)"
+                      region=None, dtype='uint8', progress=None, camera=None, mode=None)"
 )]
 #[allow(clippy::too_many_arguments)]
 pub fn render<'py>(
@@ -149,6 +158,7 @@ pub fn render<'py>(
     dtype: Option<&Bound<'py, PyAny>>,
     progress: Option<&Bound<'py, PyAny>>,
     camera: Option<PyCamera>,
+    mode: Option<&str>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let scene = scene.get();
     let Request {
@@ -157,7 +167,7 @@ pub fn render<'py>(
         pixels,
         camera,
     } = request(
-        py, scene, width, height, samples, bounces, threads, region, dtype, camera,
+        py, scene, width, height, samples, bounces, threads, mode, region, dtype, camera,
     )?;
     if let Some(progress) = progress {
         if !progress.is_callable() {
@@ -212,6 +222,13 @@ fn request_of(
     let camera = given("camera")?
         .map(|value| value.extract::<PyCamera>().map_err(PyErr::from))
         .transpose()?;
+    let mode = given("mode")?
+        .map(|value| {
+            value
+                .extract::<String>()
+                .map_err(|_| PyTypeError::new_err(format!("mode must be a string, got {}", shown(&value))))
+        })
+        .transpose()?;
     request(
         py,
         scene,
@@ -220,6 +237,7 @@ fn request_of(
         integer("samples")?,
         integer("bounces")?,
         integer("threads")?,
+        mode.as_deref(),
         given("region")?.as_ref(),
         given("dtype")?.as_ref(),
         camera,
@@ -237,7 +255,7 @@ type Plan = (u32, u32, (u32, u32, u32, u32), &'static str);
 #[pyo3(name = "_plan", signature = (scene, **settings))]
 pub fn plan(py: Python<'_>, scene: &Bound<'_, PyScene>, settings: Option<&Bound<'_, PyDict>>) -> PyResult<Plan> {
     let allowed = [
-        "width", "height", "samples", "bounces", "threads", "region", "dtype", "camera",
+        "width", "height", "samples", "bounces", "threads", "region", "dtype", "camera", "mode",
     ];
     let checked = request_of(py, scene.get(), settings, &allowed)?;
     let TileRect { x, y, width, height } = checked.rect;
@@ -251,7 +269,7 @@ pub fn plan(py: Python<'_>, scene: &Bound<'_, PyScene>, settings: Option<&Bound<
 
 /// `_render_file(scene, format, **settings)`: the bytes of the file
 /// `minirt render` writes for `scene` with these settings (`width`,
-/// `height`, `samples`, `bounces`, `threads`, `camera`), in `format`
+/// `height`, `samples`, `bounces`, `threads`, `camera`, `mode`), in `format`
 /// (`"png"` or `"ppm"`): the same function, so the same bytes. For
 /// `minirt.distributed.render_frames(out=...)`.
 #[pyfunction]
@@ -266,7 +284,7 @@ pub fn render_file<'py>(
         .filter(|&chosen| chosen != ImageFormat::Exr)
         .ok_or_else(|| PyValueError::new_err(format!("format must be \"png\" or \"ppm\", got {format:?}")))?;
     let scene = scene.get();
-    let allowed = ["width", "height", "samples", "bounces", "threads", "camera"];
+    let allowed = ["width", "height", "samples", "bounces", "threads", "camera", "mode"];
     let checked = request_of(py, scene, settings, &allowed)?;
     let total = checked.rect.pixel_count();
     let bytes = watched(py, total, None, |shared| {

@@ -104,6 +104,20 @@ def test_float_pictures_regions_cameras_and_textures_travel_too(client: Client) 
     assert np.array_equal(image, expected)
 
 
+def test_path_mode_tiles_and_frames_are_a_local_render_s_bytes(client: Client, cli: Path, tmp_path: Path) -> None:
+    scene_path = SCENES / "path" / "both_modes.rt"
+    scene = minirt.load(scene_path)
+    settings: Dict[str, Any] = dict(width=72, samples=3, mode="path")
+    image = distributed.render(scene, client, tile=20, timeout=JOB_TIMEOUT, **settings)
+    assert np.array_equal(image, minirt.render(scene, **settings))
+    cameras = minirt.orbit_cameras(scene, 90, 2)
+    frames = distributed.render_frames(scene, client, cameras, timeout=JOB_TIMEOUT, **settings)
+    run_cli(cli, tmp_path, str(scene_path), "--orbit", "90", "--frames", "2", "--frame", "1",
+            "--width", "72", "--samples", "3", "--mode", "path", "-o", "cli_%04d.png")
+    with Image.open(tmp_path / "cli_0001.png") as png:
+        assert np.array_equal(frames[1], np.asarray(png))
+
+
 def test_progress_counts_tiles_as_they_complete(client: Client) -> None:
     scene = minirt.load(SCENES / "shapes.rt")
     calls: List[tuple] = []

@@ -15,7 +15,7 @@ use crate::title::window_title;
 use crate::worker::{self, Frame, Job};
 use crate::{ViewError, ViewOptions};
 use minirt::render::RenderSettings;
-use minirt::scene::Scene;
+use minirt::scene::{RenderMode, Scene};
 use std::num::NonZeroU32;
 use std::rc::Rc;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -47,6 +47,8 @@ struct App {
     options: ViewOptions,
     navigator: Navigator,
     settings: RenderSettings,
+    /// The mode M switched to, kept over reloads (`None`: the scene's or `--mode`'s).
+    chosen_mode: Option<RenderMode>,
     has_errors: bool,
     reloader: Reloader,
     settle_at: Option<Instant>,
@@ -117,6 +119,7 @@ impl App {
         App {
             navigator: Navigator::new(scene.camera().clone()),
             settings,
+            chosen_mode: None,
             has_errors: false,
             reloader: Reloader::new(&options.scene_path, &scene, files_changed),
             settle_at: None,
@@ -162,7 +165,12 @@ impl App {
         let progress = frame
             .as_ref()
             .map(|frame| (frame.samples_done, frame.samples_total, frame.elapsed));
-        window.set_title(&window_title(&self.scene_name(), progress, self.has_errors));
+        window.set_title(&window_title(
+            &self.scene_name(),
+            self.settings.mode,
+            progress,
+            self.has_errors,
+        ));
     }
 
     fn on_frame(&mut self) {
@@ -251,7 +259,10 @@ impl App {
     fn show_reloaded(&mut self, scene: Box<Scene>) {
         self.has_errors = false;
         self.navigator.adopt(scene.camera().clone());
-        let settings = (self.options.settings_for)(&scene);
+        let mut settings = (self.options.settings_for)(&scene);
+        if let Some(mode) = self.chosen_mode {
+            settings.mode = mode;
+        }
         if (settings.width, settings.height) != (self.settings.width, self.settings.height) {
             if let Some(window) = &self.window {
                 let (w, h) = fit_window((settings.width, settings.height), screen_of(window));
@@ -272,6 +283,17 @@ impl App {
             Action::ResetCamera => {
                 self.navigator.reset();
                 self.send_job(false);
+            }
+            Action::SwitchMode => {
+                let mode = match self.settings.mode {
+                    RenderMode::Classic => RenderMode::Path,
+                    RenderMode::Path => RenderMode::Classic,
+                };
+                self.chosen_mode = Some(mode);
+                self.settings.mode = mode;
+                say(format_args!("{} mode", mode.name()));
+                self.send_job(false);
+                self.update_title();
             }
             Action::Move { forward, right, up } => {
                 self.navigator.go(forward, right, up);
@@ -296,7 +318,7 @@ impl ApplicationHandler<Wake> for App {
             .map(|m| (m.size().width, m.size().height));
         let (width, height) = fit_window((self.settings.width, self.settings.height), screen);
         let attributes = Window::default_attributes()
-            .with_title(window_title(&self.scene_name(), None, false))
+            .with_title(window_title(&self.scene_name(), self.settings.mode, None, false))
             .with_inner_size(PhysicalSize::new(width, height));
         let window = match event_loop.create_window(attributes) {
             Ok(window) => Rc::new(window),

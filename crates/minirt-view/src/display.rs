@@ -2,7 +2,6 @@
 //! gets), scaled to the window by nearest neighbour; the window's first size
 //! is the scene's resolution, scaled down to fit the screen.
 
-use minirt::render::film::channel_to_u8;
 use minirt::render::Film;
 
 /// The largest share of the screen the first window may cover.
@@ -34,7 +33,10 @@ pub fn blit(film: &Film, buffer: &mut [u32], width: u32, height: u32) {
         let source_y = (row as u64 * film.height as u64 / height as u64) as u32;
         for (column, pixel) in line.iter_mut().enumerate() {
             let source_x = (column as u64 * film.width as u64 / width as u64) as u32;
-            let [r, g, b] = film.pixel(source_x, source_y).to_array().map(channel_to_u8);
+            let [r, g, b] = film
+                .pixel(source_x, source_y)
+                .to_array()
+                .map(|value| film.encoding.to_u8(value));
             *pixel = (u32::from(r) << 16) | (u32::from(g) << 8) | u32::from(b);
         }
     }
@@ -63,5 +65,9 @@ mod tests {
             buffer,
             vec![0xFF0000, 0xFF0000, 0x0080FF, 0x0080FF, 0xFF0000, 0xFF0000, 0x0080FF, 0x0080FF]
         );
+        // A path-mode film shows its sRGB bytes, as its PNG holds them (0.5 → 188).
+        let film = film.encoded(minirt::render::film::Encoding::Srgb);
+        blit(&film, &mut buffer, 2, 1);
+        assert_eq!(buffer[..2], [0xFF0000, 0x00BCFF]);
     }
 }

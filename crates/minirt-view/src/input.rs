@@ -43,6 +43,8 @@ pub enum Action {
     PrintCamera,
     /// Save the picture as a PNG.
     Save,
+    /// Switch between classic and path mode (M).
+    SwitchMode,
 }
 
 /// A move of `forward`, `right` and `up` steps.
@@ -78,6 +80,7 @@ pub fn key_action(key: &Key, control: bool) -> Option<Action> {
             "-" | "_" => Some(Action::ScaleStep(1.0 / STEP_FACTOR)),
             "r" => Some(Action::ResetCamera),
             "c" => Some(Action::PrintCamera),
+            "m" => Some(Action::SwitchMode),
             _ => None,
         },
         _ => None,
@@ -129,6 +132,12 @@ mod tests {
 
     fn character(text: &str) -> Key {
         Key::Character(text.into())
+    }
+
+    #[test]
+    fn m_switches_the_mode() {
+        assert_eq!(key_action(&character("m"), false), Some(Action::SwitchMode));
+        assert_eq!(key_action(&character("M"), false), Some(Action::SwitchMode));
     }
 
     #[test]

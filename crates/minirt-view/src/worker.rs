@@ -158,7 +158,7 @@ pub fn preview(prepared: &PreparedScene, settings: &RenderSettings, block: u32, 
         ..*settings
     };
     let (coarse, _) = minirt::render::render(prepared, &coarse_settings, cancel).ok()?;
-    let mut film = Film::new(width, height);
+    let mut film = Film::new(width, height).encoded(coarse.encoding);
     for y in 0..height {
         for x in 0..width {
             film.pixels[(y * width + x) as usize] = coarse.pixel(x / block, y / block);

@@ -209,3 +209,36 @@ pub extern "C" fn minirt_preview(block: u32) -> i32 {
         Err(message) => refuse(message),
     }
 }
+
+/// The hover at UTF-16 offset `at` of the UTF-8 scene `text`: the result is
+/// `null` or `{from, to, markdown}` as JSON ([`crate::editing::HoverAnswer`]).
+///
+/// # Safety
+/// `text` must point to `len` readable bytes (or be null with length 0).
+#[no_mangle]
+pub unsafe extern "C" fn minirt_hover(text: *const u8, len: usize, at: usize) -> i32 {
+    // SAFETY: forwarded from the caller.
+    let Ok(text) = std::str::from_utf8(unsafe { bytes(text, len) }) else {
+        return refuse("the scene text is not UTF-8");
+    };
+    let answer = crate::editing::hover_at(text, at);
+    buffer::set_result(serde_json::to_vec(&answer).unwrap_or_default());
+    OK
+}
+
+/// The completions at UTF-16 offset `at` of the UTF-8 scene `text`, file
+/// paths among the files held: the result is a JSON list
+/// ([`crate::editing::CompletionAnswer`]).
+///
+/// # Safety
+/// `text` must point to `len` readable bytes (or be null with length 0).
+#[no_mangle]
+pub unsafe extern "C" fn minirt_complete(text: *const u8, len: usize, at: usize) -> i32 {
+    // SAFETY: forwarded from the caller.
+    let Ok(text) = std::str::from_utf8(unsafe { bytes(text, len) }) else {
+        return refuse("the scene text is not UTF-8");
+    };
+    let answer = with_session(|session| crate::editing::complete_at(text, at, session.asset_names()));
+    buffer::set_result(serde_json::to_vec(&answer).unwrap_or_default());
+    OK
+}

@@ -14,6 +14,8 @@
 //! - [`report`]: what checking or loading a scene answers, as JSON: the
 //!   diagnostics with the editor's offsets, and the scene's size, samples
 //!   and camera.
+//! - [`editing`]: hover and completion for the page's editor, from the
+//!   same element docs and editor crate as `minirt lsp`.
 //! - [`pixels`]: running sums to and from the page's `Float32Array`s, and
 //!   to the canvas's RGBA bytes through the library's own conversion.
 //! - [`abi`]: the exported functions, thin wrappers over a session.
@@ -27,6 +29,7 @@
 
 pub mod abi;
 pub mod buffer;
+pub mod editing;
 pub mod panic;
 pub mod pixels;
 pub mod report;

@@ -48,6 +48,11 @@ impl Session {
         self.assets.insert(name, bytes);
     }
 
+    /// The names of the files held.
+    pub fn asset_names(&self) -> impl Iterator<Item = &str> {
+        self.assets.names()
+    }
+
     /// Forgets every file.
     pub fn clear_assets(&mut self) {
         self.assets = MemoryLoader::new();

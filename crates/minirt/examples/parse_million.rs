@@ -5,22 +5,12 @@
 use std::io::Write;
 use std::time::Instant;
 
+#[path = "../benches/support/triangle_scene.rs"]
+mod triangle_scene;
+
 fn write_million(path: &str) -> std::io::Result<()> {
     let mut out = std::io::BufWriter::new(std::fs::File::create(path)?);
-    writeln!(out, "A 0.2 255,255,255\nC 0,0,-10 0,0,1 70\nL 0,10,0 0.5")?;
-    for i in 0..1_000_000u32 {
-        let x = f64::from(i % 1000) * 0.013 - 6.5;
-        let y = f64::from(i / 1000) * 0.013 - 6.5;
-        writeln!(
-            out,
-            "tr {x:.6},{y:.6},20.123456 {:.6},{y:.6},20.654321 {x:.6},{:.6},21.000001 {},{},{}",
-            x + 0.0125,
-            y + 0.0125,
-            i % 256,
-            (i / 256) % 256,
-            255 - i % 256
-        )?;
-    }
+    triangle_scene::write_triangle_scene(1_000_000, &mut out)?;
     out.flush()
 }
 

@@ -75,6 +75,7 @@
 //! benchmarks use [`geometry::Accelerator`]).
 
 pub mod diagnostic;
+pub mod extent;
 pub mod format;
 pub mod geometry;
 pub mod io;
@@ -83,6 +84,7 @@ pub mod mesh;
 pub mod orbit;
 pub mod render;
 pub mod scene;
+pub(crate) mod threads;
 
 pub use diagnostic::RenderOptions;
 pub use diagnostic::{Diagnostic, DiagnosticKind, Note, SceneError, Severity, Span};

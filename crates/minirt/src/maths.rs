@@ -44,7 +44,7 @@ pub fn powf(base: f32, exponent: f32) -> f32 {
     libm::exp2(f64::from(exponent) * libm::log2(f64::from(base))) as f32
 }
 
-/// The largest exponent [`powf`] works out by squaring (FORMAT.md caps
+/// The largest exponent [`powf`] works out by squaring (docs/format.md caps
 /// shininess at 10000): at most 17 products.
 pub const MAX_SQUARED_EXPONENT: u32 = 65_536;
 
@@ -69,6 +69,12 @@ fn powi(base: f64, mut exponent: u32) -> f64 {
 #[inline]
 pub fn powf_vec(base: Vec3, exponent: f32) -> Vec3 {
     Vec3::new(powf(base.x, exponent), powf(base.y, exponent), powf(base.z, exponent))
+}
+
+/// The sine and cosine of `x` radians.
+#[inline]
+pub fn sin_cos(x: f32) -> (f32, f32) {
+    libm::sincosf(x)
 }
 
 /// The tangent of `x` radians, in f64.

@@ -152,6 +152,7 @@ def render(
     dtype: Union[Literal["uint8"], Type[np.uint8]] = "uint8",
     progress: Optional[_Progress] = None,
     camera: Optional[Camera] = None,
+    mode: Optional[Literal["classic", "path"]] = None,
 ) -> npt.NDArray[np.uint8]:
     """Renders ``scene`` to a C-contiguous (height, width, 3) array.
 
@@ -165,8 +166,10 @@ def render(
     finish; an exception it raises stops the render and is re-raised.
     ``camera`` looks through that camera instead of ``scene.camera`` (the
     scene is not changed). The GIL is released while rendering; Ctrl-C
-    raises KeyboardInterrupt within a fraction of a second. A bad argument
-    raises ValueError naming it.
+    raises KeyboardInterrupt within a fraction of a second. ``mode``:
+    ``"classic"`` or ``"path"`` (the path tracer; its uint8 pictures are
+    sRGB-encoded, its float32 values linear radiance), default the scene's.
+    A bad argument raises ValueError naming it.
     """
 @overload
 def render(
@@ -181,6 +184,7 @@ def render(
     dtype: Union[Literal["float32"], Type[np.float32]],
     progress: Optional[_Progress] = None,
     camera: Optional[Camera] = None,
+    mode: Optional[Literal["classic", "path"]] = None,
 ) -> npt.NDArray[np.float32]: ...
 
 def orbit_cameras(scene: Scene, degrees: float, frames: int, pivot: Optional[_Vector] = None) -> List[Camera]:
@@ -193,7 +197,7 @@ def orbit_cameras(scene: Scene, degrees: float, frames: int, pivot: Optional[_Ve
     planes alone). The cameras of ``minirt render --orbit DEGREES --frames N``."""
 
 # For minirt.distributed: render's keywords (``_plan`` all but ``progress``;
-# ``_render_file`` width, height, samples, bounces, threads, camera).
+# ``_render_file`` width, height, samples, bounces, threads, camera, mode).
 def _plan(scene: Scene, **settings: object) -> Tuple[int, int, Tuple[int, int, int, int], Literal["uint8", "float32"]]:
     """(width, height, region, dtype) of a render with these settings, checked as ``render`` checks them."""
 def _render_file(scene: Scene, format: str, **settings: object) -> bytes:

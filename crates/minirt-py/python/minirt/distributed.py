@@ -65,7 +65,7 @@ SceneLike = Union[Scene, str, "os.PathLike[str]"]
 
 # The settings a task passes on to minirt.render (region, camera and
 # progress are the scheduler's own).
-_SETTINGS = ("width", "height", "samples", "bounces", "threads", "dtype")
+_SETTINGS = ("width", "height", "samples", "bounces", "threads", "dtype", "mode")
 
 
 def render(

@@ -91,11 +91,12 @@ pub enum DiagnosticKind {
     FileExtension,
     /// Warning: a texture that has no effect on the object it is given to.
     IneffectiveTexture,
-    /// Warning: a color component with a fraction (`127.5`) was rounded
-    /// (said once per file).
-    RoundedColor,
     /// Warning: the scene has no object; the picture will be black.
     NothingToRender,
+    /// Warning: no object is in the camera's field of view.
+    NothingInView,
+    /// Warning: the camera lies in a plane, which it then sees edge-on.
+    CameraInPlane,
     /// An element line written in another miniRT project's syntax (their `mesh` lines).
     ForeignSyntax,
     /// A model file (OBJ) that cannot be read: the diagnostic points into it ([`Diagnostic::file`]).

@@ -59,7 +59,7 @@ pub fn render(file: &str, source: &str, diagnostics: &[Diagnostic], options: Ren
     out
 }
 
-/// The `Error` line a failure report starts with (FORMAT.md §3).
+/// The `Error` line a failure report starts with (docs/format.md, "Errors and warnings").
 pub(super) fn error_line(color: bool) -> String {
     let error = Palette::new(color).error;
     format!("{error}Error{error:#}\n")

@@ -4,6 +4,7 @@
 //! Kept compact (1,000,000 triangles must fit comfortably in memory): names
 //! borrow the scene text, an object's optional names live in one shared list.
 
+use super::elements;
 use super::identifiers::Element;
 use super::Rgb;
 use crate::diagnostic::{Span, Spanned};
@@ -19,6 +20,10 @@ pub struct SceneDesc<'a> {
     pub lights: Vec<LightDesc>,
     /// `R` lines.
     pub resolutions: Vec<ResolutionDesc>,
+    /// `PT` lines (their identifiers' spans).
+    pub path_modes: Vec<Span>,
+    /// `DOF` lines.
+    pub depths_of_field: Vec<DepthOfFieldDesc>,
     /// Object lines (`sp pl cy co sq mesh`, and runs of `tr` lines).
     pub objects: Vec<ObjectDesc>,
     /// The vertices of every readable `tr` line, in file order, rounded to
@@ -30,7 +35,7 @@ pub struct SceneDesc<'a> {
     pub mesh_paths: Vec<Spanned<&'a str>>,
     /// The names written after objects' colors; each object owns a [`NameRange`] of it.
     pub object_names: Vec<Spanned<&'a str>>,
-    /// `M` and `MA` lines.
+    /// `M`, `MA` and `mat` lines.
     pub materials: Vec<MaterialDesc<'a>>,
     /// `TF`, `TC`, `TUC` and `B` lines.
     pub textures: Vec<TextureDesc<'a>>,
@@ -89,6 +94,8 @@ pub struct Unreadable<'a> {
     pub element: Element,
     /// The name it defines, when it is a material or texture line and the name was readable.
     pub name: Option<&'a str>,
+    /// Its line number.
+    pub line: u32,
 }
 
 /// `A ratio rgb`.
@@ -123,7 +130,7 @@ pub struct CameraDesc {
     pub threads: Option<Spanned<i64>>,
 }
 
-/// `L`/`l position intensity [rgb]`.
+/// `L`/`l position intensity [rgb] [radius]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LightDesc {
     /// The identifier's span.
@@ -134,6 +141,19 @@ pub struct LightDesc {
     pub intensity: Spanned<f64>,
     /// Color, if written.
     pub color: Option<Spanned<Rgb>>,
+    /// Radius of a sphere light, if written.
+    pub radius: Option<Spanned<f64>>,
+}
+
+/// `DOF aperture_radius focus_distance`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DepthOfFieldDesc {
+    /// The identifier's span.
+    pub span: Span,
+    /// Radius of the lens disc.
+    pub aperture: Spanned<f64>,
+    /// Distance along the view direction that is in focus.
+    pub focus: Spanned<f64>,
 }
 
 /// `R width height`.
@@ -250,21 +270,28 @@ pub enum ShapeDesc {
 }
 
 impl ShapeDesc {
-    /// The element's name in messages ("sphere").
-    pub fn element(&self) -> &'static str {
+    /// What its line's identifier introduces.
+    pub fn kind(&self) -> Element {
         match self {
-            ShapeDesc::Sphere { .. } => "sphere",
-            ShapeDesc::Plane { .. } => "plane",
-            ShapeDesc::Cylinder { .. } => "cylinder",
-            ShapeDesc::Cone { .. } => "cone",
-            ShapeDesc::Triangles { .. } => "triangle",
-            ShapeDesc::Square { .. } => "square",
-            ShapeDesc::Mesh { .. } => "mesh",
+            ShapeDesc::Sphere { .. } => Element::Sphere,
+            ShapeDesc::Plane { .. } => Element::Plane,
+            ShapeDesc::Cylinder { .. } => Element::Cylinder,
+            ShapeDesc::Cone { .. } => Element::Cone,
+            ShapeDesc::Triangles { .. } => Element::Triangle,
+            ShapeDesc::Square { .. } => Element::Square,
+            ShapeDesc::Mesh { .. } => Element::Mesh,
         }
+    }
+
+    /// The element's name in messages ("sphere"), from the element docs.
+    pub fn element(&self) -> &'static str {
+        elements::name(self.kind())
     }
 }
 
-/// `M name rgb reflection` or `MA name rgb reflection diffuse specular shininess`.
+/// `M name rgb reflection`, `MA name rgb reflection diffuse specular
+/// shininess` or `mat name rgb metallic roughness ior transmission
+/// emission_strength emission_rgb`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MaterialDesc<'a> {
     /// The identifier's span.
@@ -273,10 +300,39 @@ pub struct MaterialDesc<'a> {
     pub name: Spanned<&'a str>,
     /// Base color.
     pub color: Spanned<Rgb>,
-    /// Mirror reflection.
-    pub reflection: Spanned<f64>,
-    /// `MA` only: diffuse, specular, shininess.
-    pub advanced: Option<AdvancedMaterialDesc>,
+    /// The fields after the color.
+    pub kind: MaterialDescKind,
+}
+
+/// The fields of each material kind after its color.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MaterialDescKind {
+    /// `M` (no `advanced`) and `MA`.
+    Classic {
+        /// Mirror reflection.
+        reflection: Spanned<f64>,
+        /// `MA` only: diffuse, specular, shininess.
+        advanced: Option<AdvancedMaterialDesc>,
+    },
+    /// `mat`.
+    Physical(PhysicalMaterialDesc),
+}
+
+/// The fields of `mat` after its color.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PhysicalMaterialDesc {
+    /// How much of the opaque part is metal.
+    pub metallic: Spanned<f64>,
+    /// Microfacet roughness.
+    pub roughness: Spanned<f64>,
+    /// Index of refraction.
+    pub ior: Spanned<f64>,
+    /// How much of the surface is glass.
+    pub transmission: Spanned<f64>,
+    /// Emitted radiance scale.
+    pub emission_strength: Spanned<f64>,
+    /// Emitted color.
+    pub emission_color: Spanned<Rgb>,
 }
 
 /// The three extra fields of `MA`.
@@ -339,14 +395,19 @@ pub enum TextureDescKind<'a> {
 }
 
 impl TextureDescKind<'_> {
-    /// The element's name in messages.
-    pub fn element(&self) -> &'static str {
+    /// What its line's identifier introduces.
+    pub fn kind(&self) -> Element {
         match self {
-            TextureDescKind::Image { .. } => "image texture",
-            TextureDescKind::Checker { .. } => "checker texture",
-            TextureDescKind::UvChecker { .. } => "uv checker texture",
-            TextureDescKind::Bump { .. } => "bump map",
+            TextureDescKind::Image { .. } => Element::ImageTexture,
+            TextureDescKind::Checker { .. } => Element::CheckerTexture,
+            TextureDescKind::UvChecker { .. } => Element::UvCheckerTexture,
+            TextureDescKind::Bump { .. } => Element::BumpMap,
         }
+    }
+
+    /// The element's name in messages, from the element docs.
+    pub fn element(&self) -> &'static str {
+        elements::name(self.kind())
     }
 
     /// True for bump maps (`B`), false for color textures.

@@ -1,4 +1,4 @@
-//! Typed field readers: the rules of FORMAT.md §1 for Number, integer, V3,
+//! Typed field readers: the rules of docs/format.md ("Lexical rules") for Number, integer, V3,
 //! RGB, Name and Path. Each reader turns one field's text into a value or a
 //! [`Problem`] that completes the sentence "`<element> <field>` …".
 
@@ -43,10 +43,17 @@ pub fn shown(text: &str) -> String {
     }
 }
 
-/// Numbers of this magnitude or more are refused as too large: no scene
-/// means them, f32 geometry cannot hold them, and the 42 parser testers
-/// refuse them (2³¹).
-pub const TOO_LARGE: f64 = 2_147_483_648.0;
+/// The smallest number a field may hold: a C `int`'s range, as the 42
+/// parser testers take it (`-2147483648.0` itself is a correct file).
+pub const SMALLEST: f64 = -2_147_483_648.0;
+
+/// The largest number a field may hold (a C `int`'s `INT_MAX`).
+pub const LARGEST: f64 = 2_147_483_647.0;
+
+/// True when `value` lies in a C `int`'s range, [`SMALLEST`] ..= [`LARGEST`].
+fn in_int_range(value: f64) -> bool {
+    (SMALLEST..=LARGEST).contains(&value)
+}
 
 /// Why a field is not a valid Number or integer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -57,7 +64,7 @@ pub enum NumberFault {
     NotFinite,
     /// `0x…`.
     Hex,
-    /// Magnitude [`TOO_LARGE`] or more (or beyond f64).
+    /// Outside [`SMALLEST`] ..= [`LARGEST`] (or beyond f64).
     TooLarge,
     /// A fraction or exponent where an integer is required.
     NotAnInteger,
@@ -94,7 +101,7 @@ impl NumberFault {
             NumberFault::NotFinite => format!("must be a finite number, found `{text}`"),
             NumberFault::Hex => format!("must be a decimal number (hex is not accepted), found `{text}`"),
             NumberFault::TooLarge => {
-                format!("is too large: numbers must be smaller than 2147483648 (2^31) in magnitude, found `{text}`")
+                format!("is too large: numbers must lie in -2147483648 ..= 2147483647 (a C int), found `{text}`")
             }
             NumberFault::NotAnInteger => format!("must be a whole number, found `{text}`"),
         }
@@ -105,7 +112,7 @@ impl NumberFault {
         match self {
             NumberFault::NotANumber | NumberFault::Hex => "is not a number",
             NumberFault::NotFinite => "is not a finite number",
-            NumberFault::TooLarge => "is too large (2^31 or more)",
+            NumberFault::TooLarge => "is too large (outside -2147483648 ..= 2147483647)",
             NumberFault::NotAnInteger => "is not a whole number",
         }
     }
@@ -120,7 +127,7 @@ fn read_number(text: &str) -> Result<f64, NumberFault> {
     let unsigned = text.strip_prefix(['+', '-']).unwrap_or(text);
     if matches!(unsigned.as_bytes().first(), Some(b'0'..=b'9' | b'.')) {
         if let Ok(value) = text.parse::<f64>() {
-            return if value.abs() < TOO_LARGE {
+            return if in_int_range(value) {
                 Ok(value)
             } else {
                 Err(NumberFault::TooLarge)
@@ -141,8 +148,9 @@ fn read_integer(text: &str) -> Result<i64, NumberFault> {
         let magnitude = digits.bytes().fold(0i64, |acc, b| {
             acc.saturating_mul(10).saturating_add(i64::from(b - b'0'))
         });
-        return if (magnitude as f64) < TOO_LARGE {
-            Ok(if negative { -magnitude } else { magnitude })
+        let value = if negative { -magnitude } else { magnitude };
+        return if in_int_range(value as f64) {
+            Ok(value)
         } else {
             Err(NumberFault::TooLarge)
         };
@@ -154,12 +162,12 @@ fn read_integer(text: &str) -> Result<i64, NumberFault> {
 }
 
 /// A Number: decimal integer or float with optional sign, fraction and
-/// exponent, of magnitude below 2³¹. `nan`, `inf`, hex and larger values are refused.
+/// exponent, in a C `int`'s range. `nan`, `inf`, hex and larger values are refused.
 pub fn number(text: &str) -> Result<f64, Problem> {
     read_number(text).map_err(|fault| fault.problem(text))
 }
 
-/// An integer: optional sign and decimal digits, of magnitude below 2³¹.
+/// An integer: optional sign and decimal digits, in a C `int`'s range.
 pub fn integer(text: &str) -> Result<i64, Problem> {
     read_integer(text).map_err(|fault| fault.problem(text))
 }
@@ -249,21 +257,15 @@ fn without_blanks(text: &str) -> String {
 /// that integer silently (exporters write `234.000015`).
 pub const COLOR_SNAP: f64 = 0.01;
 
-/// A color as read: its value, and whether a component had a fraction that
-/// had to be rounded (reported once per file as a warning).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct ReadColor {
-    /// The channels, each rounded to the nearest integer.
-    pub rgb: Rgb,
-    /// True when a component was more than [`COLOR_SNAP`] from an integer.
-    pub rounded: bool,
-}
+/// The names of a color's components, for messages.
+const COMPONENTS: [&str; 3] = ["red", "green", "blue"];
 
 /// An RGB: three numbers in 0..=255 joined by commas (`255,128,0`).
-/// Decimals are accepted (`255.000000,183.0,186.0`): a component within
-/// [`COLOR_SNAP`] of an integer is that integer; another fraction is rounded
-/// to the nearest integer and the color is marked `rounded`.
-pub fn color(text: &str) -> Result<ReadColor, Problem> {
+/// Decimals are accepted (`255.000000,183.0,186.0`) when a component is
+/// within [`COLOR_SNAP`] of an integer, which it then is; any other
+/// fraction (`40.5`) is refused, naming the component: it is nearly always a
+/// field written in the wrong slot.
+pub fn color(text: &str) -> Result<Rgb, Problem> {
     let malformed = |detail: String| Problem::new(DiagnosticKind::MalformedColor, detail);
     let commas = comma_parts(text);
     if commas.blank {
@@ -272,8 +274,7 @@ pub fn color(text: &str) -> Result<ReadColor, Problem> {
     }
     let parts = three_parts(text, &commas, "three numbers in 0..=255", "r,g,b").map_err(malformed)?;
     let mut channels = [0u8; 3];
-    let mut rounded = false;
-    for (channel, part) in channels.iter_mut().zip(parts) {
+    for ((channel, part), component) in channels.iter_mut().zip(parts).zip(COMPONENTS) {
         let value = read_number(part).map_err(|fault| {
             malformed(format!(
                 "must be `r,g,b` with each in 0..=255, but `{}` {}",
@@ -288,13 +289,18 @@ pub fn color(text: &str) -> Result<ReadColor, Problem> {
             )));
         }
         let nearest = value.round();
-        rounded |= (value - nearest).abs() > COLOR_SNAP;
+        if (value - nearest).abs() > COLOR_SNAP {
+            return Err(malformed(format!(
+                "must be `r,g,b` with whole numbers in 0..=255, but its {component} component `{}` has a fraction",
+                shown(part)
+            ))
+            .with_help(
+                "colors are whole numbers from 0 to 255; is a coordinate or a ratio written where the color goes?",
+            ));
+        }
         *channel = nearest.clamp(0.0, 255.0) as u8;
     }
-    Ok(ReadColor {
-        rgb: Rgb(channels),
-        rounded,
-    })
+    Ok(Rgb(channels))
 }
 
 /// A Name: 1–50 characters, not starting with a digit or a sign.
@@ -353,18 +359,34 @@ mod tests {
         ] {
             assert_eq!(number(text), Ok(value), "{text}");
         }
-        assert_eq!(number("2147483647.9"), Ok(2147483647.9));
-        assert_eq!(number("-2147483647"), Ok(-2147483647.0));
+        assert_eq!(number("2147483647"), Ok(2147483647.0));
+        assert_eq!(
+            number("-2147483648.0"),
+            Ok(-2147483648.0),
+            "the rcollas tester's map03.rt"
+        );
+        assert_eq!(integer("-2147483648"), Ok(-2147483648));
+        assert_eq!(integer("2147483647"), Ok(2147483647));
     }
 
     #[test]
-    fn magnitudes_of_two_to_the_31_or_more_are_too_large() {
-        for text in ["2147483648.0", "-2147483648", "-1e19", "2.1e17", "1e308", "1e400"] {
+    fn numbers_outside_a_c_int_are_too_large() {
+        for text in [
+            "2147483648.0",
+            "2147483647.5",
+            "-2147483648.5",
+            "-2147483649",
+            "-1e19",
+            "2.1e17",
+            "1e308",
+            "1e400",
+        ] {
             let problem = number(text).expect_err(text);
             assert_eq!(problem.kind, MalformedNumber, "{text}");
             assert!(problem.detail.contains("too large"), "{text}: {}", problem.detail);
         }
         assert!(integer("2147483648").unwrap_err().detail.contains("too large"));
+        assert!(integer("-2147483649").unwrap_err().detail.contains("too large"));
         assert!(integer("99999999999999999999999")
             .unwrap_err()
             .detail
@@ -406,13 +428,7 @@ mod tests {
 
     #[test]
     fn colors_are_three_numbers_in_0_to_255() {
-        let exact = |rgb: [u8; 3]| {
-            Ok(ReadColor {
-                rgb: Rgb(rgb),
-                rounded: false,
-            })
-        };
-        assert_eq!(color("255,128,0"), exact([255, 128, 0]));
+        assert_eq!(color("255,128,0"), Ok(Rgb([255, 128, 0])));
         for text in [
             "256,0,0",
             "-1,0,0",
@@ -429,25 +445,34 @@ mod tests {
     }
 
     #[test]
-    fn decimal_colors_snap_to_near_integers_and_round_other_fractions() {
-        let read = |text| color(text).expect(text);
-        assert_eq!(read("255.000000,183.000000,186.000000").rgb, Rgb([255, 183, 186]));
-        assert!(!read("255.000000,183.000000,186.000000").rounded);
-        assert_eq!(
-            read("234.000015,0.004,254.996"),
-            ReadColor {
-                rgb: Rgb([234, 0, 255]),
-                rounded: false
-            }
-        );
-        assert_eq!(
-            read("127.5,10.2,0"),
-            ReadColor {
-                rgb: Rgb([128, 10, 0]),
-                rounded: true
-            }
-        );
-        assert_eq!(read("255.009,0,-0.009").rgb, Rgb([255, 0, 0]));
+    fn decimal_colors_snap_to_near_integers() {
+        assert_eq!(color("255.000000,183.000000,186.000000"), Ok(Rgb([255, 183, 186])));
+        assert_eq!(color("234.000015,0.004,254.996"), Ok(Rgb([234, 0, 255])));
+        assert_eq!(color("255.009,0,-0.009"), Ok(Rgb([255, 0, 0])));
+    }
+
+    #[test]
+    fn other_color_fractions_are_errors_naming_the_component() {
+        for (text, component, part) in [
+            ("40.5,0,0", "red", "40.5"),
+            ("0,0.1,0", "green", "0.1"),
+            ("10,20,20.6", "blue", "20.6"),
+            ("0,0,254.98", "blue", "254.98"),
+        ] {
+            let problem = color(text).expect_err(text);
+            assert_eq!(problem.kind, MalformedColor, "{text}");
+            assert!(
+                problem
+                    .detail
+                    .contains(&format!("{component} component `{part}` has a fraction")),
+                "{text}: {}",
+                problem.detail
+            );
+            assert!(
+                problem.help.is_some_and(|help| help.contains("whole numbers")),
+                "{text}"
+            );
+        }
     }
 
     #[test]

@@ -1,4 +1,4 @@
-//! The lexical layer of `.rt` files (FORMAT.md §1): splits the text into
+//! The lexical layer of `.rt` files (docs/format.md, "Lexical rules"): splits the text into
 //! lines (`\n` or `\r\n`), each line into blank-separated fields (spaces and
 //! tabs), drops comments (a line starting with `#`, or a `#` after a blank),
 //! and gives every field its [`Span`]: line and columns in characters, and

@@ -7,6 +7,10 @@
 //! - `scene_wide`, `objects`, `appearance`: one function per identifier,
 //!   each documenting its `.rt` line.
 //! - [`desc`]: the [`SceneDesc`] they fill, with its [`Rgb`] colors.
+//! - [`elements`]: the element docs (`element_table`): every identifier's
+//!   fields with their kinds, rules, defaults and meanings. The readers
+//!   name fields from it; editors and `docs/format.md` describe the format
+//!   from it.
 //!
 //! The stage stands alone: it imports only [`crate::diagnostic`], so a
 //! tool that wants the syntax of a scene and no more (an editor, a
@@ -22,11 +26,13 @@
 //! ```
 
 pub mod desc;
+pub mod elements;
 pub mod fields;
 pub mod identifiers;
 pub mod lexer;
 
 mod appearance;
+mod element_table;
 mod objects;
 mod reader;
 mod rgb;
@@ -40,7 +46,7 @@ pub use rgb::Rgb;
 use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics};
 use desc::Unreadable;
 use identifiers::Element;
-use reader::{LineReader, RoundedColors};
+use reader::LineReader;
 
 /// What an element function returns: `Ok` when the element was stored,
 /// `Err(name)` when the line had errors (with the name it defines, if readable).
@@ -51,7 +57,6 @@ type ElementResult<'a> = Result<(), Option<&'a str>>;
 /// listed in [`SceneDesc::unreadable`]).
 pub fn parse<'a>(text: &'a str, diagnostics: &mut Diagnostics) -> SceneDesc<'a> {
     let mut desc = SceneDesc::default();
-    let mut rounded_colors = RoundedColors::default();
     for line in lexer::lines(text) {
         desc.element_lines += 1;
         let mut fields = line.fields();
@@ -60,14 +65,7 @@ pub fn parse<'a>(text: &'a str, diagnostics: &mut Diagnostics) -> SceneDesc<'a> 
             diagnostics.push(unknown_identifier(first.text, first.span));
             continue;
         };
-        let reader = LineReader::new(
-            fields,
-            first.span,
-            identifier.name,
-            identifier.syntax,
-            diagnostics,
-            &mut rounded_colors,
-        );
+        let reader = LineReader::new(fields, first.span, identifier, diagnostics);
         let span = first.span;
         let result = match identifier.element {
             Element::Ambient => scene_wide::ambient(reader, span, &mut desc),
@@ -75,6 +73,8 @@ pub fn parse<'a>(text: &'a str, diagnostics: &mut Diagnostics) -> SceneDesc<'a> 
             Element::OldCamera => scene_wide::camera(reader, span, &mut desc, true),
             Element::Light => scene_wide::light(reader, span, &mut desc),
             Element::Resolution => scene_wide::resolution(reader, span, &mut desc),
+            Element::PathMode => scene_wide::path_mode(reader, span, &mut desc),
+            Element::DepthOfField => scene_wide::depth_of_field(reader, span, &mut desc),
             Element::Sphere => objects::sphere(reader, span, &mut desc),
             Element::Plane => objects::plane(reader, span, &mut desc),
             Element::Cylinder => objects::cylinder(reader, span, &mut desc),
@@ -84,6 +84,7 @@ pub fn parse<'a>(text: &'a str, diagnostics: &mut Diagnostics) -> SceneDesc<'a> 
             Element::Mesh => objects::mesh(reader, span, &mut desc),
             Element::Material => appearance::material(reader, span, &mut desc),
             Element::AdvancedMaterial => appearance::advanced_material(reader, span, &mut desc),
+            Element::PhysicalMaterial => appearance::physical_material(reader, span, &mut desc),
             Element::ImageTexture => appearance::image_texture(reader, span, &mut desc),
             Element::CheckerTexture => appearance::checker_texture(reader, span, &mut desc),
             Element::UvCheckerTexture => appearance::uv_checker_texture(reader, span, &mut desc),
@@ -93,11 +94,9 @@ pub fn parse<'a>(text: &'a str, diagnostics: &mut Diagnostics) -> SceneDesc<'a> 
             desc.unreadable.push(Unreadable {
                 element: identifier.element,
                 name,
+                line: span.line,
             });
         }
-    }
-    if let Some(warning) = rounded_colors.warning() {
-        diagnostics.push(warning);
     }
     desc
 }
@@ -112,7 +111,7 @@ fn unknown_identifier(text: &str, span: crate::diagnostic::Span) -> Diagnostic {
     match identifiers::suggestion(text) {
         Some(known) => diagnostic.with_help(format!("did you mean `{known}`?")),
         None => diagnostic.with_help(
-            "an element line starts with one of A C L R sp pl cy co tr sq mesh M MA TF TC TUC B (or c, l of the older subject)",
+            "an element line starts with one of A C L R PT DOF sp pl cy co tr sq mesh M MA mat TF TC TUC B (or c, l of the older subject)",
         ),
     }
 }

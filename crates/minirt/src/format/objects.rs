@@ -44,8 +44,8 @@ fn finish_object<'a>(
 /// - center: V3
 /// - diameter: Number > 0
 pub fn sphere<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>) -> ElementResult<'a> {
-    let center = r.vector("center");
-    let diameter = r.number("diameter");
+    let center = r.vector();
+    let diameter = r.number();
     let shape = match (center, diameter) {
         (Some(center), Some(diameter)) => Some(ShapeDesc::Sphere { center, diameter }),
         _ => None,
@@ -58,8 +58,8 @@ pub fn sphere<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a
 /// - point: V3
 /// - normal: V3, each component in [−1, 1], not zero (normalized)
 pub fn plane<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>) -> ElementResult<'a> {
-    let point = r.vector("point");
-    let normal = r.vector("normal");
+    let point = r.vector();
+    let normal = r.vector();
     let shape = match (point, normal) {
         (Some(point), Some(normal)) => Some(ShapeDesc::Plane { point, normal }),
         _ => None,
@@ -75,10 +75,10 @@ pub fn plane<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>
 /// - diameter: Number > 0
 /// - height: Number > 0
 pub fn cylinder<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>) -> ElementResult<'a> {
-    let center = r.vector("center");
-    let axis = r.vector("axis");
-    let diameter = r.number("diameter");
-    let height = r.number("height");
+    let center = r.vector();
+    let axis = r.vector();
+    let diameter = r.number();
+    let height = r.number();
     let shape = match (center, axis, diameter, height) {
         (Some(center), Some(axis), Some(diameter), Some(height)) => Some(ShapeDesc::Cylinder {
             center,
@@ -99,10 +99,10 @@ pub fn cylinder<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<
 /// - radius: Number > 0 (base radius)
 /// - height: Number > 0
 pub fn cone<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>) -> ElementResult<'a> {
-    let apex = r.vector("apex");
-    let axis = r.vector("axis");
-    let radius = r.number("radius");
-    let height = r.number("height");
+    let apex = r.vector();
+    let axis = r.vector();
+    let radius = r.number();
+    let height = r.number();
     let shape = match (apex, axis, radius, height) {
         (Some(apex), Some(axis), Some(radius), Some(height)) => Some(ShapeDesc::Cone {
             apex,
@@ -123,9 +123,9 @@ pub fn cone<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>)
 /// Consecutive lines with the same color and names become one run
 /// ([`SceneDesc::push_triangle`]).
 pub fn triangle<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>) -> ElementResult<'a> {
-    let a = r.vector("first vertex");
-    let b = r.vector("second vertex");
-    let c = r.vector("third vertex");
+    let a = r.vector();
+    let b = r.vector();
+    let c = r.vector();
     let vertices = match (a, b, c) {
         (Some(a), Some(b), Some(c)) => {
             let vertices = [a.value, b.value, c.value];
@@ -168,9 +168,9 @@ pub fn triangle<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<
 /// - normal: V3, each component in [−1, 1], not zero (normalized)
 /// - side: Number > 0
 pub fn square<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>) -> ElementResult<'a> {
-    let center = r.vector("center");
-    let normal = r.vector("normal");
-    let side = r.number("side");
+    let center = r.vector();
+    let normal = r.vector();
+    let side = r.number();
     let shape = match (center, normal, side) {
         (Some(center), Some(normal), Some(side)) => Some(ShapeDesc::Square { center, normal, side }),
         _ => None,
@@ -192,10 +192,10 @@ pub fn mesh<'a>(mut r: LineReader<'a, '_>, span: Span, desc: &mut SceneDesc<'a>)
     if refused_foreign_syntax(&mut r) {
         return Err(None);
     }
-    let path = r.path("model file");
-    let position = r.vector("position");
-    let orientation = r.vector("orientation");
-    let scale = r.number("scale");
+    let path = r.path();
+    let position = r.vector();
+    let orientation = r.vector();
+    let scale = r.number();
     let shape = match (path, position, orientation, scale) {
         (Some(path), Some(position), Some(orientation), Some(scale)) => {
             let index = u32::try_from(desc.mesh_paths.len()).ok();

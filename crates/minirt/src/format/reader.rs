@@ -1,11 +1,13 @@
 //! `LineReader`: reads the fields of one element line in order, turning each
 //! into a typed value with [`fields`](super::fields) and reporting every
 //! problem (malformed field, missing field, extra field) as a diagnostic.
-//! An element function asks for its fields one by one and keeps the element
-//! only when all of them were readable.
+//! An element function asks for its fields one by one, in the order of its
+//! element docs ([`ElementDoc::fields`]), which name them in messages, and
+//! keeps the element only when all of them were readable.
 
 use super::desc::{NameRange, SceneDesc};
-use super::fields::{self, shown, Problem, ReadColor, BLANKS_AFTER_COMMAS};
+use super::elements::ElementDoc;
+use super::fields::{self, shown, Problem, BLANKS_AFTER_COMMAS};
 use super::lexer::{Field, Fields};
 use super::Rgb;
 use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span, Spanned};
@@ -13,10 +15,12 @@ use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span, Spanned};
 /// Cursor over the fields after an element's identifier.
 pub struct LineReader<'a, 'd> {
     fields: Fields<'a>,
+    /// The element's docs: its name in messages ("sphere"), its fields' names and its syntax.
+    doc: &'static ElementDoc,
     /// The element's name in messages ("sphere").
     element: &'static str,
-    /// The element's syntax, shown as help for missing fields.
-    syntax: &'static str,
+    /// How many fields have been asked for (the next one's index in `doc.fields`).
+    asked: usize,
     /// The last field read (for the position of a missing field).
     last: Span,
     /// Set when any field could not be read.
@@ -24,64 +28,25 @@ pub struct LineReader<'a, 'd> {
     /// Set once a missing field has been reported (only the first is).
     missing: bool,
     diagnostics: &'d mut Diagnostics,
-    rounded_colors: &'d mut RoundedColors,
-}
-
-/// The colors of a file whose fractions were rounded (`127.5,0,0`): said
-/// once per file, at the first, with the count of the others.
-#[derive(Debug, Default)]
-pub struct RoundedColors {
-    first: Option<(Span, String, ReadColor)>,
-    count: usize,
-}
-
-impl RoundedColors {
-    fn record(&mut self, span: Span, text: &str, color: ReadColor) {
-        if color.rounded {
-            self.count += 1;
-            self.first.get_or_insert_with(|| (span, shown(text), color));
-        }
-    }
-
-    /// The one warning for the file, if any color was rounded.
-    pub fn warning(&self) -> Option<Diagnostic> {
-        let (span, text, color) = self.first.as_ref()?;
-        let [r, g, b] = color.rgb.0;
-        let others = match self.count {
-            1 => String::new(),
-            2 => "; 1 more color in this file was rounded too".to_string(),
-            n => format!("; {} more colors in this file were rounded too", n - 1),
-        };
-        Some(
-            Diagnostic::warning(
-                DiagnosticKind::RoundedColor,
-                Some(*span),
-                format!("color `{text}` has fractions; rounded to `{r},{g},{b}`{others}"),
-            )
-            .with_help("colors are whole numbers from 0 to 255 (fractions within 0.01 of one are taken silently)"),
-        )
-    }
 }
 
 impl<'a, 'd> LineReader<'a, 'd> {
-    /// A reader for the fields after `identifier` of an element called `element`.
+    /// A reader for the fields after the identifier (at `identifier`) of the element `doc`.
     pub fn new(
         fields: Fields<'a>,
         identifier: Span,
-        element: &'static str,
-        syntax: &'static str,
+        doc: &'static ElementDoc,
         diagnostics: &'d mut Diagnostics,
-        rounded_colors: &'d mut RoundedColors,
     ) -> Self {
         LineReader {
             fields,
-            element,
-            syntax,
+            doc,
+            element: doc.name,
+            asked: 0,
             last: identifier,
             failed: false,
             missing: false,
             diagnostics,
-            rounded_colors,
         }
     }
 
@@ -110,8 +75,16 @@ impl<'a, 'd> LineReader<'a, 'd> {
     }
 
     /// The element's syntax (shown in help).
-    pub fn syntax(&self) -> &'static str {
-        self.syntax
+    pub fn syntax(&self) -> String {
+        self.doc.syntax()
+    }
+
+    /// The name in messages of the next field asked for (from the element
+    /// docs, in order).
+    fn label(&mut self) -> &'static str {
+        let label = self.doc.field(self.asked).map_or("field", |field| field.label);
+        self.asked += 1;
+        label
     }
 
     /// Reports `problem` with field `field` at `span`.
@@ -148,7 +121,7 @@ impl<'a, 'd> LineReader<'a, 'd> {
                     Some(at),
                     format!("{} {} is missing", self.element, field),
                 )
-                .with_help(format!("the line reads `{}`", self.syntax)),
+                .with_help(format!("the line reads `{}`", self.syntax())),
             );
         }
         None
@@ -197,65 +170,102 @@ impl<'a, 'd> LineReader<'a, 'd> {
         }
     }
 
-    /// A required number.
-    pub fn number(&mut self, field: &str) -> Option<Spanned<f64>> {
+    /// The next field, a required number.
+    pub fn number(&mut self) -> Option<Spanned<f64>> {
+        let field = self.label();
         let found = self.required(field)?;
         self.typed(field, found, fields::number)
     }
 
-    /// An optional number: `None` when the line has ended (or the field is malformed).
-    pub fn optional_number(&mut self, field: &str) -> Option<Spanned<f64>> {
+    /// The next field, an optional number: `None` when the line has ended (or the field is malformed).
+    pub fn optional_number(&mut self) -> Option<Spanned<f64>> {
+        let field = self.label();
         let found = self.next()?;
         self.typed(field, found, fields::number)
     }
 
-    /// An optional integer.
-    pub fn optional_integer(&mut self, field: &str) -> Option<Spanned<i64>> {
+    /// The next field, an optional integer.
+    pub fn optional_integer(&mut self) -> Option<Spanned<i64>> {
+        let field = self.label();
         let found = self.next()?;
         self.typed(field, found, fields::integer)
     }
 
-    /// A required integer.
-    pub fn integer(&mut self, field: &str) -> Option<Spanned<i64>> {
+    /// The next field, a required integer.
+    pub fn integer(&mut self) -> Option<Spanned<i64>> {
+        let field = self.label();
         let found = self.required(field)?;
         self.typed(field, found, fields::integer)
     }
 
-    /// A required V3 (blank-split vectors are reported once, as one field).
-    pub fn vector(&mut self, field: &str) -> Option<Spanned<[f64; 3]>> {
+    /// The next field, a required V3 (blank-split vectors are reported once, as one field).
+    pub fn vector(&mut self) -> Option<Spanned<[f64; 3]>> {
+        let field = self.label();
         let found = self.required(field)?;
         let found = self.joined(found);
         self.typed(field, found, fields::vector)
     }
 
-    /// A required RGB.
-    pub fn color(&mut self, field: &str) -> Option<Spanned<Rgb>> {
+    /// The next field, a required RGB.
+    pub fn color(&mut self) -> Option<Spanned<Rgb>> {
+        let field = self.label();
+        self.color_labelled(field)
+    }
+
+    /// A required RGB named `field` in messages.
+    fn color_labelled(&mut self, field: &str) -> Option<Spanned<Rgb>> {
         let found = self.required(field)?;
         self.color_from(field, found)
     }
 
-    /// An optional RGB.
-    pub fn optional_color(&mut self, field: &str) -> Option<Spanned<Rgb>> {
+    /// An optional RGB that an optional number `after` follows (`L … [rgb]
+    /// [radius]`): a lone number in its place is reported as a color
+    /// written out of order, with the help to write the color first.
+    pub fn optional_color_before_number(&mut self) -> Option<Spanned<Rgb>> {
+        let field = self.label();
+        let after = self.doc.field(self.asked).map_or("field", |next| next.label);
+        let next = self.peek(0)?;
+        if fields::comma_count(next.text) == 0 && fields::number(next.text).is_ok() {
+            self.next();
+            self.failed = true;
+            self.diagnostics.push(
+                Diagnostic::error(
+                    DiagnosticKind::MalformedColor,
+                    Some(next.span),
+                    format!(
+                        "{} {field} must be `r,g,b`, found the number `{}`",
+                        self.element,
+                        shown(next.text)
+                    ),
+                )
+                .with_help(format!(
+                    "the {after} comes after the color: the line reads `{}` (e.g. `255,255,255 {}`)",
+                    self.syntax(),
+                    shown(next.text)
+                )),
+            );
+            return None;
+        }
         let found = self.next()?;
         self.color_from(field, found)
     }
 
-    /// The RGB starting at `found`, noting a rounded one.
+    /// The RGB starting at `found`.
     fn color_from(&mut self, field: &str, found: Field<'a>) -> Option<Spanned<Rgb>> {
         let found = self.joined(found);
-        let color = self.typed(field, found, fields::color)?;
-        self.rounded_colors.record(color.span, found.text, color.value);
-        Some(Spanned::new(color.value.rgb, color.span))
+        self.typed(field, found, fields::color)
     }
 
-    /// A required Name.
-    pub fn name(&mut self, field: &str) -> Option<Spanned<&'a str>> {
+    /// The next field, a required Name.
+    pub fn name(&mut self) -> Option<Spanned<&'a str>> {
+        let field = self.label();
         let found = self.required(field)?;
         self.typed(field, found, fields::name)
     }
 
-    /// A required Path.
-    pub fn path(&mut self, field: &str) -> Option<Spanned<&'a str>> {
+    /// The next field, a required Path.
+    pub fn path(&mut self) -> Option<Spanned<&'a str>> {
+        let field = self.label();
         let found = self.required(field)?;
         self.typed(field, found, fields::path)
     }
@@ -312,7 +322,7 @@ impl<'a, 'd> LineReader<'a, 'd> {
             .with_help(format!(
                 "the line reads `{}`; reflection, shininess and the like go into a material \
                  (`M name rgb reflection` or `MA name rgb reflection diffuse specular shininess`) whose name follows the color",
-                self.syntax
+                self.syntax()
             )),
         );
         while self.next().is_some() {}
@@ -324,24 +334,23 @@ impl<'a, 'd> LineReader<'a, 'd> {
     pub fn appearance(&mut self, desc: &mut SceneDesc<'a>) -> Option<(Spanned<Rgb>, NameRange)> {
         // The color field is read once when it is a color on its own (the
         // usual line); only a field that is not one is looked at again.
+        let label = self.label();
         let color = match self.fields.clone().next() {
             Some(first) => match fields::color(first.text) {
                 Ok(read) if !self.continues_after_next() => {
                     self.next();
-                    self.rounded_colors.record(first.span, first.text, read);
-                    Some(Spanned::new(read.rgb, first.span))
+                    Some(Spanned::new(read, first.span))
                 }
-                Ok(_) => self.color("color"),
+                Ok(_) => self.color_labelled(label),
                 Err(_) if self.misplaced_color(first) => return None,
-                Err(_) => self.color("color"),
+                Err(_) => self.color_labelled(label),
             },
-            None => self.color("color"),
+            None => self.color_labelled(label),
         };
         let start = desc.object_names.len();
         let mut count = 0u8;
-        const SLOTS: [&str; 3] = ["material", "texture", "second texture"];
         while count < 3 && self.has_more() {
-            let field = SLOTS[usize::from(count)];
+            let field = self.label();
             if let Some(name) = self.next().and_then(|found| self.typed(field, found, fields::name)) {
                 desc.object_names.push(name);
             }
@@ -373,7 +382,7 @@ impl<'a, 'd> LineReader<'a, 'd> {
                     Some(extra.span),
                     format!("{} has an extra field `{}`{more}", self.element, shown(extra.text)),
                 )
-                .with_help(extra_help(self.syntax, extra.text, split)),
+                .with_help(extra_help(&self.syntax(), extra.text, split)),
             );
         }
         !self.failed

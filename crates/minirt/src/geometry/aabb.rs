@@ -55,6 +55,12 @@ impl Aabb {
         self.min.x > self.max.x || self.min.y > self.max.y || self.min.z > self.max.z
     }
 
+    /// The f32 box holding the f64 `bounds`: its corners rounded to f32
+    /// and padded outward ([`Aabb::padded`] covers the rounding).
+    pub fn enclosing(bounds: crate::extent::Bounds) -> Aabb {
+        Aabb::from_corners(bounds.min.as_vec3(), bounds.max.as_vec3()).padded()
+    }
+
     /// The box widened on every side by a few f32 rounding steps of its
     /// largest coordinate, so that points computed in f32 on the shape's
     /// surface still fall inside it.

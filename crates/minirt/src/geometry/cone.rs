@@ -14,11 +14,11 @@
 //! apex (increasing v). The base is [`UvMapping::Planar`]: world-unit
 //! coordinates centered on the base center in its [`tangent_frame`].
 
-use super::cylinder::disc_reach;
 use super::frame::{tangent_frame, turn_fraction};
 use super::plane::{planar_surface, project_onto_plane};
 use super::quadratic::{first_root_in, quadratic_roots};
 use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping};
+use crate::extent;
 use glam::{Vec2, Vec3};
 
 /// Part number of the slanted side.
@@ -142,9 +142,12 @@ impl Cone {
 
     /// Bounding box: the apex and the base disc.
     pub fn bounds(&self) -> Aabb {
-        let base = self.apex + self.axis * self.height;
-        let reach = disc_reach(self.axis, self.radius);
-        Aabb::from_corners(base - reach, base + reach).grown(self.apex).padded()
+        Aabb::enclosing(extent::cone(
+            self.apex.as_dvec3(),
+            self.axis.as_dvec3(),
+            f64::from(self.radius),
+            f64::from(self.height),
+        ))
     }
 }
 

@@ -17,7 +17,7 @@ use super::frame::{tangent_frame, turn_fraction};
 use super::plane::{planar_surface, project_onto_plane};
 use super::quadratic::{first_root_in, quadratic_roots};
 use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping};
-use crate::maths;
+use crate::extent;
 use glam::{Vec2, Vec3};
 
 /// Part number of the curved side.
@@ -145,18 +145,13 @@ impl Cylinder {
 
     /// Bounding box: the union of the two cap discs' boxes.
     pub fn bounds(&self) -> Aabb {
-        let top = self.center + self.axis * self.half_height;
-        let bottom = self.center - self.axis * self.half_height;
-        let reach = disc_reach(self.axis, self.radius);
-        Aabb::from_corners(top - reach, top + reach)
-            .union(Aabb::from_corners(bottom - reach, bottom + reach))
-            .padded()
+        Aabb::enclosing(extent::cylinder(
+            self.center.as_dvec3(),
+            self.axis.as_dvec3(),
+            f64::from(self.radius),
+            2.0 * f64::from(self.half_height),
+        ))
     }
-}
-
-/// Half the extent, per world axis, of a disc of `radius` with unit `normal`.
-pub(crate) fn disc_reach(normal: Vec3, radius: f32) -> Vec3 {
-    maths::powf_vec((Vec3::ONE - normal * normal).max(Vec3::ZERO), 0.5) * radius
 }
 
 #[cfg(test)]

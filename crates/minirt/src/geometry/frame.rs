@@ -11,7 +11,7 @@ const PARALLEL_LIMIT: f32 = 1e-8;
 
 /// The tangent frame `(tangent, bitangent)` of a plane with unit `normal`.
 ///
-/// The rule mirrors the camera's (FORMAT.md section 2): picture a viewer
+/// The rule mirrors the camera's (docs/format.md, "Scene-wide elements", "Objects"): picture a viewer
 /// looking at the surface against its normal (along `−normal`) with world +Y
 /// as "up", or −Z when the normal is parallel to ±Y. The tangent (direction of
 /// increasing u) is that viewer's "right": `tangent = normalize(up × normal)`;

@@ -13,7 +13,7 @@
 
 use super::bvh::{Bvh, Visit, PACKET_SIZE};
 use super::triangle_packet::TrianglePacket;
-use super::{Aabb, Hit, Ray, SurfacePoint, Triangle, TriangleRay, UvMapping};
+use super::{Aabb, Hit, Ray, SurfacePoint, Triangle, TriangleRay};
 use crate::mesh::TriangleMesh;
 use glam::{Vec2, Vec3, Vec4};
 use std::sync::Arc;
@@ -260,6 +260,34 @@ impl Mesh {
         blend.try_normalize().unwrap_or(geometric)
     }
 
+    /// Where secondary rays leave a smooth face from: the hit `point`
+    /// lifted onto the curved surface its vertex normals imply (Hanika,
+    /// "Hacking the shadow terminator", *Ray Tracing Gems II* ch. 4). Each
+    /// corner's tangent plane (through the corner, across its normal turned
+    /// to the side of `side`) takes the point if it lies below that plane,
+    /// and the three projections are blended with the hit's barycentrics, so
+    /// a ray towards a light that the smooth surface would see is not
+    /// blocked by the flat neighbouring face. `point` itself for a flat face
+    /// or one seen from the side its normals do not point to (nothing to lift).
+    pub fn smooth_point(&self, hit: &Hit, point: Vec3, side: Vec3) -> Vec3 {
+        let k = hit.primitive as usize;
+        let Some(normals) = self.data.corner_normals(k) else {
+            return point;
+        };
+        let (u, v) = (hit.extra.x, hit.extra.y);
+        let weights = [1.0 - u - v, u, v];
+        let blend = normals[0] * weights[0] + normals[1] * weights[1] + normals[2] * weights[2];
+        let sign = if blend.dot(side) < 0.0 { -1.0 } else { 1.0 };
+        let corners = self.data.corners(k);
+        let mut lifted = Vec3::ZERO;
+        for ((corner, normal), weight) in corners.into_iter().zip(normals).zip(weights) {
+            let normal = normal * sign;
+            let below = (point - corner).dot(normal).min(0.0);
+            lifted += weight * (point - below * normal);
+        }
+        lifted
+    }
+
     /// Full surface information at `hit`: the `tr` surface, with the face's
     /// `vt` as (u, v) and the tangent frame along their gradient when it has them.
     pub fn surface(&self, hit: &Hit) -> SurfacePoint {
@@ -273,7 +301,6 @@ impl Mesh {
                 surface.tangent = tangent;
                 surface.bitangent = bitangent;
             }
-            surface.mapping = UvMapping::Unit;
         }
         surface
     }

@@ -12,6 +12,7 @@
 
 mod aabb;
 mod accelerator;
+mod area;
 mod bvh;
 pub mod cone;
 pub mod cylinder;
@@ -26,9 +27,11 @@ mod square;
 mod testing;
 mod triangle;
 mod triangle_packet;
+pub mod warp;
 
 pub use aabb::{safe_inverse, Aabb};
 pub use accelerator::{lane_mask, Accelerator, NO_HINT};
+pub use area::{AreaSample, AreaSampler};
 pub use bvh::PACKET_SIZE;
 pub use cone::Cone;
 pub use cylinder::Cylinder;
@@ -84,7 +87,7 @@ pub struct SurfacePoint {
     /// triangles: the normal as written / `(b − a) × (c − a)`); not flipped
     /// towards the ray.
     pub normal: Vec3,
-    /// Texture coordinates as FORMAT.md section 4 prescribes.
+    /// Texture coordinates as docs/textures.md prescribes.
     pub uv: Vec2,
     /// Unit tangent: the direction of increasing u on the surface.
     pub tangent: Vec3,
@@ -99,9 +102,14 @@ pub struct SurfacePoint {
 pub enum UvMapping {
     /// A sphere's longitude/latitude in [0, 1] (`TUC` uses its own checker here).
     Sphere,
-    /// Coordinates in [0, 1] that wrap once around the shape or span it
-    /// (cylinder and cone sides, triangles).
+    /// Coordinates in [0, 1] that wrap once around the shape (cylinder and
+    /// cone sides), image row 0 at v = 0.
     Unit,
+    /// Coordinates in [0, 1] that span the shape (triangles, mesh faces,
+    /// squares), v growing up the image: row 0 at v = 1, so an image reads
+    /// upright on a triangle whose third vertex is above the first (and an
+    /// OBJ model's `vt` as modelling tools write them).
+    UnitUp,
     /// World-unit distances in a tangent plane (planes, squares, cylinder and
     /// cone caps): image textures tile every `scale` units.
     Planar,
@@ -210,6 +218,18 @@ impl Shape {
         match self {
             Shape::Mesh(mesh) => mesh.shading_normal(hit, geometric),
             _ => geometric,
+        }
+    }
+
+    /// Where rays towards lights (and path-mode bounces) leave a hit at
+    /// `point` on the side of `side`: the point on the smooth surface a
+    /// mesh face's vertex normals imply ([`Mesh::smooth_point`]), `point`
+    /// itself on every other shape and on flat faces.
+    #[inline]
+    pub fn smooth_point(&self, hit: &Hit, point: Vec3, side: Vec3) -> Vec3 {
+        match self {
+            Shape::Mesh(mesh) => mesh.smooth_point(hit, point, side),
+            _ => point,
         }
     }
 

@@ -8,6 +8,7 @@
 
 use super::quadratic::{first_root_in, quadratic_roots};
 use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping, PACKET_SIZE};
+use crate::extent;
 use crate::maths;
 use glam::{Vec2, Vec3, Vec4};
 use std::f32::consts::PI;
@@ -108,7 +109,7 @@ impl Sphere {
 
     /// Bounding box.
     pub fn bounds(&self) -> Aabb {
-        Aabb::from_corners(self.center - self.radius, self.center + self.radius).padded()
+        Aabb::enclosing(extent::sphere(self.center.as_dvec3(), f64::from(self.radius)))
     }
 }
 

@@ -2,13 +2,15 @@
 //! plane within `side / 2` of `center` along both directions of its
 //! [`tangent_frame`]. Two-sided; the normal is kept as written.
 //!
-//! Mapping ([`UvMapping::Planar`]): `u = (P − center)·tangent`,
-//! `v = (P − center)·bitangent`, world units in `[−side/2, side/2]`.
+//! Mapping ([`UvMapping::UnitUp`]): `u = ½ + (P − center)·tangent / side`,
+//! `v = ½ + (P − center)·bitangent / side`, both in `[0, 1]` across the
+//! square, so an image covers it once, row 0 at its `+bitangent` edge.
 
 use super::frame::tangent_frame;
 use super::plane::{planar_surface, plane_distance, project_onto_plane};
-use super::{Aabb, Hit, Ray, SurfacePoint};
-use glam::Vec3;
+use super::{Aabb, Hit, Ray, SurfacePoint, UvMapping};
+use crate::extent;
+use glam::{Vec2, Vec3};
 
 /// A square in f32.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -19,6 +21,8 @@ pub struct Square {
     pub normal: Vec3,
     /// Half the edge length.
     pub half_side: f32,
+    /// Its edges' directions, [`tangent_frame`] of the normal (worked out once).
+    pub edges: (Vec3, Vec3),
 }
 
 impl Square {
@@ -28,6 +32,7 @@ impl Square {
             center,
             normal,
             half_side: side * 0.5,
+            edges: tangent_frame(normal),
         }
     }
 
@@ -35,14 +40,18 @@ impl Square {
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<f32> {
         let t = plane_distance(self.center, self.normal, ray).filter(|&t| t > t_min && t < t_max)?;
         let local = ray.at(t) - self.center;
-        let (tangent, bitangent) = tangent_frame(self.normal);
+        let (tangent, bitangent) = self.edges;
         let inside = local.dot(tangent).abs() <= self.half_side && local.dot(bitangent).abs() <= self.half_side;
         inside.then_some(t)
     }
 
     /// Surface information at `hit`.
     pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
-        planar_surface(ray.at(hit.t), self.center, self.normal)
+        let mut surface = planar_surface(ray.at(hit.t), self.center, self.normal);
+        let side = 2.0 * self.half_side;
+        surface.uv = surface.uv / side + Vec2::splat(0.5);
+        surface.mapping = UvMapping::UnitUp;
+        surface
     }
 
     /// The point and normal of [`Square::surface`], without the rest.
@@ -53,9 +62,11 @@ impl Square {
 
     /// Bounding box.
     pub fn bounds(&self) -> Aabb {
-        let (tangent, bitangent) = tangent_frame(self.normal);
-        let reach = (tangent.abs() + bitangent.abs()) * self.half_side;
-        Aabb::from_corners(self.center - reach, self.center + reach).padded()
+        Aabb::enclosing(extent::square(
+            self.center.as_dvec3(),
+            self.normal.as_dvec3(),
+            2.0 * f64::from(self.half_side),
+        ))
     }
 }
 
@@ -97,9 +108,32 @@ mod tests {
             },
         );
         assert_near(surface.normal, Vec3::Y, 0.0);
-        assert_close(surface.uv.x, 0.2, 1e-5);
-        assert_close(surface.uv.y, 0.5, 1e-5);
+        // 0.2 along T = +X and 0.5 along B = −Z from the center, on a side of 2.
+        assert_close(surface.uv.x, 0.6, 1e-5);
+        assert_close(surface.uv.y, 0.75, 1e-5);
+        assert_eq!(surface.mapping, UvMapping::UnitUp);
         assert!(s.bounds().contains(surface.point));
+    }
+
+    #[test]
+    fn uv_span_zero_to_one_across_the_square() {
+        let s = floor_tile();
+        let (tangent, bitangent) = tangent_frame(s.normal);
+        for (x, y) in [(-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0), (0.0, 0.0)] {
+            let target = s.center + (tangent * x + bitangent * y) * 0.999;
+            let r = ray((target + Vec3::Y).to_array(), [0.0, -1.0, 0.0]);
+            let t = s.intersect(&r, 0.0, f32::INFINITY).expect("inside");
+            let hit = Hit {
+                t,
+                shape: 0,
+                primitive: 0,
+                part: 0,
+                extra: Vec2::ZERO,
+            };
+            let uv = s.surface(&r, &hit).uv;
+            assert_close(uv.x, 0.5 + 0.4995 * x, 1e-4);
+            assert_close(uv.y, 0.5 + 0.4995 * y, 1e-4);
+        }
     }
 
     #[test]

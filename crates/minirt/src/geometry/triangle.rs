@@ -4,8 +4,9 @@
 //! functions, so a ray through a shared edge or vertex of a mesh hits at
 //! least one of the triangles (no cracks).
 //!
-//! Mapping ([`UvMapping::Unit`]): `u` is the barycentric weight of vertex 2
-//! (`b`), `v` that of vertex 3 (`c`), so `P = a + u·(b − a) + v·(c − a)`.
+//! Mapping ([`UvMapping::UnitUp`]): `u` is the barycentric weight of vertex 2
+//! (`b`), `v` that of vertex 3 (`c`), so `P = a + u·(b − a) + v·(c − a)`;
+//! image row 0 is at `v = 1`, the third vertex.
 //! The outward normal is `normalize((b − a) × (c − a))`; the tangent is the
 //! direction of `b − a` (dP/du) and the bitangent that of `c − a` (dP/dv),
 //! which are in the plane but not orthogonal in general.
@@ -162,7 +163,7 @@ impl Triangle {
             uv: hit.extra,
             tangent: (b - a).normalize(),
             bitangent: (c - a).normalize(),
-            mapping: UvMapping::Unit,
+            mapping: UvMapping::UnitUp,
         }
     }
 
@@ -264,7 +265,7 @@ mod tests {
         assert_near(s.point, Vec3::new(0.5, 1.0, 0.0), 1e-6);
         assert_near(s.tangent, Vec3::X, 1e-6);
         assert_near(s.bitangent, Vec3::Y, 1e-6);
-        assert_eq!(s.mapping, UvMapping::Unit);
+        assert_eq!(s.mapping, UvMapping::UnitUp);
         assert!(tri.bounds().contains(s.point));
     }
 

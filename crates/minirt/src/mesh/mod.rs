@@ -19,9 +19,11 @@
 
 pub mod obj;
 mod obj_chunks;
+mod obj_read;
 mod placement;
 
-pub use obj::{read_obj, ObjError, ObjModel, MAX_OBJ_TRIANGLES, MAX_OBJ_VERTICES};
+pub use obj::{ObjError, ObjModel, MAX_OBJ_TRIANGLES, MAX_OBJ_VERTICES};
+pub use obj_read::read_obj;
 pub use placement::Placement;
 
 use glam::{DVec3, Vec2, Vec3};

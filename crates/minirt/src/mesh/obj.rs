@@ -4,7 +4,7 @@
 //! `o`, `g`, `s`, `usemtl`, `mtllib` and comments are accepted and ignored.
 //!
 //! Written here rather than with the `tobj` crate: its errors carry no line
-//! or column (`LoadError::PositionParseError` and the like), and FORMAT.md
+//! or column (`LoadError::PositionParseError` and the like), and docs/format.md
 //! asks for `FILE.obj:LINE:COL`. The reader stops at the first malformed
 //! line and says where and what ([`ObjError`]); it never panics, and a file
 //! of garbage is refused at its first line.
@@ -54,17 +54,6 @@ pub struct ObjError {
     pub message: String,
     /// A likely fix.
     pub help: Option<String>,
-}
-
-/// Reads the OBJ model in `bytes`: a well-formed model in chunks on all
-/// threads ([`super::obj_chunks`]), anything else (or a model that turns out
-/// to have a fault) line by line, which says where and what.
-pub fn read_obj(bytes: &[u8]) -> Result<ObjModel, ObjError> {
-    let limits = Limits::default();
-    match super::obj_chunks::read_well_formed(bytes, limits) {
-        Some(model) => Ok(model),
-        None => read_obj_within(bytes, limits),
-    }
 }
 
 /// How much a model may hold.
@@ -489,6 +478,7 @@ fn check_count(keyword: Field<'_>, count: usize, limit: usize, what: &str) -> Re
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::mesh::read_obj;
 
     fn read(text: &str) -> Result<ObjModel, ObjError> {
         read_obj(text.as_bytes())

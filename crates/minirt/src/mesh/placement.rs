@@ -1,4 +1,4 @@
-//! Where a `mesh` line puts its model (FORMAT.md §2): each vertex v becomes
+//! Where a `mesh` line puts its model (docs/format.md, "Scene-wide elements", "Objects"): each vertex v becomes
 //! `position + scale · Rot(v)`, Rot being the smallest rotation taking +Y
 //! to the orientation. Worked out in f64, rounded to f32 once per vertex.
 

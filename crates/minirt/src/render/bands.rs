@@ -9,12 +9,12 @@
 
 use crate::render::film::Film;
 use crate::render::kernel::TileRect;
-use crate::render::pool::{Pool, Threads};
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
 use crate::render::settings::RenderSettings;
 use crate::render::stats::RenderStats;
 use crate::render::tiles::{render_region_on, TILE_SIZE};
+use crate::threads::{Pool, Threads};
 
 /// Pixels per band, about: 3 MB of f32 film, and enough 32×32 tiles for
 /// every thread (a band is at least one row of tiles).

@@ -1,14 +1,20 @@
-//! The pinhole camera of FORMAT.md section 2: right-handed, looking along its
+//! The camera of docs/format.md ("Scene-wide elements", "Objects"): right-handed, looking along its
 //! direction, "up" = world +Y projected onto the image plane (world +Z when
 //! the direction is parallel to ±Y), "right" = direction × up, horizontal
-//! field of view. Pixel (x, y) has y growing downwards.
+//! field of view. Pixel (x, y) has y growing downwards. A pinhole, or with
+//! a `DOF` line a thin lens (docs/format.md, "Depth of field"; Mitsuba's `thinlens`): each ray
+//! starts at a point of a disc of the aperture radius around the camera
+//! position, across its direction, and passes through the point the
+//! pinhole ray reaches on the plane in focus (at the focus distance along
+//! the direction).
 
-use crate::geometry::Ray;
+use crate::geometry::{warp, Ray};
 use crate::maths;
-use crate::render::sampler::SamplePattern;
+use crate::render::sampler::{lens_offset, SamplePattern};
 use crate::render::settings::RenderSettings;
-use crate::scene::Camera;
-use glam::{DVec3, Vec3};
+pub use crate::scene::right_and_up;
+use crate::scene::{Camera, DepthOfField};
+use glam::Vec3;
 
 /// An orthonormal camera frame plus the image-plane scale, in f32.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -23,11 +29,29 @@ pub struct CameraBasis {
     pub up: Vec3,
     /// tan(horizontal FOV / 2): half the image plane's width at distance 1.
     pub half_width: f32,
+    /// The thin lens, if the scene has one.
+    pub lens: Option<Lens>,
+}
+
+/// A thin lens in f32.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lens {
+    /// Radius of the aperture disc (> 0).
+    pub aperture_radius: f32,
+    /// Distance of the plane in focus along the viewing direction.
+    pub focus_distance: f32,
 }
 
 impl CameraBasis {
-    /// The frame of a resolved camera (its direction is already unit length).
+    /// The frame of a resolved camera (its direction is already unit
+    /// length), a pinhole.
     pub fn new(camera: &Camera) -> CameraBasis {
+        CameraBasis::with_lens(camera, None)
+    }
+
+    /// The frame of `camera` seen through the lens of `depth_of_field` (a
+    /// pinhole when it has none, or a radius of 0).
+    pub fn with_lens(camera: &Camera, depth_of_field: Option<DepthOfField>) -> CameraBasis {
         let forward = camera.direction.normalize();
         let (right, up) = right_and_up(forward);
         CameraBasis {
@@ -36,6 +60,12 @@ impl CameraBasis {
             right: right.as_vec3(),
             up: up.as_vec3(),
             half_width: maths::tan(camera.fov_degrees.to_radians() * 0.5) as f32,
+            lens: depth_of_field
+                .filter(|lens| lens.aperture_radius > 0.0)
+                .map(|lens| Lens {
+                    aperture_radius: lens.aperture_radius as f32,
+                    focus_distance: lens.focus_distance as f32,
+                }),
         }
     }
 
@@ -50,6 +80,27 @@ impl CameraBasis {
         Ray {
             origin: self.origin,
             direction,
+        }
+    }
+
+    /// The ray through image point (`px`, `py`) (as [`CameraBasis::ray`])
+    /// from the lens point that `lens` ∈ [0, 1)² picks (uniform over the
+    /// aperture disc); the pinhole ray without a lens.
+    pub fn ray_through_lens(&self, px: f32, py: f32, width: u32, height: u32, lens: (f32, f32)) -> Ray {
+        let pinhole = self.ray(px, py, width, height);
+        let Some(Lens {
+            aperture_radius,
+            focus_distance,
+        }) = self.lens
+        else {
+            return pinhole;
+        };
+        let on_lens = warp::concentric_disc(lens) * aperture_radius;
+        let origin = self.origin + self.right * on_lens.x + self.up * on_lens.y;
+        let in_focus = pinhole.at(focus_distance / pinhole.direction.dot(self.forward));
+        Ray {
+            origin,
+            direction: (in_focus - origin).normalize(),
         }
     }
 }
@@ -67,32 +118,18 @@ pub fn camera_ray(
     index: u32,
 ) -> Ray {
     let (offset_x, offset_y) = pattern.offset(x, y, index);
-    camera.ray(
-        x as f32 + offset_x,
-        y as f32 + offset_y,
-        settings.width,
-        settings.height,
-    )
-}
-
-/// The image's (right, up) for a unit viewing direction: up is world +Y made
-/// perpendicular to the direction, or world +Z when the direction is parallel
-/// to ±Y; right = direction × up.
-pub fn right_and_up(forward: DVec3) -> (DVec3, DVec3) {
-    let world_up = if forward.cross(DVec3::Y).length_squared() < 1e-12 {
-        DVec3::Z
-    } else {
-        DVec3::Y
-    };
-    let up = (world_up - forward * world_up.dot(forward)).normalize();
-    let right = forward.cross(up);
-    (right, up)
+    let (px, py) = (x as f32 + offset_x, y as f32 + offset_y);
+    match camera.lens {
+        None => camera.ray(px, py, settings.width, settings.height),
+        Some(_) => camera.ray_through_lens(px, py, settings.width, settings.height, lens_offset(x, y, index)),
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::diagnostic::Span;
+    use glam::DVec3;
 
     fn close(a: DVec3, b: DVec3) -> bool {
         (a - b).length() < 1e-9

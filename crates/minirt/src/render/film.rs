@@ -1,7 +1,46 @@
 //! The render result: a linear, unclamped f32 RGB buffer, and its conversion
-//! to 8-bit RGB (clamp to [0, 1], scale by 255, round to nearest).
+//! to 8-bit RGB (clamp to [0, 1], encode — as they are in classic mode,
+//! sRGB in path mode — scale by 255, round to nearest).
 
+use crate::maths;
 use glam::Vec3;
+
+/// How a film's linear values become 8-bit ones.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Encoding {
+    /// As they are: value × 255 (classic mode, as miniRT does).
+    #[default]
+    Linear,
+    /// The sRGB transfer function of IEC 61966-2-1 (path mode).
+    Srgb,
+}
+
+impl Encoding {
+    /// One linear channel value to a byte: clamp to [0, 1], encode, ×255,
+    /// round to nearest (NaN becomes 0).
+    pub fn to_u8(self, value: f32) -> u8 {
+        match self {
+            Encoding::Linear => channel_to_u8(value),
+            Encoding::Srgb => channel_to_u8(srgb_encode(value)),
+        }
+    }
+}
+
+/// The sRGB encoding of a linear value in [0, 1] (values outside are
+/// clamped; NaN stays NaN): 12.92·x below 0.0031308, else
+/// 1.055·x^(1/2.4) − 0.055. `powf` is [`maths::powf`], so every target
+/// gives the same bytes.
+pub fn srgb_encode(value: f32) -> f32 {
+    if value.is_nan() {
+        return value;
+    }
+    let x = value.clamp(0.0, 1.0);
+    if x <= 0.003_130_8 {
+        12.92 * x
+    } else {
+        1.055 * maths::powf(x, 1.0 / 2.4) - 0.055
+    }
+}
 
 /// A rendered image: linear RGB, unclamped, row-major with row 0 at the top.
 #[derive(Debug, Clone, PartialEq)]
@@ -12,16 +51,25 @@ pub struct Film {
     pub height: u32,
     /// `width * height` pixels, row-major, row 0 at the top.
     pub pixels: Vec<Vec3>,
+    /// How [`Film::to_rgb8`] turns them into bytes.
+    pub encoding: Encoding,
 }
 
 impl Film {
-    /// A black film of the given size.
+    /// A black film of the given size, linear encoding.
     pub fn new(width: u32, height: u32) -> Film {
         Film {
             width,
             height,
             pixels: vec![Vec3::ZERO; width as usize * height as usize],
+            encoding: Encoding::Linear,
         }
+    }
+
+    /// This film, turned into bytes by `encoding`.
+    pub fn encoded(mut self, encoding: Encoding) -> Film {
+        self.encoding = encoding;
+        self
     }
 
     /// The picture of running sums (row-major, `width × height`): each
@@ -33,6 +81,7 @@ impl Film {
             width,
             height,
             pixels: sums.iter().map(|&sum| average(sum, samples)).collect(),
+            encoding: Encoding::Linear,
         }
     }
 
@@ -42,12 +91,14 @@ impl Film {
     }
 
     /// Interleaved 8-bit RGB bytes, row-major: each channel clamped to
-    /// [0, 1], times 255, rounded to nearest (NaN becomes 0).
+    /// [0, 1], encoded by [`Film::encoding`], times 255, rounded to nearest
+    /// (NaN becomes 0).
     pub fn to_rgb8(&self) -> Vec<u8> {
+        let encoding = self.encoding;
         self.pixels
             .iter()
             .flat_map(|pixel| pixel.to_array())
-            .map(channel_to_u8)
+            .map(|value| encoding.to_u8(value))
             .collect()
     }
 }
@@ -79,6 +130,27 @@ mod tests {
         assert_eq!(channel_to_u8(0.4 / 255.0), 0);
         assert_eq!(channel_to_u8(0.6 / 255.0), 1);
         assert_eq!(channel_to_u8(f32::NAN), 0);
+    }
+
+    #[test]
+    fn srgb_follows_the_standard_s_two_pieces() {
+        assert_eq!(Encoding::Srgb.to_u8(0.0), 0);
+        assert_eq!(Encoding::Srgb.to_u8(1.0), 255);
+        assert_eq!(Encoding::Srgb.to_u8(2.0), 255);
+        assert_eq!(Encoding::Srgb.to_u8(f32::NAN), 0);
+        // Linear 0.5 is sRGB 0.7354 → 188; 0.2159 is sRGB 128/255; 0.002 is 12.92 · 0.002 → 7.
+        assert_eq!(Encoding::Srgb.to_u8(0.5), 188);
+        assert_eq!(Encoding::Srgb.to_u8(0.215_861), 128);
+        assert_eq!(Encoding::Srgb.to_u8(0.214_041), 127);
+        assert_eq!(Encoding::Srgb.to_u8(0.002), 7);
+        // Every byte is reached, in order.
+        let bytes: Vec<u8> = (0..=4096).map(|i| Encoding::Srgb.to_u8(i as f32 / 4096.0)).collect();
+        assert!(bytes.windows(2).all(|pair| pair[0] <= pair[1]));
+        let mut seen = [false; 256];
+        for byte in (0..=65536).map(|i| Encoding::Srgb.to_u8(i as f32 / 65536.0)) {
+            seen[byte as usize] = true;
+        }
+        assert!(seen.iter().all(|&s| s));
     }
 
     #[test]

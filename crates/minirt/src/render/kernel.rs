@@ -2,13 +2,19 @@
 //!
 //! [`render_block`] renders a rectangle of the full image for a range of
 //! sample indices, adding each sample's linear color to the rectangle's
-//! running sums in index order. Inside the rectangle pixels go in 2×2 blocks
+//! running sums in index order. In classic mode pixels go in 2×2 blocks
 //! whose camera rays, for each sample index, are cast as one four-ray packet
-//! through the BVH; their shadow rays towards each light are packets too
-//! (`shade_packet`); mirror rays are single. A packet answers each ray
+//! through the BVH; their shadow rays towards each light and the mirror
+//! rays of their reflective lanes are packets too (`shade_packet`). A packet answers each ray
 //! exactly as a single ray would, so a pixel's color is a pure function of
 //! (scene, settings, x, y, sample index) and the sums do not depend on how
 //! the image was cut into rectangles, on the sample ranges, or on threads.
+//!
+//! Two integrators share it, chosen by the settings' mode: classic (the
+//! packets above, docs/format.md "Lighting") and path (`path::integrator`, pixel by
+//! pixel and sample by sample, docs/format.md ("Path mode")); both add each pixel's
+//! samples in index order, so every scheduler gives the same bytes in
+//! both modes.
 //!
 //! Schedulers over it: tiles over a thread pool (`tiles`), one sample index
 //! per pass over the whole image (`progressive`, the viewer), regions (a
@@ -17,11 +23,13 @@
 use crate::geometry::lane_mask;
 use crate::render::camera::camera_ray;
 use crate::render::context::TraceContext;
+use crate::render::path;
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
 use crate::render::sampler::SamplePattern;
 use crate::render::settings::RenderSettings;
 use crate::render::shade_packet::shade_packet;
+use crate::scene::RenderMode;
 use glam::Vec3;
 use std::ops::Range;
 
@@ -112,6 +120,21 @@ pub fn render_block(
         pattern,
     } = job;
     debug_assert_eq!(sums.len() as u64, rect.pixel_count());
+    if settings.mode == RenderMode::Path {
+        for y in 0..rect.height {
+            if progress.is_some_and(|progress| progress.is_cancelled()) {
+                return Err(Cancelled);
+            }
+            for x in 0..rect.width {
+                let sum = &mut sums[(y * rect.width + x) as usize];
+                for index in samples.clone() {
+                    *sum += path::integrator::pixel_sample(prepared, settings, rect.x + x, rect.y + y, index, context);
+                    context.stats.camera_rays += 1;
+                }
+            }
+        }
+        return Ok(());
+    }
     for top in (0..rect.height).step_by(2) {
         if progress.is_some_and(|progress| progress.is_cancelled()) {
             return Err(Cancelled);

@@ -34,14 +34,6 @@ impl Lanes {
         }
     }
 
-    fn splat(vector: Vec3) -> Lanes {
-        Lanes {
-            x: Vec4::splat(vector.x),
-            y: Vec4::splat(vector.y),
-            z: Vec4::splat(vector.z),
-        }
-    }
-
     /// The four vectors, lane by lane.
     fn vectors(&self) -> [Vec3; PACKET_SIZE] {
         let (x, y, z) = (self.x.to_array(), self.y.to_array(), self.z.to_array());
@@ -96,8 +88,10 @@ impl Lanes {
 pub(super) struct SurfaceLanes {
     /// The lanes with a surface.
     present: u32,
+    /// The hit points, lane by lane (where lights are aimed from).
+    points: [Vec3; PACKET_SIZE],
     point: Lanes,
-    geometric_normal: Lanes,
+    smooth_normal: Lanes,
     origin: Lanes,
     normal: Lanes,
     base_color: Lanes,
@@ -126,11 +120,13 @@ impl SurfaceLanes {
                 shininess: 0.0,
             },
         });
+        let points = std::array::from_fn(|lane| surfaces[lane].as_ref().map_or(Vec3::ZERO, |surface| surface.point));
         SurfaceLanes {
             present: lane_mask(surfaces.each_ref().map(Option::is_some)),
-            point: field(|surface| surface.point),
-            geometric_normal: field(|surface| surface.geometric_normal),
-            origin: field(|surface| surface.origin),
+            points,
+            point: Lanes::gather(points),
+            smooth_normal: field(|surface| surface.smooth_normal),
+            origin: field(|surface| surface.shadow_origin),
             normal: field(|surface| surface.normal),
             base_color: field(|surface| surface.base_color),
             view: field(|surface| surface.view),
@@ -156,16 +152,16 @@ pub(super) struct LightLanes {
 }
 
 impl LightLanes {
-    /// The shadow rays towards `light` from `surfaces`, as
-    /// [`SurfaceHit::shadow_ray`] gives each of them.
-    pub fn new(surfaces: &SurfaceLanes, light: &Light) -> LightLanes {
-        let Light::Point(light) = light;
-        let position = Lanes::splat(light.position);
+    /// The shadow rays towards `light` (the scene's light `light_index`)
+    /// from `surfaces`, as [`SurfaceHit::shadow_ray`] gives each of them.
+    pub fn new(surfaces: &SurfaceLanes, light: &Light, light_index: usize) -> LightLanes {
+        let targets = surfaces.points.map(|point| light.target(point, light_index));
+        let position = Lanes::gather(targets);
         // Seen from the point: the direction that shades, and which side it is on.
         let to_light = position.minus(&surfaces.point);
         let distance = to_light.length();
         let direction = to_light.divided_by(distance);
-        let facing = surfaces.geometric_normal.dot(&direction);
+        let facing = surfaces.smooth_normal.dot(&direction);
         let seen = !distance.cmple(Vec4::ZERO) & !facing.cmple(Vec4::ZERO);
         let cast = seen.bitmask() & surfaces.present;
         // From the ray's start: where the shadow ray goes, and how far.
@@ -181,7 +177,7 @@ impl LightLanes {
             } else {
                 (
                     directions_from_origin[lane],
-                    shadow_ray_limit(distances_from_origin[lane], light.position),
+                    shadow_ray_limit(distances_from_origin[lane], targets[lane]),
                 )
             };
             (
@@ -207,7 +203,7 @@ impl LightLanes {
             distances: shadows.map(|(_, distance)| distance),
             cast,
             direction,
-            radiance: light.radiance,
+            radiance: light.radiance(),
         }
     }
 

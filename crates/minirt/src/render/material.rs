@@ -1,7 +1,7 @@
 //! Surface reflection models, behind one seam: a closed [`Material`] enum
 //! whose variants each answer [`Material::light`] — what one unshadowed
-//! light adds at a surface point. Today's only model is Phong (FORMAT.md
-//! section 4, `M`/`MA` and the defaults); another model would be a new
+//! light adds at a surface point. Today's only model is Phong (docs/format.md,
+//! "Lighting": `M`/`MA` and the defaults); another model would be a new
 //! variant with its own `light`. Mirror reflection is not part of it: it is
 //! the same mix for every model (`SurfaceLook::reflection`).
 
@@ -15,7 +15,7 @@ pub enum Material {
     Phong(Phong),
 }
 
-/// The Phong parameters of FORMAT.md section 4.
+/// The Phong parameters of docs/textures.md.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Phong {
     /// Diffuse weight kd.

@@ -15,7 +15,7 @@ pub mod kernel;
 pub mod light;
 mod light_lanes;
 pub mod material;
-pub(crate) mod pool;
+pub mod path;
 pub mod prepared;
 pub mod progress;
 pub mod progressive;

@@ -6,14 +6,15 @@
 use crate::geometry::{Accelerator, Cone, Cylinder, Mesh, Plane, Shape, Sphere, Square};
 use crate::mesh::TriangleMesh;
 use crate::render::camera::CameraBasis;
-use crate::render::light::{Light, PointLight};
+use crate::render::light::{Light, PointLight, SphereLight};
 use crate::render::material::{Material, Phong};
+use crate::render::path::PathScene;
 use crate::render::texturing::Texturing;
-use crate::scene::{self, BumpId, Object, Scene, TextureId};
+use crate::scene::{self, BumpId, DepthOfField, Object, Scene, TextureId};
 use glam::{DVec3, Vec3};
 use std::sync::Arc;
 
-/// How one object's surface is shaded (FORMAT.md section 4), in f32.
+/// How one object's surface is shaded (docs/format.md, "Lighting"), in f32.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SurfaceLook {
     /// Base color K when there is no color texture: the material's RGB, else the object's.
@@ -26,6 +27,15 @@ pub struct SurfaceLook {
     pub texture: Option<TextureId>,
     /// Bump map tilting the shading normal.
     pub bump: Option<BumpId>,
+    /// A `mat`'s transmission t and ior (classic mode adds a refracted
+    /// ray of weight t); t = 0 for `M`, `MA` and no material.
+    pub transmission: f32,
+    /// The index of refraction of the transmitted part.
+    pub ior: f32,
+    /// A `mat`'s emitted radiance e · rgb / 255 (classic mode adds it unlit).
+    pub emission: Vec3,
+    /// How path mode scatters light here.
+    pub scattering: Scattering,
 }
 
 impl SurfaceLook {
@@ -49,6 +59,29 @@ impl SurfaceLook {
                 scene::Material::DEFAULT_SHININESS,
             ),
         };
+        let physical = material.and_then(|material| material.physical);
+        let (transmission, ior, emission) = match physical {
+            Some(physical) => (
+                physical.transmission as f32,
+                physical.ior as f32,
+                physical.emission_color.to_unit() * physical.emission_strength as f32,
+            ),
+            None => (0.0, 1.0, Vec3::ZERO),
+        };
+        let scattering = match physical {
+            Some(physical) => Scattering::Physical {
+                metallic: physical.metallic as f32,
+                roughness: physical.roughness as f32,
+                ior: physical.ior as f32,
+                transmission: physical.transmission as f32,
+            },
+            None => Scattering::Classic {
+                reflection: reflection as f32,
+                diffuse: diffuse as f32,
+                specular: specular as f32,
+                alpha: (2.0 / (shininess + 2.0)).sqrt() as f32,
+            },
+        };
         SurfaceLook {
             color: color.to_unit(),
             material: Material::Phong(Phong {
@@ -59,15 +92,59 @@ impl SurfaceLook {
             reflection: reflection as f32,
             texture: object.texture,
             bump: object.bump,
+            transmission,
+            ior,
+            emission,
+            scattering,
         }
     }
 }
 
-/// The render light of a scene light: position in f32, intensity folded into its color.
+/// How a surface scatters light in path mode (docs/format.md, "Path mode"): the
+/// parameters its blend of lobes is built from at each hit
+/// (`render::path::bsdf`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Scattering {
+    /// A classic material (`M`, `MA`, none): a white mirror of weight r, a
+    /// white glossy metal of weight (1 − r)·ks and roughness α, diffuse of
+    /// weight (1 − r)·(1 − ks) and reflectance kd·K.
+    Classic {
+        /// r.
+        reflection: f32,
+        /// kd.
+        diffuse: f32,
+        /// ks.
+        specular: f32,
+        /// √(2 / (n + 2)), the GGX roughness matching Phong's exponent n.
+        alpha: f32,
+    },
+    /// A `mat`: glass (t), metal ((1 − t)·m), plastic ((1 − t)·(1 − m)).
+    Physical {
+        /// m.
+        metallic: f32,
+        /// ρ (α = ρ²; smooth at 0).
+        roughness: f32,
+        /// η.
+        ior: f32,
+        /// t.
+        transmission: f32,
+    },
+}
+
+/// The classic render light of a scene light: position in f32, intensity
+/// folded into its color; a sphere light when it has a radius.
 fn light_of(light: &scene::Light) -> Light {
+    let radiance = light.color.to_unit() * light.intensity as f32;
+    if light.radius > 0.0 {
+        return Light::Sphere(SphereLight {
+            center: light.position.as_vec3(),
+            radius: light.radius as f32,
+            radiance,
+        });
+    }
     Light::Point(PointLight {
         position: light.position.as_vec3(),
-        radiance: light.color.to_unit() * light.intensity as f32,
+        radiance,
     })
 }
 
@@ -129,6 +206,10 @@ pub struct PreparedScene {
     pub(crate) camera: CameraBasis,
     /// Color textures and bump maps.
     pub(crate) texturing: Texturing,
+    /// The thin lens the camera frame is seen through.
+    depth_of_field: Option<DepthOfField>,
+    /// Path mode's lights and tables.
+    pub(crate) path: PathScene,
 }
 
 impl PreparedScene {
@@ -139,19 +220,22 @@ impl PreparedScene {
             .iter()
             .map(|object| shape_of(&object.shape, &scene.meshes))
             .collect();
-        let looks = scene
+        let looks: Vec<SurfaceLook> = scene
             .objects
             .iter()
             .map(|object| SurfaceLook::of(object, &scene.materials))
             .collect();
         let lights = scene.lights.iter().map(light_of).collect();
+        let path = PathScene::new(scene, &shapes, &looks);
         PreparedScene {
             accelerator: Accelerator::new(shapes),
             looks,
             lights,
             ambient: scene.ambient.color.to_unit() * scene.ambient.ratio as f32,
-            camera: CameraBasis::new(scene.camera()),
+            camera: CameraBasis::with_lens(scene.camera(), scene.depth_of_field),
             texturing: Texturing::new(scene),
+            depth_of_field: scene.depth_of_field,
+            path,
         }
     }
 
@@ -168,7 +252,7 @@ impl PreparedScene {
     /// Replaces the camera frame (for the viewer's moves): the same as
     /// preparing the scene again with `camera` active, without rebuilding the rest.
     pub fn set_camera(&mut self, camera: &crate::scene::Camera) {
-        self.camera = CameraBasis::new(camera);
+        self.camera = CameraBasis::with_lens(camera, self.depth_of_field);
     }
 
     /// The number of objects.

@@ -7,14 +7,15 @@
 //! `settings.samples` passes are in, [`Accumulator::film`] is bit-identical
 //! to the batch picture.
 
-use crate::render::film::Film;
+use crate::render::context::TraceContext;
+use crate::render::film::{Encoding, Film};
 use crate::render::kernel::{render_block, RenderJob, TileRect};
-use crate::render::pool::{map_blocks, Threads};
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
 use crate::render::settings::RenderSettings;
 use crate::render::stats::RenderStats;
 use crate::render::tiles::tiles;
+use crate::threads::{map_blocks, Threads};
 use glam::Vec3;
 
 /// Running per-pixel sums of the first `samples_done` samples of an image.
@@ -24,6 +25,8 @@ pub struct Accumulator {
     height: u32,
     sums: Vec<Vec3>,
     samples_done: u32,
+    /// The encoding of the settings of the passes (the film's).
+    encoding: Encoding,
 }
 
 impl Accumulator {
@@ -34,6 +37,7 @@ impl Accumulator {
             height,
             sums: vec![Vec3::ZERO; width as usize * height as usize],
             samples_done: 0,
+            encoding: Encoding::Linear,
         }
     }
 
@@ -64,7 +68,7 @@ impl Accumulator {
         let index = self.samples_done;
         let job = RenderJob::new(prepared, settings);
         let tiles = tiles(TileRect::whole(self.width, self.height));
-        let passes = map_blocks(Threads::Current, &tiles, |context, rect| {
+        let passes = map_blocks(Threads::Current, &tiles, TraceContext::new, |context, rect| {
             if progress.is_cancelled() {
                 return None;
             }
@@ -91,12 +95,13 @@ impl Accumulator {
             }
         }
         self.samples_done += 1;
+        self.encoding = settings.encoding();
         Ok(stats)
     }
 
     /// The picture so far: each pixel's sum divided by `samples_done`
-    /// (black before the first pass).
+    /// (black before the first pass), encoded as the passes' settings say.
     pub fn film(&self) -> Film {
-        Film::from_sums(self.width, self.height, &self.sums, self.samples_done)
+        Film::from_sums(self.width, self.height, &self.sums, self.samples_done).encoded(self.encoding)
     }
 }

@@ -62,6 +62,14 @@ pub fn sample_offset(x: u32, y: u32, index: u32, samples: u32, grid: (u32, u32))
     (offset_x.min(ONE_BELOW), offset_y.min(ONE_BELOW))
 }
 
+/// The lens point of sample `index` of pixel (`x`, `y`) with depth of
+/// field in classic mode: uniform in [0, 1)², one per anti-aliasing sample
+/// (its own hash of the pixel and sample, apart from the pixel offset's).
+pub fn lens_offset(x: u32, y: u32, index: u32) -> (f32, f32) {
+    let bits = mix64(hash_pixel_sample(x, y, index) ^ 0x2545_F491_4F6C_DD1D);
+    (unit_float((bits >> 32) as u32), unit_float(bits as u32))
+}
+
 /// The largest f32 below 1.
 const ONE_BELOW: f32 = 1.0 - f32::EPSILON / 2.0;
 

@@ -1,15 +1,16 @@
-//! Render settings: image size, samples per pixel, reflection bounces and
-//! thread count, taken from the scene (`R` and the camera line) and then
-//! overridable by the caller (the CLI's flags). A size given on one side
+//! Render settings: image size, samples per pixel, bounces, the mode
+//! (classic or path) and thread count, taken from the scene (`R`, the camera
+//! line, `PT`) and then overridable by the caller (the CLI's flags). A size given on one side
 //! only keeps the scene's aspect ratio; the camera's thread count is capped
 //! at the CPUs available ([`ThreadChoice`]).
 
-use crate::scene::{Scene, SizeOverride, MAX_RESOLUTION};
+use crate::render::film::Encoding;
+use crate::scene::{RenderMode, Scene, SizeOverride, DEFAULT_RESOLUTION, MAX_RESOLUTION};
 
 /// Width used when the scene has no `R` line.
-pub const DEFAULT_WIDTH: u32 = 1200;
+pub const DEFAULT_WIDTH: u32 = DEFAULT_RESOLUTION.width;
 /// Height used when the scene has no `R` line.
-pub const DEFAULT_HEIGHT: u32 = 800;
+pub const DEFAULT_HEIGHT: u32 = DEFAULT_RESOLUTION.height;
 /// Samples per pixel when the camera line gives none.
 pub const DEFAULT_SAMPLES: u32 = 100;
 /// Reflection bounces when the camera line gives none.
@@ -25,8 +26,12 @@ pub struct RenderSettings {
     pub height: u32,
     /// Samples per pixel (≥ 1; 1 means one ray through each pixel center).
     pub samples: u32,
-    /// Mirror bounces after the camera ray (0 = no reflections).
+    /// Classic mode: mirror bounces after the camera ray (0 = no
+    /// reflections). Path mode: scattering events after the first hit (0 =
+    /// direct light only).
     pub bounces: u32,
+    /// Classic (Phong, docs/textures.md) or path (docs/format.md, "Path mode").
+    pub mode: RenderMode,
     /// Worker threads; 0 is treated as 1 (see [`RenderSettings::worker_threads`]).
     pub threads: usize,
 }
@@ -57,6 +62,7 @@ impl RenderSettings {
             height,
             samples: camera.samples.unwrap_or(DEFAULT_SAMPLES),
             bounces: camera.bounces.unwrap_or(DEFAULT_BOUNCES),
+            mode: scene.mode,
             threads: ThreadChoice::for_scene(scene).threads(),
         }
     }
@@ -69,6 +75,16 @@ impl RenderSettings {
     /// Samples per pixel actually taken: `samples`, at least 1.
     pub fn samples_per_pixel(&self) -> u32 {
         self.samples.max(1)
+    }
+
+    /// How the pictures of this mode become 8-bit values: classic mode's as
+    /// they are, path mode's linear radiance sRGB-encoded (docs/format.md,
+    /// "Path mode").
+    pub fn encoding(&self) -> Encoding {
+        match self.mode {
+            RenderMode::Classic => Encoding::Linear,
+            RenderMode::Path => Encoding::Srgb,
+        }
     }
 }
 

@@ -1,4 +1,4 @@
-//! Whitted-style shading with the Phong model of FORMAT.md section 4:
+//! Whitted-style shading with the Phong model of docs/format.md ("Lighting"):
 //!
 //! ```text
 //! local = K ⊙ ambient_rgb · ambient_ratio
@@ -11,15 +11,29 @@
 //!   incoming ray (so both sides of planes, triangles and squares are lit the
 //!   same way); a bump map then tilts N.
 //! - A light on the other side of the surface from the viewer (Ng·Ld ≤ 0)
-//!   contributes nothing, not even a shadow ray. When the bumped N faces away
+//!   contributes nothing, not even a shadow ray. On a smooth mesh face the
+//!   side is that of the blended vertex normal instead (the smooth surface
+//!   the normals describe is lit where its flat face may not be). When the bumped N faces away
 //!   from the light (N·Ld ≤ 0) the diffuse term is 0 and the specular term is
 //!   skipped too, so no highlight appears on the unlit side.
 //! - Shadow rays start at `offset_origin(P, Ng)` (Ng facing the light's side)
 //!   and stop just short of the light (`shadow_ray_limit`): objects behind
-//!   the light, and a surface the light lies on, do not shadow.
+//!   the light, and a surface the light lies on, do not shadow. On a smooth
+//!   mesh face P is first lifted onto the curved surface its vertex normals
+//!   imply (`Shape::smooth_point`), so the flat faces do not cast
+//!   hard-edged shadows where the smooth surface is lit (the shadow
+//!   terminator; Hanika, *Ray Tracing Gems II* ch. 4); mirror rays leave
+//!   from the face itself.
 //! - A reflective surface (r > 0) whose mirror ray has no bounce left gets
 //!   black as the reflected color: color = (1 − r) · local. A ray that hits
 //!   nothing is black.
+//! - A `mat` (docs/format.md, "The path mode's elements in classic mode") is shaded as
+//!   its nearest classic material (`PhysicalMaterial::classic_look`); its
+//!   transmission t then mixes in a refracted ray, color = (1 − t) ·
+//!   color + t · trace(refracted ray, bounces − 1) (Snell's law with its ior,
+//!   entering where the ray meets the outward side; total internal
+//!   reflection turns it into the mirror ray; black once no bounce is
+//!   left), and its emission e · rgb is added unlit.
 
 use crate::geometry::{offset_origin, shadow_ray_limit, Hit, Ray};
 use crate::render::context::TraceContext;
@@ -54,7 +68,7 @@ pub fn shade(
     };
     let mut local = surface.ambient(scene);
     for (light_index, light) in scene.lights.iter().enumerate() {
-        let Some(shadow) = surface.shadow_ray(light) else {
+        let Some(shadow) = surface.shadow_ray(light, light_index) else {
             continue;
         };
         context.stats.shadow_rays += 1;
@@ -66,21 +80,31 @@ pub fn shade(
             local += surface.lit_by(&shadow);
         }
     }
-    surface.with_reflection(scene, ray, local, bounces_left, context)
+    let mixed = surface.with_reflection(scene, ray, local, bounces_left, context);
+    surface.finished(scene, ray, mixed, bounces_left, context)
 }
 
 /// A hit made ready for lighting: where it is, which way it faces (towards
 /// the viewer), its color and how it is shaded.
 pub(super) struct SurfaceHit<'a> {
     pub(super) point: Vec3,
-    /// The geometric normal, facing the incoming ray.
-    pub(super) geometric_normal: Vec3,
-    /// The shading normal (the geometric one, or tilted by a bump map).
+    /// The normal before bump mapping, facing the viewer's side: the
+    /// geometric one, or on a smooth mesh face the blend of its vertex
+    /// normals. It decides which side of the surface a light is on.
+    pub(super) smooth_normal: Vec3,
+    /// The shading normal (`smooth_normal`, or tilted by a bump map).
     pub(super) normal: Vec3,
     pub(super) base_color: Vec3,
     pub(super) view: Vec3,
-    /// Where shadow and mirror rays leave from, on the viewer's side.
+    /// Where mirror rays leave from, on the viewer's side.
     pub(super) origin: Vec3,
+    /// Where shadow rays leave from: `origin`, or on a smooth mesh face the
+    /// same offset from the point on its smooth surface.
+    pub(super) shadow_origin: Vec3,
+    /// The geometric normal facing the viewer.
+    geometric_normal: Vec3,
+    /// True when the ray meets the side the outward normal points to.
+    entering: bool,
     pub(super) look: &'a SurfaceLook,
 }
 
@@ -123,11 +147,14 @@ impl<'a> SurfaceHit<'a> {
         };
         Some(SurfaceHit {
             point,
-            geometric_normal,
+            smooth_normal: shading_normal,
             normal,
             base_color,
             view: -ray.direction,
             origin: offset_origin(point, geometric_normal),
+            shadow_origin: offset_origin(shape.smooth_point(&hit, point, geometric_normal), geometric_normal),
+            geometric_normal,
+            entering: outward.dot(ray.direction) < 0.0,
             look,
         })
     }
@@ -137,15 +164,17 @@ impl<'a> SurfaceHit<'a> {
         self.base_color * scene.ambient
     }
 
-    /// The shadow ray towards `light`, or `None` when the light is on the
-    /// other side of the surface (or at the point itself) and adds nothing.
-    pub fn shadow_ray(&self, light: &Light) -> Option<ShadowRay> {
-        let seen = light.sample(self.point)?;
-        if self.geometric_normal.dot(seen.direction) <= 0.0 {
+    /// The shadow ray towards `light` (the scene's light `light_index`),
+    /// or `None` when the light is on the other side of the surface (or at
+    /// the point itself) and adds nothing.
+    pub fn shadow_ray(&self, light: &Light, light_index: usize) -> Option<ShadowRay> {
+        let target = light.target(self.point, light_index);
+        let seen = light.sample(self.point, target)?;
+        if self.smooth_normal.dot(seen.direction) <= 0.0 {
             return None;
         }
         // A light exactly at the ray's start has nothing in between: a zero-length ray.
-        let (direction, distance) = match light.sample(self.origin) {
+        let (direction, distance) = match light.sample(self.shadow_origin, target) {
             Some(from_origin) => (
                 from_origin.direction,
                 shadow_ray_limit(from_origin.distance, from_origin.position),
@@ -154,7 +183,7 @@ impl<'a> SurfaceHit<'a> {
         };
         Some(ShadowRay {
             ray: Ray {
-                origin: self.origin,
+                origin: self.shadow_origin,
                 direction,
             },
             distance,
@@ -200,6 +229,59 @@ impl<'a> SurfaceHit<'a> {
             origin: self.origin,
             direction: reflect(ray.direction, self.normal).normalize(),
         })
+    }
+
+    /// The color of a `mat` from its reflection-mixed color `mixed`: with
+    /// its refracted ray mixed in by its transmission and its emission
+    /// added; `mixed` itself for every other surface.
+    pub fn finished(
+        &self,
+        scene: &PreparedScene,
+        ray: &Ray,
+        mixed: Vec3,
+        bounces_left: u32,
+        context: &mut TraceContext,
+    ) -> Vec3 {
+        let look = self.look;
+        let mut color = mixed;
+        if look.transmission > 0.0 {
+            let refracted = match (bounces_left > 0).then(|| self.refracted_ray(ray)) {
+                Some(refracted) => {
+                    context.stats.reflection_rays += 1;
+                    trace(scene, &refracted, bounces_left - 1, context)
+                }
+                None => Vec3::ZERO,
+            };
+            color = (1.0 - look.transmission) * color + look.transmission * refracted;
+        }
+        if look.emission != Vec3::ZERO {
+            color += look.emission;
+        }
+        color
+    }
+
+    /// The ray refracted through the surface (Snell's law with the
+    /// material's ior), or the mirror ray under total internal reflection.
+    fn refracted_ray(&self, ray: &Ray) -> Ray {
+        let eta = if self.entering {
+            1.0 / self.look.ior
+        } else {
+            self.look.ior
+        };
+        let normal = self.geometric_normal;
+        let cos_incident = -ray.direction.dot(normal);
+        let k = 1.0 - eta * eta * (1.0 - cos_incident * cos_incident);
+        if k < 0.0 {
+            return Ray {
+                origin: self.origin,
+                direction: reflect(ray.direction, normal).normalize(),
+            };
+        }
+        let direction = (ray.direction * eta + normal * (eta * cos_incident - k.sqrt())).normalize();
+        Ray {
+            origin: offset_origin(self.point, -normal),
+            direction,
+        }
     }
 
     /// `local` mixed with the `reflected` color by the surface's reflection
@@ -259,6 +341,7 @@ mod tests {
                         diffuse: 0.9,
                         specular: 0.1,
                         shininess: 5.0,
+                        physical: None,
                     })
                     .with_material(MaterialId(0));
             }

@@ -38,7 +38,7 @@ pub fn shade_packet(
         .map(|surface| surface.as_ref().map_or(Vec3::ZERO, |surface| surface.ambient(scene)));
     let lanes = SurfaceLanes::new(&surfaces);
     for (light_index, light) in scene.lights.iter().enumerate() {
-        let shadows = LightLanes::new(&lanes, light);
+        let shadows = LightLanes::new(&lanes, light, light_index);
         if shadows.cast == 0 {
             continue;
         }
@@ -74,7 +74,10 @@ pub fn shade_packet(
         None => [Vec3::ZERO; PACKET_SIZE],
     };
     std::array::from_fn(|lane| match &surfaces[lane] {
-        Some(surface) => surface.mixed(local[lane], reflected[lane]),
+        Some(surface) => {
+            let mixed = surface.mixed(local[lane], reflected[lane]);
+            surface.finished(scene, &rays[lane], mixed, bounces_left, context)
+        }
         None => Vec3::ZERO,
     })
 }

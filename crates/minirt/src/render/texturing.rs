@@ -2,17 +2,19 @@
 //! `TUC`) and the bump-mapped shading normal (`B`). Built once from the
 //! scene's textures and images; read-only while rendering.
 //!
-//! How each kind uses a [`SurfacePoint`] (FORMAT.md §4; `docs/textures.md`):
+//! How each kind uses a [`SurfacePoint`] (docs/textures.md; `docs/textures.md`):
 //! - `TC`: solid checker of the world point nudged along the outward normal.
-//! - `TUC`: (u, v) checker wherever (u, v) lie in [0, 1] ([`UvMapping::Sphere`]
-//!   and [`UvMapping::Unit`]: spheres, cylinder and cone sides, triangles);
-//!   `TC` on world-unit coordinates ([`UvMapping::Planar`]: planes, squares, caps).
-//! - `TF`: bilinear image lookup. [`UvMapping::Sphere`] and [`UvMapping::Unit`]
-//!   use (u, v) ∈ [0, 1], wrapping u and clamping v;
-//!   [`UvMapping::Planar`] (world units) tiles the image every `scale` units,
-//!   wrapping both. On every shape image column grows with u and row with v,
-//!   row 0 at v = 0 (the north pole on spheres), exactly as FORMAT.md
-//!   prescribes (no flip). Colors are used as they are.
+//! - `TUC`: (u, v) checker wherever (u, v) lie in [0, 1] ([`UvMapping::Sphere`],
+//!   [`UvMapping::Unit`] and [`UvMapping::UnitUp`]: spheres, cylinder and
+//!   cone sides, triangles, squares); `TC` on world-unit coordinates
+//!   ([`UvMapping::Planar`]: planes, caps).
+//! - `TF`: bilinear image lookup. [`UvMapping::Sphere`], [`UvMapping::Unit`]
+//!   and [`UvMapping::UnitUp`] use (u, v) ∈ [0, 1], wrapping u and clamping
+//!   v; [`UvMapping::Planar`] (world units) tiles the image every `scale`
+//!   units, wrapping both. Image columns grow with u; rows grow with v, row
+//!   0 at v = 0 (the north pole on spheres, the top of an upright cylinder),
+//!   except on [`UvMapping::UnitUp`] (triangles, mesh faces, squares), where
+//!   row 0 is at v = 1, as docs/format.md prescribes. Colors are used as they are.
 //! - `B`: luminance gradient, see [`bump`]; on planar mappings the height
 //!   image tiles every [`PLANAR_BUMP_SPAN`] world units.
 
@@ -132,7 +134,7 @@ impl Texturing {
             }
             PreparedTexture::UvChecker { even, odd, scale } => {
                 let odd_cell = match surface.mapping {
-                    UvMapping::Sphere | UvMapping::Unit => checker::uv_is_odd(surface.uv, scale),
+                    UvMapping::Sphere | UvMapping::Unit | UvMapping::UnitUp => checker::uv_is_odd(surface.uv, scale),
                     UvMapping::Planar => checker::solid_is_odd(surface.point, surface.normal, scale),
                 };
                 pick(odd_cell, even, odd)
@@ -159,8 +161,12 @@ impl Texturing {
         let placement = place(surface, PLANAR_BUMP_SPAN);
         let (along_columns, along_rows) =
             self.height_maps[map].gradient(placement.at.x, placement.at.y, placement.edge);
-        // Image coordinates grow with (u, v) on every mapping (rows with v).
-        let gradient = (along_columns, along_rows);
+        // Image columns grow with u; rows grow with v, or against it where
+        // row 0 is at v = 1.
+        let gradient = match surface.mapping {
+            UvMapping::UnitUp => (along_columns, -along_rows),
+            _ => (along_columns, along_rows),
+        };
         bump::tilt_normal(
             normal,
             surface.normal,
@@ -189,6 +195,10 @@ fn place(surface: &SurfacePoint, planar_span: f32) -> ImagePlacement {
     match surface.mapping {
         UvMapping::Sphere | UvMapping::Unit => ImagePlacement {
             at: uv,
+            edge: VerticalEdge::Clamp,
+        },
+        UvMapping::UnitUp => ImagePlacement {
+            at: Vec2::new(uv.x, 1.0 - uv.y),
             edge: VerticalEdge::Clamp,
         },
         UvMapping::Planar => ImagePlacement {

@@ -9,11 +9,11 @@
 use crate::render::context::TraceContext;
 use crate::render::film::Film;
 use crate::render::kernel::{render_block, RenderJob, TileRect};
-use crate::render::pool::{map_blocks, Pool, Threads};
 use crate::render::prepared::PreparedScene;
 use crate::render::progress::{Cancelled, Progress};
 use crate::render::settings::RenderSettings;
 use crate::render::stats::RenderStats;
+use crate::threads::{map_blocks, Pool, Threads};
 use glam::Vec3;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Mutex, PoisonError};
@@ -87,7 +87,7 @@ pub(crate) fn render_region_on(
     let done_pixels = AtomicU64::new(0);
     // Each finished tile is pasted straight into the film (one short lock per
     // tile), so memory stays at one film whatever the image size.
-    let film = Mutex::new(Film::new(region.width, region.height));
+    let film = Mutex::new(Film::new(region.width, region.height).encoded(settings.encoding()));
     let render_tile = |context: &mut TraceContext, rect: &TileRect| -> Option<RenderStats> {
         if progress.is_cancelled() {
             return None;
@@ -105,7 +105,7 @@ pub(crate) fn render_region_on(
         progress.advance(done, total_pixels);
         Some(context.take_stats())
     };
-    let tile_stats = map_blocks(threads, &tiles, render_tile);
+    let tile_stats = map_blocks(threads, &tiles, TraceContext::new, render_tile);
     // Summed in tile order (integers, so any order would give the same totals).
     let mut stats = RenderStats::default();
     for tile in tile_stats {

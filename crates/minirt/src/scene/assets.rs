@@ -1,6 +1,6 @@
 //! Where texture and bump images come from. The resolver asks an
 //! [`AssetLoader`] for the bytes of each path a scene names; the file system
-//! loader implements FORMAT.md's lookup rule; the in-memory loader serves
+//! loader implements docs/format.md's lookup rule; the in-memory loader serves
 //! bytes the caller already has (the browser's dropped files, Python's
 //! `assets=`, a cluster task's shipped files).
 

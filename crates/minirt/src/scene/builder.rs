@@ -4,8 +4,8 @@
 //! goes through [`Scene::from_str`] instead, with every check.
 
 use super::model::{
-    Ambient, BumpId, BumpMap, Camera, Image, ImageId, Light, Material, MaterialId, MeshId, MeshKind, Object,
-    Resolution, Scene, Shape, Texture, TextureId, TextureKind,
+    Ambient, BumpId, BumpMap, Camera, DepthOfField, Image, ImageId, Light, Material, MaterialId, MeshId, MeshKind,
+    Object, RenderMode, Resolution, Scene, Shape, Texture, TextureId, TextureKind,
 };
 use crate::diagnostic::Span;
 use crate::format::Rgb;
@@ -62,6 +62,8 @@ impl SceneBuilder {
                     color: Rgb::WHITE,
                 },
                 lights: Vec::new(),
+                mode: RenderMode::Classic,
+                depth_of_field: None,
                 resolution: None,
                 objects: Vec::new(),
                 materials: Vec::new(),
@@ -115,11 +117,32 @@ impl SceneBuilder {
     }
 
     /// One more point light.
-    pub fn light(mut self, position: DVec3, intensity: f64, color: Rgb) -> Self {
+    pub fn light(self, position: DVec3, intensity: f64, color: Rgb) -> Self {
+        self.sphere_light(position, intensity, color, 0.0)
+    }
+
+    /// One more sphere light of `radius` (0: a point light).
+    pub fn sphere_light(mut self, position: DVec3, intensity: f64, color: Rgb, radius: f64) -> Self {
         self.scene.lights.push(Light {
             position,
             intensity,
             color,
+            radius,
+        });
+        self
+    }
+
+    /// The mode the scene asks for (a `PT` line: [`RenderMode::Path`]).
+    pub fn mode(mut self, mode: RenderMode) -> Self {
+        self.scene.mode = mode;
+        self
+    }
+
+    /// A thin lens (a `DOF` line).
+    pub fn depth_of_field(mut self, aperture_radius: f64, focus_distance: f64) -> Self {
+        self.scene.depth_of_field = Some(DepthOfField {
+            aperture_radius,
+            focus_distance,
         });
         self
     }

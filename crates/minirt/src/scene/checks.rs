@@ -4,7 +4,7 @@
 use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Spanned};
 use glam::DVec3;
 
-/// The ranges number fields use (FORMAT.md §2).
+/// The ranges number fields use (docs/format.md, "Scene-wide elements", "Objects").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Rule {
     /// x > 0.
@@ -13,6 +13,10 @@ pub enum Rule {
     Unit,
     /// 0 < x ≤ max.
     UpTo(f64),
+    /// x ≥ 0.
+    NonNegative,
+    /// min ≤ x ≤ max.
+    Within(f64, f64),
 }
 
 impl Rule {
@@ -21,6 +25,8 @@ impl Rule {
             Rule::Positive => x > 0.0,
             Rule::Unit => (0.0..=1.0).contains(&x),
             Rule::UpTo(max) => x > 0.0 && x <= max,
+            Rule::NonNegative => x >= 0.0,
+            Rule::Within(min, max) => (min..=max).contains(&x),
         }
     }
 
@@ -29,6 +35,8 @@ impl Rule {
             Rule::Positive => "> 0".to_string(),
             Rule::Unit => "in [0, 1]".to_string(),
             Rule::UpTo(max) => format!("in (0, {}]", number_text(max)),
+            Rule::NonNegative => ">= 0".to_string(),
+            Rule::Within(min, max) => format!("in [{}, {}]", number_text(min), number_text(max)),
         }
     }
 }

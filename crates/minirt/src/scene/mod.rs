@@ -9,6 +9,7 @@
 //! - [`SceneBuilder`]: a scene built in code, for tests and examples.
 
 mod assets;
+mod bounds;
 mod builder;
 mod checks;
 mod images;
@@ -19,14 +20,16 @@ mod read;
 mod resolve;
 mod scene_wide;
 mod shapes;
+mod view;
 
 pub use crate::format::Rgb;
 pub use assets::{AssetLoader, FileLoader, LoadedAsset, MemoryLoader, NoAssets};
+pub use bounds::{scene_bounds, shape_bounds, Bounds};
 pub use builder::SceneBuilder;
 pub use images::{MAX_DECODER_BYTES, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE};
 pub use model::*;
 pub use names::{DEFAULT_BUMP_STRENGTH, DEFAULT_IMAGE_SCALE};
-pub use read::LoadedScene;
+pub use read::{extension_warning, LoadedScene};
 pub use scene_wide::{MAX_RENDERED_FOV, MAX_RESOLUTION, MAX_THREADS};
 
 use crate::diagnostic::SceneError;

@@ -19,8 +19,13 @@ pub struct Scene {
     pub active_camera: usize,
     /// The ambient light.
     pub ambient: Ambient,
-    /// Point lights, in file order.
+    /// Lights, in file order.
     pub lights: Vec<Light>,
+    /// How the scene asks to be rendered: path mode with a `PT` line,
+    /// classic otherwise (a caller may choose the other).
+    pub mode: RenderMode,
+    /// The thin lens of a `DOF` line (`None`: a pinhole camera).
+    pub depth_of_field: Option<DepthOfField>,
     /// The resolution from `R`, if the scene has one.
     pub resolution: Option<Resolution>,
     /// Every object, in file order.
@@ -65,6 +70,20 @@ pub struct Camera {
     pub span: Span,
 }
 
+/// The image's (right, up) for a unit viewing direction: up is world +Y made
+/// perpendicular to the direction, or world +Z when the direction is parallel
+/// to ±Y; right = direction × up.
+pub fn right_and_up(forward: DVec3) -> (DVec3, DVec3) {
+    let world_up = if forward.cross(DVec3::Y).length_squared() < 1e-12 {
+        DVec3::Z
+    } else {
+        DVec3::Y
+    };
+    let up = (world_up - forward * world_up.dot(forward)).normalize();
+    let right = forward.cross(up);
+    (right, up)
+}
+
 /// `A ratio rgb`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ambient {
@@ -74,16 +93,65 @@ pub struct Ambient {
     pub color: Rgb,
 }
 
-/// `L position intensity [rgb]`: a point light with no fall-off.
+/// `L position intensity [rgb] [radius]`: a point light (radius 0) or a
+/// sphere light.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Light {
-    /// Position.
+    /// Position (a sphere light's center).
     pub position: DVec3,
     /// Brightness in [0, 1].
     pub intensity: f64,
     /// Color (white by default).
     pub color: Rgb,
+    /// Radius of a sphere light; 0 for a point light.
+    pub radius: f64,
 }
+
+/// The two ways a scene renders (docs/format.md, "Path mode"): the classic Whitted/Phong
+/// look of miniRT, or a physically based path tracer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum RenderMode {
+    /// Phong shading, hard shadows from point lights, mirrors (docs/format.md, "Lighting").
+    #[default]
+    Classic,
+    /// Path tracing: light bouncing between surfaces, glass, metal,
+    /// emission, soft shadows (docs/format.md, "Path mode").
+    Path,
+}
+
+impl RenderMode {
+    /// `classic` or `path`, as the command line and the front ends write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            RenderMode::Classic => "classic",
+            RenderMode::Path => "path",
+        }
+    }
+
+    /// The mode called `name` (`classic` or `path`).
+    pub fn from_name(name: &str) -> Option<RenderMode> {
+        match name {
+            "classic" => Some(RenderMode::Classic),
+            "path" => Some(RenderMode::Path),
+            _ => None,
+        }
+    }
+}
+
+/// `DOF aperture_radius focus_distance`: a thin lens.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DepthOfField {
+    /// Radius of the lens disc around the camera position (≥ 0; 0 is a pinhole).
+    pub aperture_radius: f64,
+    /// Distance along the view direction at which the picture is sharp (> 0).
+    pub focus_distance: f64,
+}
+
+/// The picture's size when the scene has no `R` line: 1200 × 800.
+pub const DEFAULT_RESOLUTION: Resolution = Resolution {
+    width: 1200,
+    height: 800,
+};
 
 /// `R width height`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -196,7 +264,9 @@ pub enum MeshKind {
     Model,
 }
 
-/// How a surface reflects light: `M` and `MA`.
+/// How a surface reflects light: `M`, `MA` and `mat`. The Phong fields are
+/// the classic look (of a `mat`, the nearest classic material,
+/// [`PhysicalMaterial::classic_look`]); `physical` is a `mat`'s own.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Material {
     /// The material's name.
@@ -211,6 +281,65 @@ pub struct Material {
     pub specular: f64,
     /// Phong exponent n in (0, 10000].
     pub shininess: f64,
+    /// A `mat` line's parameters; `None` for `M` and `MA`.
+    pub physical: Option<PhysicalMaterial>,
+}
+
+/// `mat name rgb metallic roughness ior transmission emission_strength
+/// emission_rgb` (docs/format.md, "Path mode"): a blend of glass (weight t), metal
+/// ((1 − t)·m) and plastic ((1 − t)·(1 − m)), each smooth or rough, and
+/// emission.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PhysicalMaterial {
+    /// Metallic m in [0, 1].
+    pub metallic: f64,
+    /// Roughness ρ in [0, 1] (microfacet α = ρ²).
+    pub roughness: f64,
+    /// Index of refraction η in [1, 3].
+    pub ior: f64,
+    /// Transmission t in [0, 1].
+    pub transmission: f64,
+    /// Emission strength e in [0, 10⁶].
+    pub emission_strength: f64,
+    /// Emission color.
+    pub emission_color: Rgb,
+}
+
+/// The Phong parameters of a classic look: reflection, diffuse, specular, shininess.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClassicLook {
+    /// Mirror reflection r.
+    pub reflection: f64,
+    /// Diffuse weight kd.
+    pub diffuse: f64,
+    /// Specular weight ks.
+    pub specular: f64,
+    /// Phong exponent n.
+    pub shininess: f64,
+}
+
+impl PhysicalMaterial {
+    /// The nearest classic material (how classic mode shades a `mat`,
+    /// `docs/format.md`): smooth metal is a mirror, r = m·(1 − ρ); the
+    /// diffuse weight is the default 0.9; the highlight grows as the
+    /// surface gets smoother, ks = 0.1 + 0.4·(1 − ρ); its exponent is the
+    /// inverse of the path mode's Phong-to-GGX match α = √(2 / (n + 2))
+    /// at α = ρ²: n = 2/ρ⁴ − 2, within [1, 10000]. Transmission and
+    /// emission are added by classic shading itself.
+    pub fn classic_look(&self) -> ClassicLook {
+        let rough = self.roughness;
+        let shininess = if rough > 0.0 {
+            2.0 / (rough * rough * rough * rough) - 2.0
+        } else {
+            10000.0
+        };
+        ClassicLook {
+            reflection: self.metallic * (1.0 - rough),
+            diffuse: Material::DEFAULT_DIFFUSE,
+            specular: Material::DEFAULT_SPECULAR + 0.4 * (1.0 - rough),
+            shininess: shininess.clamp(1.0, 10000.0),
+        }
+    }
 }
 
 impl Material {

@@ -6,9 +6,12 @@
 
 use super::checks::{self, Rule};
 use super::images::{self, ImageCache};
-use super::model::{BumpId, BumpMap, Material, MaterialId, Texture, TextureId, TextureKind};
+use super::model::{BumpId, BumpMap, Material, MaterialId, PhysicalMaterial, Texture, TextureId, TextureKind};
 use crate::diagnostic::{suggest, Diagnostic, DiagnosticKind, Diagnostics, Span, Spanned};
-use crate::format::desc::{MaterialDesc, SceneDesc, TextureDesc, TextureDescKind};
+use crate::format::desc::{
+    MaterialDesc, MaterialDescKind, PhysicalMaterialDesc, SceneDesc, TextureDesc, TextureDescKind,
+};
+use crate::format::identifiers::Element;
 use std::collections::HashMap;
 
 /// Default `TF` scale: world units one copy of the image spans on a plane.
@@ -28,6 +31,17 @@ enum Namespace {
 }
 
 impl Namespace {
+    /// The namespace of the names `element` defines, if it defines one.
+    fn of(element: Element) -> Option<Namespace> {
+        match element {
+            Element::Material | Element::AdvancedMaterial | Element::PhysicalMaterial => Some(Namespace::Material),
+            Element::ImageTexture | Element::CheckerTexture | Element::UvCheckerTexture | Element::BumpMap => {
+                Some(Namespace::Texture)
+            }
+            _ => None,
+        }
+    }
+
     /// Its word in messages.
     fn word(self) -> &'static str {
         match self {
@@ -54,8 +68,10 @@ pub struct Names<'a> {
     material_spans: HashMap<&'a str, Span>,
     /// Where each texture or bump-map name is defined (its first definition).
     texture_spans: HashMap<&'a str, Span>,
-    /// Names of lines that could not be read: using them reports nothing more.
-    unreadable: Vec<&'a str>,
+    /// Names of lines that could not be read, with their namespace and
+    /// line: using them reports nothing more, and a misspelt name close to
+    /// one is told that its definition has errors.
+    unreadable: Vec<(Namespace, &'a str, u32)>,
     /// The resolved materials.
     pub resolved_materials: Vec<Material>,
     /// The resolved color textures.
@@ -86,7 +102,11 @@ impl<'a> Names<'a> {
             texture_order: Vec::new(),
             material_spans: HashMap::new(),
             texture_spans: HashMap::new(),
-            unreadable: desc.unreadable.iter().filter_map(|u| u.name).collect(),
+            unreadable: desc
+                .unreadable
+                .iter()
+                .filter_map(|u| Some((Namespace::of(u.element)?, u.name?, u.line)))
+                .collect(),
             resolved_materials: Vec::new(),
             resolved_textures: Vec::new(),
             resolved_bumps: Vec::new(),
@@ -240,7 +260,7 @@ impl<'a> Names<'a> {
                             format!("`{}` is defined here", material.value),
                         ),
                     );
-                } else if !self.unreadable.contains(&material.value) {
+                } else if !self.is_unreadable(material.value) {
                     diagnostics.push(self.undefined(element, Namespace::Material, *material));
                 }
             }
@@ -292,7 +312,7 @@ impl<'a> Names<'a> {
                                 format!("`{}` is defined here", texture.value),
                             ),
                         );
-                    } else if !self.unreadable.contains(&texture.value) {
+                    } else if !self.is_unreadable(texture.value) {
                         diagnostics.push(self.undefined(element, Namespace::Texture, *texture));
                     }
                 }
@@ -326,22 +346,68 @@ impl<'a> Names<'a> {
         }
     }
 
-    /// An `UndefinedName` error with the defined names of that kind (and the closest one).
+    /// True when `name` is defined by a line that could not be read.
+    fn is_unreadable(&self, name: &str) -> bool {
+        self.unreadable.iter().any(|&(_, broken, _)| broken == name)
+    }
+
+    /// The line of a definition of `name` in `namespace` that has errors:
+    /// an unreadable line, or a readable one whose values were refused.
+    fn broken_line(&self, namespace: Namespace, name: &str) -> Option<u32> {
+        let refused = match namespace {
+            Namespace::Material => matches!(self.materials.get(name), Some(None)),
+            Namespace::Texture => matches!(
+                self.textures.get(name),
+                Some(TextureRef::Color(None) | TextureRef::Bump(None))
+            ),
+        };
+        let spans = match namespace {
+            Namespace::Material => &self.material_spans,
+            Namespace::Texture => &self.texture_spans,
+        };
+        match spans.get(name) {
+            Some(span) if refused => Some(span.line),
+            Some(_) => None,
+            None => self
+                .unreadable
+                .iter()
+                .find(|&&(kind, broken, _)| kind == namespace && broken == name)
+                .map(|&(_, _, line)| line),
+        }
+    }
+
+    /// An `UndefinedName` error with the defined names of that kind (and the
+    /// closest one, saying so when its own line has errors).
     fn undefined(&self, element: &str, namespace: Namespace, name: Spanned<&str>) -> Diagnostic {
         let what = namespace.word();
         let defined = match namespace {
             Namespace::Material => &self.material_order,
             Namespace::Texture => &self.texture_order,
         };
+        let broken = self.unreadable.iter().filter(|&&(kind, _, _)| kind == namespace);
+        let candidates = defined.iter().copied().chain(broken.map(|&(_, broken, _)| broken));
         let diagnostic = Diagnostic::error(
             DiagnosticKind::UndefinedName,
             Some(name.span),
             format!("{element} {what} `{}` is not defined", name.value),
         );
-        let closest = suggest::closest(name.value, defined.iter().copied(), 2);
+        let closest = suggest::closest(name.value, candidates, 2);
         let help = match (closest, defined.is_empty()) {
-            (Some(known), _) => format!("did you mean `{known}`? defined {what}s: {}", listed(defined)),
+            (Some(known), _) => match self.broken_line(namespace, known) {
+                Some(line) => format!("did you mean `{known}`, defined on line {line}, which has errors?"),
+                None => format!("did you mean `{known}`? defined {what}s: {}", listed(defined)),
+            },
             (None, false) => format!("defined {what}s: {}", listed(defined)),
+            (None, true) if self.unreadable.iter().any(|&(kind, _, _)| kind == namespace) => {
+                let lines: Vec<String> = self
+                    .unreadable
+                    .iter()
+                    .filter(|&&(kind, _, _)| kind == namespace)
+                    .map(|&(_, broken, line)| format!("`{broken}` on line {line}"))
+                    .take(LISTED_NAMES)
+                    .collect();
+                format!("every {what} line has errors: {}", lines.join(", "))
+            }
             (None, true) => match namespace {
                 Namespace::Material => format!(
                     "no material is defined; add a line such as `M {} 255,255,255 0`",
@@ -397,9 +463,13 @@ pub struct Slots {
 
 /// One material line: ranges and defaults.
 fn resolve_material(material: &MaterialDesc<'_>, diagnostics: &mut Diagnostics) -> Option<Material> {
+    let (reflection, advanced) = match material.kind {
+        MaterialDescKind::Classic { reflection, advanced } => (reflection, advanced),
+        MaterialDescKind::Physical(physical) => return resolve_physical_material(material, &physical, diagnostics),
+    };
     let d = diagnostics;
-    let reflection = checks::number(d, "material", "reflection", material.reflection, Rule::Unit);
-    let (diffuse, specular, shininess) = match material.advanced {
+    let reflection = checks::number(d, "material", "reflection", reflection, Rule::Unit);
+    let (diffuse, specular, shininess) = match advanced {
         Some(advanced) => (
             checks::number(d, "material", "diffuse", advanced.diffuse, Rule::Unit),
             checks::number(d, "material", "specular", advanced.specular, Rule::Unit),
@@ -418,5 +488,50 @@ fn resolve_material(material: &MaterialDesc<'_>, diagnostics: &mut Diagnostics) 
         diffuse: diffuse?,
         specular: specular?,
         shininess: shininess?,
+        physical: None,
+    })
+}
+
+/// The largest emission strength of a `mat`.
+pub const MAX_EMISSION_STRENGTH: f64 = 1e6;
+
+/// The highest index of refraction of a `mat`.
+pub const MAX_IOR: f64 = 3.0;
+
+/// One `mat` line: ranges, and its classic look.
+fn resolve_physical_material(
+    material: &MaterialDesc<'_>,
+    fields: &PhysicalMaterialDesc,
+    diagnostics: &mut Diagnostics,
+) -> Option<Material> {
+    let d = diagnostics;
+    let metallic = checks::number(d, "material", "metallic", fields.metallic, Rule::Unit);
+    let roughness = checks::number(d, "material", "roughness", fields.roughness, Rule::Unit);
+    let ior = checks::number(d, "material", "ior", fields.ior, Rule::Within(1.0, MAX_IOR));
+    let transmission = checks::number(d, "material", "transmission", fields.transmission, Rule::Unit);
+    let emission_strength = checks::number(
+        d,
+        "material",
+        "emission strength",
+        fields.emission_strength,
+        Rule::Within(0.0, MAX_EMISSION_STRENGTH),
+    );
+    let physical = PhysicalMaterial {
+        metallic: metallic?,
+        roughness: roughness?,
+        ior: ior?,
+        transmission: transmission?,
+        emission_strength: emission_strength?,
+        emission_color: fields.emission_color.value,
+    };
+    let look = physical.classic_look();
+    Some(Material {
+        name: material.name.value.to_string(),
+        color: material.color.value,
+        reflection: look.reflection,
+        diffuse: look.diffuse,
+        specular: look.specular,
+        shininess: look.shininess,
+        physical: Some(physical),
     })
 }

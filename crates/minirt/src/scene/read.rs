@@ -43,17 +43,25 @@ pub fn from_file(path: &Path, options: LoadOptions<'_>) -> Result<LoadedScene, S
         )
     })?;
     let mut early = Diagnostics::new();
-    if path.extension() != Some(std::ffi::OsStr::new("rt")) {
-        early.push(
-            Diagnostic::warning(
-                DiagnosticKind::FileExtension,
-                None,
-                format!("`{file}` does not end in `.rt`; reading it as a scene anyway"),
-            )
-            .with_help("scene files are named `something.rt`"),
-        );
-    }
+    early.extend(extension_warning(path));
     from_text(&text, &file, options, early)
+}
+
+/// The warning for a scene file whose name does not end in `.rt` (the
+/// first that reading the file at `path` gives), or `None` for a `.rt` file.
+pub fn extension_warning(path: &Path) -> Option<Diagnostic> {
+    if path.extension() == Some(std::ffi::OsStr::new("rt")) {
+        return None;
+    }
+    let file = path.display();
+    Some(
+        Diagnostic::warning(
+            DiagnosticKind::FileExtension,
+            None,
+            format!("`{file}` does not end in `.rt`; reading it as a scene anyway"),
+        )
+        .with_help("scene files are named `something.rt`"),
+    )
 }
 
 /// Parses and resolves `text` (named `name`), with `diagnostics` found before.

@@ -3,11 +3,11 @@
 //! references allowed) and images; fills defaults. Reports every problem.
 
 use super::images::ImageCache;
-use super::model::{Material, MeshId, MeshKind, Object, Scene, Shape};
+use super::model::{Material, MeshId, MeshKind, Object, Resolution, Scene, Shape, DEFAULT_RESOLUTION};
 use super::models::ModelCache;
 use super::names::Names;
 use super::shapes::Geometry;
-use super::{scene_wide, shapes, LoadOptions};
+use super::{scene_wide, shapes, view, LoadOptions};
 use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics};
 use crate::format::desc::SceneDesc;
 use crate::mesh::TriangleMesh;
@@ -26,6 +26,8 @@ pub fn resolve(
     let ambient = scene_wide::ambient(desc, diagnostics);
     let cameras = scene_wide::cameras(desc, options.camera, diagnostics);
     let lights = scene_wide::lights(desc, diagnostics);
+    let mode = scene_wide::mode(desc, diagnostics);
+    let depth_of_field = scene_wide::depth_of_field(desc, diagnostics);
     let resolution = scene_wide::resolution(desc, options.size_override, diagnostics);
     let mut images = ImageCache::new(options.loader);
     let names = Names::resolve(desc, &mut images, diagnostics);
@@ -49,12 +51,14 @@ pub fn resolve(
     else {
         return None;
     };
-    Some(Scene {
+    let scene = Scene {
         name: name.to_string(),
         cameras,
         active_camera,
         ambient,
         lights,
+        mode,
+        depth_of_field,
         resolution,
         objects,
         materials: names.resolved_materials,
@@ -62,7 +66,15 @@ pub fn resolve(
         bumps: names.resolved_bumps,
         images: images.images,
         meshes,
-    })
+    };
+    let size = match (options.size_override.width, options.size_override.height) {
+        (Some(width), Some(height)) => Resolution { width, height },
+        _ => scene.resolution.unwrap_or(DEFAULT_RESOLUTION),
+    };
+    for warning in view::warnings(&scene, size) {
+        diagnostics.push(warning);
+    }
+    Some(scene)
 }
 
 /// Every object line: its shape and its name slots; and the meshes of the

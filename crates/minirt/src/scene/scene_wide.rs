@@ -1,9 +1,10 @@
 //! Resolving the scene-wide elements: exactly one `A`; one `C` or any number
-//! of `c` (not both); at most one `R`; lights. Ranges, defaults, clamping
-//! warnings (FOV 180, threads above 32) and the caller's camera choice.
+//! of `c` (not both); at most one `R`, `PT` and `DOF`; lights. Ranges,
+//! defaults, clamping warnings (FOV 180, threads above 32) and the
+//! caller's camera choice.
 
 use super::checks::{self, Rule};
-use super::model::{Ambient, Camera, Light, Resolution};
+use super::model::{Ambient, Camera, DepthOfField, Light, RenderMode, Resolution};
 use super::SizeOverride;
 use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, Span};
 use crate::format::desc::{AmbientDesc, CameraDesc, LightDesc, ResolutionDesc, SceneDesc};
@@ -207,18 +208,62 @@ pub fn lights(desc: &SceneDesc<'_>, diagnostics: &mut Diagnostics) -> Vec<Light>
         position,
         intensity,
         color,
+        radius,
         ..
     } in &desc.lights
     {
-        if let Some(intensity) = checks::number(diagnostics, "light", "intensity", *intensity, Rule::Unit) {
+        let intensity = checks::number(diagnostics, "light", "intensity", *intensity, Rule::Unit);
+        let radius = match radius {
+            Some(radius) => checks::number(diagnostics, "light", "radius", *radius, Rule::NonNegative),
+            None => Some(0.0),
+        };
+        if let (Some(intensity), Some(radius)) = (intensity, radius) {
             lights.push(Light {
                 position: glam::DVec3::from_array(position.value),
                 intensity,
                 color: color.map_or(Rgb::WHITE, |c| c.value),
+                radius,
             });
         }
     }
     lights
+}
+
+/// The scene's mode: path with a `PT` line (at most one), classic without.
+pub fn mode(desc: &SceneDesc<'_>, diagnostics: &mut Diagnostics) -> RenderMode {
+    let Some(first) = desc.path_modes.first() else {
+        return RenderMode::Classic;
+    };
+    for extra in &desc.path_modes[1..] {
+        diagnostics.push(duplicate(*extra, "path mode `PT`", *first, "a scene has at most one"));
+    }
+    RenderMode::Path
+}
+
+/// The `DOF` line, if any (at most one): aperture radius ≥ 0, focus distance > 0.
+pub fn depth_of_field(desc: &SceneDesc<'_>, diagnostics: &mut Diagnostics) -> Option<DepthOfField> {
+    let first = desc.depths_of_field.first()?;
+    for extra in &desc.depths_of_field[1..] {
+        diagnostics.push(duplicate(
+            extra.span,
+            "the depth of field `DOF`",
+            first.span,
+            "a scene has at most one",
+        ));
+    }
+    let element = "depth of field";
+    let aperture = checks::number(
+        diagnostics,
+        element,
+        "aperture radius",
+        first.aperture,
+        Rule::NonNegative,
+    );
+    let focus = checks::number(diagnostics, element, "focus distance", first.focus, Rule::Positive);
+    Some(DepthOfField {
+        aperture_radius: aperture?,
+        focus_distance: focus?,
+    })
 }
 
 /// The `R` line, if any (at most one). Each side must be an integer in

@@ -29,6 +29,7 @@ fn scene() -> Scene {
             diffuse: 0.5,
             specular: 0.8,
             shininess: 40.0,
+            physical: None,
         })
         .build()
 }

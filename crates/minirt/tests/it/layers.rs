@@ -1,6 +1,8 @@
-//! The stages import one way: `diagnostic` (spans, kinds, suggestions) and
-//! `mesh` (triangle storage, the OBJ reader) are leaves, the parse stage
-//! (`format/`) builds on them alone, the resolve stage (`scene/`) on those. A `use` pointing the other way is a seam coming
+//! The stages import one way: `diagnostic` (spans, kinds, suggestions),
+//! `mesh` (triangle storage, the OBJ reader), `maths` (the one
+//! implementation of transcendental functions) and `extent` (each analytic
+//! shape's box) are leaves, the parse stage (`format/`) builds on the first
+//! two alone, the resolve stage (`scene/`) on all of them. A `use` pointing the other way is a seam coming
 //! apart, so this reads the sources and says which file holds it.
 
 use std::path::{Path, PathBuf};
@@ -53,6 +55,15 @@ fn diagnostics_import_nothing_else_of_the_crate() {
 }
 
 #[test]
+fn extents_and_maths_import_nothing_else_of_the_crate() {
+    for leaf in ["extent.rs", "maths.rs"] {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("src").join(leaf);
+        let text = std::fs::read_to_string(&path).expect("readable source");
+        assert!(!text.contains("crate::"), "{leaf} imports the crate");
+    }
+}
+
+#[test]
 fn meshes_import_nothing_else_of_the_crate() {
     assert_eq!(imports_outside("mesh", &["mesh"]), Vec::<String>::new());
 }
@@ -66,9 +77,9 @@ fn the_parse_stage_imports_only_diagnostics_and_meshes() {
 }
 
 #[test]
-fn the_resolve_stage_imports_only_the_parse_stage_diagnostics_and_meshes() {
+fn the_resolve_stage_imports_only_the_parse_stage_and_the_leaves() {
     assert_eq!(
-        imports_outside("scene", &["diagnostic", "format", "mesh", "scene"]),
+        imports_outside("scene", &["diagnostic", "extent", "format", "maths", "mesh", "scene"]),
         Vec::<String>::new()
     );
 }
@@ -128,5 +139,78 @@ fn the_render_path_calls_transcendental_functions_through_maths_only() {
         wrong,
         Vec::<String>::new(),
         "use minirt::maths (one implementation on every target)"
+    );
+}
+
+/// Files of the repository under `folder` (relative to its root; or that
+/// file itself) whose names end in one of `extensions`.
+fn repository_files(folder: &str, extensions: &[&str]) -> Vec<PathBuf> {
+    let start = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(folder);
+    if start.is_file() {
+        return vec![start];
+    }
+    let mut found = Vec::new();
+    let mut folders = vec![start];
+    while let Some(folder) = folders.pop() {
+        let Ok(entries) = std::fs::read_dir(&folder) else {
+            continue;
+        };
+        for entry in entries.flatten() {
+            let path = entry.path();
+            let name = entry.file_name().to_string_lossy().to_string();
+            if path.is_dir() {
+                if !matches!(name.as_str(), "target" | "node_modules" | "dist" | ".git") {
+                    folders.push(path);
+                }
+            } else if extensions.iter().any(|extension| name.ends_with(extension)) {
+                found.push(path);
+            }
+        }
+    }
+    found
+}
+
+#[test]
+fn no_file_points_to_the_specification_outside_the_repository() {
+    // Users have `docs/format.md`; the project's own specification lives
+    // beside the repository, where a clone does not have it.
+    let outside = concat!("FORMAT", ".md");
+    let mut wrong = Vec::new();
+    for folder in [
+        "crates",
+        "docs",
+        "scenes",
+        "scripts",
+        "web/src",
+        "web/test",
+        "README.md",
+    ] {
+        for path in repository_files(
+            folder,
+            &[".rs", ".md", ".py", ".js", ".mjs", ".sh", ".rt", ".html", ".toml"],
+        ) {
+            let text = std::fs::read_to_string(&path).unwrap_or_default();
+            for (number, line) in text.lines().enumerate() {
+                if line.contains(outside) && !line.contains("docs/format.md") {
+                    wrong.push(format!("{}:{}", path.display(), number + 1));
+                }
+            }
+        }
+    }
+    assert_eq!(wrong, Vec::<String>::new(), "point to docs/format.md instead");
+}
+
+#[test]
+fn the_obj_line_reader_does_not_use_the_chunked_reader_built_on_it() {
+    // `obj_chunks` uses the line reader's rules; `obj_read` chooses between the two.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/mesh/obj.rs");
+    let text = std::fs::read_to_string(path).expect("readable source");
+    let code: Vec<&str> = text
+        .lines()
+        .filter(|line| !line.trim_start().starts_with("//"))
+        .collect();
+    assert!(
+        !code.iter().any(|line| line.contains("obj_chunks")),
+        "obj.rs names obj_chunks"
     );
 }

@@ -4,13 +4,16 @@
 mod common;
 
 mod bvh_vs_linear;
+mod classic_extensions;
 mod determinism;
+mod element_docs;
 mod example_scenes;
 mod golden;
 mod layers;
 mod lights_on_surfaces;
 mod meshes;
 mod parse_errors;
+mod path_mode;
 mod peer_scenes;
 mod progressive;
 mod reintersection;

@@ -1,7 +1,7 @@
 //! The `mesh` element and the triangle storage behind it: a model renders
 //! exactly like the same triangles written as `tr` lines, vertex normals
 //! make a tessellated sphere look like the analytic one, placement follows
-//! FORMAT.md's formula, and every malformed model is an error that says
+//! docs/format.md's formula, and every malformed model is an error that says
 //! where (`FILE.obj:LINE:COL`, with a note at the `mesh` line).
 
 use glam::{DVec3, Vec3};
@@ -154,6 +154,97 @@ fn vertex_normals_make_a_tessellated_sphere_look_like_the_analytic_one() {
         flat_difference > smooth_difference * 1.5,
         "the faceted sphere ({flat_difference:.3}) should differ more than the smooth one ({smooth_difference:.3})"
     );
+}
+
+/// A coarse UV sphere of radius about 1 (`rings` × `segments` quads) whose
+/// vertices lie at radii jittered by up to ±`jitter` (seeded), each with the
+/// unit normal of the true sphere at its direction: a smooth model whose
+/// flat faces stick out of and sink below the surface its normals describe.
+fn jittered_sphere_obj(rings: usize, segments: usize, jitter: f32) -> String {
+    let mut rng = crate::common::Rng(7);
+    let mut obj = String::new();
+    for i in 0..=rings {
+        let theta = std::f64::consts::PI * i as f64 / rings as f64;
+        for j in 0..segments {
+            let phi = 2.0 * std::f64::consts::PI * j as f64 / segments as f64;
+            let n = DVec3::new(theta.sin() * phi.cos(), theta.cos(), theta.sin() * phi.sin());
+            let p = n * f64::from(1.0 + rng.range(-jitter, jitter));
+            obj += &format!("v {} {} {}\nvn {} {} {}\n", p.x, p.y, p.z, n.x, n.y, n.z);
+        }
+    }
+    let index = |i: usize, j: usize| i * segments + j % segments + 1;
+    for i in 0..rings {
+        for j in 0..segments {
+            let (a, b, c, d) = (index(i, j), index(i + 1, j), index(i + 1, j + 1), index(i, j + 1));
+            obj += &format!("f {a}//{a} {b}//{b} {c}//{c} {d}//{d}\n");
+        }
+    }
+    obj
+}
+
+/// The largest amount by which a `block`-pixel square of `dark` is darker
+/// on average (0–255, all channels) than the same square of `reference`,
+/// over the squares lying wholly where both pictures show the object (not
+/// black) at least `margin` pixels inside.
+fn darkest_block(reference: &Film, dark: &Film, block: u32, margin: u32) -> f64 {
+    let (width, height) = (reference.width, reference.height);
+    let on_object = |x: i64, y: i64| {
+        let inside = |film: &Film| {
+            x >= 0
+                && y >= 0
+                && x < i64::from(width)
+                && y < i64::from(height)
+                && film.pixel(x as u32, y as u32).max_element() > 0.0
+        };
+        inside(reference) && inside(dark)
+    };
+    let margin = i64::from(margin);
+    let mut worst = 0.0f64;
+    for top in (0..height - block).step_by(block as usize / 2) {
+        for left in (0..width - block).step_by(block as usize / 2) {
+            let pixels: Vec<(u32, u32)> = (top..top + block)
+                .flat_map(|y| (left..left + block).map(move |x| (x, y)))
+                .collect();
+            let interior = pixels.iter().all(|&(x, y)| {
+                let (x, y) = (i64::from(x), i64::from(y));
+                (-margin..=margin).all(|dy| (-margin..=margin).all(|dx| on_object(x + dx, y + dy)))
+            });
+            if !interior {
+                continue;
+            }
+            let mean = |film: &Film| {
+                let sum: f64 = pixels
+                    .iter()
+                    .map(|&(x, y)| f64::from(film.pixel(x, y).min(Vec3::ONE).element_sum()))
+                    .sum();
+                255.0 * sum / (3 * pixels.len()) as f64
+            };
+            worst = worst.max(mean(reference) - mean(dark));
+        }
+    }
+    worst
+}
+
+#[test]
+fn a_coarse_smooth_mesh_lit_at_a_grazing_angle_has_no_dark_triangles() {
+    // The shadow terminator: near the edge of the lit side, the flat faces
+    // of a coarse model turn away from a light that the smooth surface
+    // their vertex normals describe still faces, and their neighbours
+    // block it. That left whole triangles at the ambient level, 25 to 49
+    // levels darker (of 255) than the analytic sphere there; lit from the
+    // smooth surface (Hanika's lifted point) they are within 3.
+    let obj = jittered_sphere_obj(8, 14, 0.03);
+    let files: [(&str, &[u8]); 1] = [("coarse.obj", obj.as_bytes())];
+    for light in ["8,0.5,-0.6", "6,4,-2"] {
+        let header = format!("R 160 160\nA 0.1 255,255,255\nC 0,0,-3.4 0,0,1 50\nL {light} 1 255,255,255\n");
+        let analytic = rendered(&format!("{header}sp 0,0,0 2 230,230,230\n"), &[]);
+        let mesh = rendered(&format!("{header}mesh coarse.obj 0,0,0 0,1,0 1 230,230,230\n"), &files);
+        let worst = darkest_block(&analytic, &mesh, 8, 3);
+        assert!(
+            worst < 8.0,
+            "light at {light}: a part of the smooth mesh is {worst:.1} levels darker than the analytic sphere there"
+        );
+    }
 }
 
 #[test]

@@ -80,17 +80,20 @@ fn extra_field_is_reported_on_it() {
 #[test]
 fn an_extra_field_split_at_its_commas_by_a_tab_gets_the_blank_hint() {
     // Once told by looking for ", " in the field's text, which a tab is not.
-    for line in ["L 0,0,0 0.5 255,255,255 1, 2,3", "L 0,0,0 0.5 255,255,255 1,\t2,3"] {
+    for line in ["L 0,0,0 0.5 255,255,255 2 1, 2,3", "L 0,0,0 0.5 255,255,255 2 1,\t2,3"] {
         let d = only(line, DiagnosticKind::ExtraField);
-        at(&d, 25, 6);
+        at(&d, 27, 6);
         assert_eq!(
             d.help.as_deref(),
             Some("remove the blanks after the commas"),
             "{line:?}"
         );
     }
-    let d = only("L 0,0,0 0.5 255,255,255 1", DiagnosticKind::ExtraField);
-    assert_eq!(d.help.as_deref(), Some("the line reads `L position intensity [rgb]`"));
+    let d = only("L 0,0,0 0.5 255,255,255 2 1", DiagnosticKind::ExtraField);
+    assert_eq!(
+        d.help.as_deref(),
+        Some("the line reads `L position intensity [rgb] [radius]`")
+    );
 }
 
 #[test]
@@ -282,6 +285,38 @@ fn undefined_material_lists_the_defined_ones() {
     assert_eq!(d.message, "sphere material `shiny` is not defined");
     let help = d.help.unwrap_or_default();
     assert!(help.contains("`matte`") && help.contains("`glass`"), "{help}");
+}
+
+#[test]
+fn a_misspelt_name_whose_nearest_definition_has_errors_says_so() {
+    // `M shiny` lacks its reflection (the line cannot be read); `TC chek`'s
+    // scale is out of range (read, then refused).
+    let text = format!("{HEAD}M shiny 255,0,0\nsp 0,0,0 1 255,0,0 shinny\nM matte 1,2,3 0\nTC check 0,0,0 1,1,1 -1\nsp 0,2,0 1 1,2,3 matte chek\n");
+    let found = refused(&text);
+    let undefined: Vec<&Diagnostic> = found
+        .iter()
+        .filter(|d| d.kind == DiagnosticKind::UndefinedName)
+        .collect();
+    assert_eq!(undefined.len(), 2, "{found:#?}");
+    assert_eq!(
+        undefined[0].help.as_deref(),
+        Some("did you mean `shiny`, defined on line 4, which has errors?")
+    );
+    assert_eq!(
+        undefined[1].help.as_deref(),
+        Some("did you mean `check`, defined on line 7, which has errors?")
+    );
+    // With only broken material lines, the help names them.
+    let text = format!("{HEAD}M shiny 255,0,0\nsp 0,0,0 1 255,0,0 glossy\n");
+    let found = refused(&text);
+    let undefined = found
+        .iter()
+        .find(|d| d.kind == DiagnosticKind::UndefinedName)
+        .expect("the undefined name");
+    assert_eq!(
+        undefined.help.as_deref(),
+        Some("every material line has errors: `shiny` on line 4")
+    );
 }
 
 #[test]
@@ -651,20 +686,39 @@ fn decimal_colors_near_integers_are_taken_silently() {
 }
 
 #[test]
-fn other_color_fractions_are_rounded_with_one_warning_per_file() {
-    let text = format!("{HEAD}sp 0,0,0 1 127.5,10.2,0\nsp 0,2,0 1 0,0.5,0\nsp 0,4,0 1 3.7,0,0\n");
-    let found = warnings(&text);
-    assert_eq!(found.len(), 1, "{found:#?}");
-    assert_eq!(found[0].kind, DiagnosticKind::RoundedColor);
-    assert_eq!(found[0].span, Some(Span::new(4, 12, 12)));
+fn other_color_fractions_are_errors_at_each_color_naming_the_component() {
+    let text = format!("{HEAD}sp 0,0,0 1 40.5,10,0\nsp 0,2,0 1 0,0.1,0\nL 0,4,0 0.5 0,0,20.6\n");
+    let found = refused(&text);
+    assert_eq!(found.len(), 3, "{found:#?}");
+    for (diagnostic, (line, column, component)) in found.iter().zip([(4, 12, "red"), (5, 12, "green"), (6, 13, "blue")])
+    {
+        assert_eq!(diagnostic.kind, DiagnosticKind::MalformedColor, "{diagnostic:#?}");
+        assert_eq!(
+            diagnostic.span.map(|s| (s.line, s.column)),
+            Some((line, column)),
+            "{diagnostic:#?}"
+        );
+        assert!(
+            diagnostic.message.contains(&format!("its {component} component")),
+            "{}",
+            diagnostic.message
+        );
+    }
     assert!(
-        found[0].message.contains("rounded to `128,10,0`"),
+        found[0].message.starts_with("sphere color must be"),
         "{}",
         found[0].message
     );
-    assert!(found[0].message.contains("2 more colors"), "{}", found[0].message);
-    let scene = Scene::from_str(&text, "test.rt").unwrap();
-    assert_eq!(scene.objects[2].color, minirt::scene::Rgb([4, 0, 0]));
+}
+
+#[test]
+fn the_smallest_c_int_is_a_number_and_one_less_is_too_large() {
+    // The rcollas tester's map03.rt writes `-2147483648.0` and calls the file correct.
+    assert!(warnings(&format!("{HEAD}L -2147483648.0,0,0 0.5\nsp 0,0,0 1 255,0,0\n")).is_empty());
+    let d = only("sp 0,-2147483649,0 1 255,0,0", DiagnosticKind::MalformedVector);
+    assert!(d.message.contains("too large"), "{}", d.message);
+    let d = only("sp 0,0,0 2147483648 255,0,0", DiagnosticKind::MalformedNumber);
+    assert!(d.message.contains("-2147483648 ..= 2147483647"), "{}", d.message);
 }
 
 #[test]
@@ -732,4 +786,108 @@ fn a_scene_with_no_objects_gets_a_warning() {
     assert_eq!(found[0].kind, DiagnosticKind::NothingToRender);
     assert!(found[0].message.contains("nothing to render"));
     assert!(warnings(&format!("{HEAD}sp 0,0,0 1 255,0,0\n")).is_empty());
+}
+
+// ------------------------------------------------ path mode elements (issue 23)
+
+/// The scene of `HEAD` + `lines`, which must load without warnings.
+fn accepted(lines: &str) -> Scene {
+    let text = format!("{HEAD}{lines}\nsp 0,0,0 1 255,0,0\n");
+    assert!(warnings(&text).is_empty(), "{:#?}", warnings(&text));
+    Scene::from_str(&text, "test.rt").unwrap_or_else(|error| panic!("{error}"))
+}
+
+#[test]
+fn pt_makes_path_the_scene_s_mode_once() {
+    assert_eq!(accepted("").mode, minirt::scene::RenderMode::Classic);
+    assert_eq!(accepted("PT").mode, minirt::scene::RenderMode::Path);
+    let d = only("PT 1", DiagnosticKind::ExtraField);
+    assert_eq!(d.message, "path mode has an extra field `1`");
+    let d = only("PT\nPT", DiagnosticKind::DuplicateElement);
+    assert_eq!(d.span, Some(Span::new(5, 1, 2)));
+}
+
+#[test]
+fn dof_has_a_radius_of_zero_or_more_and_a_positive_focus() {
+    let lens = accepted("DOF 0.25 12").depth_of_field.expect("a lens");
+    assert_eq!((lens.aperture_radius, lens.focus_distance), (0.25, 12.0));
+    assert!(accepted("DOF 0 1").depth_of_field.is_some());
+    let d = only("DOF -1 10", DiagnosticKind::OutOfRange);
+    assert_eq!(d.message, "depth of field aperture radius must be >= 0, found -1");
+    let d = only("DOF 1 0", DiagnosticKind::OutOfRange);
+    assert_eq!(d.message, "depth of field focus distance must be > 0, found 0");
+    let d = only("DOF 1", DiagnosticKind::MissingField);
+    assert_eq!(d.message, "depth of field focus distance is missing");
+    only("DOF 1 2\nDOF 1 2", DiagnosticKind::DuplicateElement);
+}
+
+#[test]
+fn a_light_radius_follows_its_color() {
+    let scene = accepted("L 0,5,0 0.6 255,200,100 1.5\nL 1,5,0 0.6");
+    assert_eq!(scene.lights[1].radius, 1.5);
+    assert_eq!(scene.lights[0].radius, 0.0);
+    assert_eq!(scene.lights[2].radius, 0.0);
+    let d = only("L 0,5,0 0.6 2", DiagnosticKind::MalformedColor);
+    at(&d, 13, 1);
+    assert!(
+        d.help
+            .as_deref()
+            .unwrap_or("")
+            .contains("the radius comes after the color"),
+        "{d:#?}"
+    );
+    let d = only("L 0,5,0 0.6 255,255,255 -1", DiagnosticKind::OutOfRange);
+    assert_eq!(d.message, "light radius must be >= 0, found -1");
+}
+
+#[test]
+fn mat_has_every_field_in_range_and_shares_names_with_m() {
+    let scene =
+        accepted("mat glass 250,250,255 0 0.1 1.5 1 0 255,255,255\nmat lamp 255,255,255 0 1 1 0 20 255,200,150");
+    let glass = scene.materials[0].physical.expect("a mat");
+    assert_eq!((glass.roughness, glass.ior, glass.transmission), (0.1, 1.5, 1.0));
+    let lamp = scene.materials[1].physical.expect("a mat");
+    assert_eq!(
+        (lamp.emission_strength, lamp.emission_color),
+        (20.0, minirt::scene::Rgb([255, 200, 150]))
+    );
+    for (line, message) in [
+        (
+            "mat m 1,2,3 2 0 1.5 0 0 0,0,0",
+            "material metallic must be in [0, 1], found 2",
+        ),
+        (
+            "mat m 1,2,3 0 -0.5 1.5 0 0 0,0,0",
+            "material roughness must be in [0, 1], found -0.5",
+        ),
+        (
+            "mat m 1,2,3 0 0 0.5 0 0 0,0,0",
+            "material ior must be in [1, 3], found 0.5",
+        ),
+        (
+            "mat m 1,2,3 0 0 1.5 1.2 0 0,0,0",
+            "material transmission must be in [0, 1], found 1.2",
+        ),
+        (
+            "mat m 1,2,3 0 0 1.5 0 2e6 0,0,0",
+            "material emission strength must be in [0, 1000000], found 2000000",
+        ),
+    ] {
+        let d = only(line, DiagnosticKind::OutOfRange);
+        assert_eq!(d.message, message);
+    }
+    let d = only("mat m 1,2,3 0 0 1.5 0", DiagnosticKind::MissingField);
+    assert_eq!(d.message, "material emission strength is missing");
+    assert!(d
+        .help
+        .as_deref()
+        .unwrap_or("")
+        .contains("mat name rgb metallic roughness ior transmission"));
+    let d = only(
+        "mat shiny 1,2,3 0 0 1.5 0 0 0,0,0\nM shiny 1,2,3 0",
+        DiagnosticKind::DuplicateName,
+    );
+    assert_eq!(d.span, Some(Span::new(5, 3, 5)));
+    let scene = accepted("mat gold 255,200,80 1 0.3 1.5 0 0 0,0,0\nsp 0,2,0 1 255,0,0 gold");
+    assert!(scene.objects[0].material.is_some());
 }

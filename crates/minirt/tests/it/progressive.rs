@@ -70,6 +70,14 @@ fn packets_give_the_picture_of_single_rays_bit_for_bit() {
     packets_equal_single_rays(&scene, &settings);
     let mixed = Scene::from_str(MIXED, "mixed.rt").expect("the mixed scene is valid");
     packets_equal_single_rays(&mixed, &RenderSettings::from_scene(&mixed));
+    // The path mode's elements in classic mode: sphere lights (a target per
+    // lane), glass, emission and a thin lens.
+    let extended = format!(
+        "{MIXED}L 1,4,2 0.6 255,255,255 0.8\nDOF 0.1 8\nmat glass 250,250,255 0 0 1.5 0.8 0 0,0,0\n\
+         mat lamp 255,255,255 0 1 1 0 0.7 255,200,100\nsp 0,1,2 1 255,255,255 glass\nsp -1,3,-1 0.6 255,255,255 lamp\n"
+    );
+    let extended = Scene::from_str(&extended, "extended.rt").expect("the extended scene is valid");
+    packets_equal_single_rays(&extended, &RenderSettings::from_scene(&extended));
 }
 
 /// The batch render (2×2 packets, shadow and mirror packets) of `scene`

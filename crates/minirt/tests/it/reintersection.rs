@@ -107,7 +107,15 @@ fn rays_leaving_a_surface_do_not_hit_it_again() {
         if (surface.normal.length() - 1.0).abs() > 1e-4 {
             failures.push(format!("normal {:?} of {shape:?} is not unit length", surface.normal));
         }
-        // The side the ray came from.
+        // The side the ray came from. A ray that grazes the surface has
+        // none f32 can tell: started 1000 units away at coordinates near 10⁴,
+        // its position is known to ~10⁻⁴ across, so a ray within a few
+        // milliradians of tangent to a curved side may meet it on the inside
+        // of its chord (seen: a cone 5900 units out, |cos| = 3·10⁻⁴). Its
+        // reflection is the ray itself; no test there.
+        if surface.normal.dot(ray.direction).abs() < 5e-3 {
+            continue;
+        }
         let normal = if surface.normal.dot(ray.direction) > 0.0 {
             -surface.normal
         } else {

@@ -1,5 +1,5 @@
 //! No input makes the reader panic, hang or allocate without bound: random
-//! bytes, mutated valid scenes, and the nasty cases FORMAT.md §3 lists.
+//! bytes, mutated valid scenes, and the nasty cases docs/format.md ("Errors and warnings") lists.
 
 use minirt::{DiagnosticKind, Scene};
 use proptest::prelude::*;

@@ -1,5 +1,5 @@
 //! End-to-end texture tests: scenes from text (images supplied in memory)
-//! rendered through the whole pipeline, compared with what FORMAT.md §4
+//! rendered through the whole pipeline, compared with what docs/textures.md
 //! prescribes, computed here independently from the formulas (camera ray,
 //! analytic hit, (u, v), bilinear lookup or checker parity).
 //!
@@ -109,7 +109,7 @@ fn render_scene(scene: &Scene) -> Film {
 }
 
 /// The primary ray direction through the center of pixel (x, y), from
-/// FORMAT.md §2, in f64.
+/// docs/format.md ("Scene-wide elements", "Objects"), in f64.
 fn camera_ray(direction: DVec3, fov_degrees: f64, width: u32, height: u32, x: u32, y: u32) -> DVec3 {
     let forward = direction.normalize();
     let world_up = if forward.cross(DVec3::Y).length() < 1e-9 {
@@ -128,8 +128,9 @@ fn camera_ray(direction: DVec3, fov_degrees: f64, width: u32, height: u32, x: u3
 
 /// The coordinate image's bilinear value at image coordinates (x, y) ∈ [0, 1]
 /// (y down the rows), clamped in y, as (red, green) in 0..=255 units (valid
-/// away from the x seam). Every shape uses (u, v) as they are: x = u, y = v
-/// (row 0 at v = 0), or (u, v) / scale tiled on planes.
+/// away from the x seam). Spheres, cylinders and cones use (u, v) as they
+/// are: x = u, y = v (row 0 at v = 0); triangles and squares x = u,
+/// y = 1 − v (row 0 at v = 1); planes (u, v) / scale tiled.
 fn coordinate_texel(x: f64, y: f64) -> (f64, f64) {
     let red = 256.0 * x - 0.5;
     let green = (256.0 * y - 0.5).clamp(0.0, 255.0);
@@ -219,6 +220,7 @@ fn base_colors(case: &Case, pipeline: Pipeline) -> Vec<Option<Vec3>> {
                     diffuse: model::Material::DEFAULT_DIFFUSE,
                     specular: model::Material::DEFAULT_SPECULAR,
                     shininess: model::Material::DEFAULT_SHININESS,
+                    physical: None,
                 })
                 .shape(case.shape, Rgb::WHITE)
                 .with_material(model::MaterialId(0))
@@ -287,6 +289,7 @@ fn assert_red_green(case: &Case, pipeline: Pipeline, expected: impl Fn(DVec3) ->
 fn parsed_scenes_map_textures_as_the_formulas_say() {
     check_sphere_mapping(Pipeline::Parsed);
     check_triangle_mapping(Pipeline::Parsed);
+    check_square_mapping(Pipeline::Parsed);
     check_cylinder_mapping(Pipeline::Parsed);
     check_plane_mapping(Pipeline::Parsed);
     check_uv_checker_on_sphere(Pipeline::Parsed);
@@ -381,10 +384,44 @@ fn check_triangle_mapping(pipeline: Pipeline) {
         let weight_b = (point - a).cross(c - a).dot(normal) / area_squared;
         let weight_c = (b - a).cross(point - a).dot(normal) / area_squared;
         let inside = 0.02;
+        // Row 0 at v = 1, the third vertex (docs/textures.md, round 3): the
+        // image reads upright on this triangle, whose third vertex is on top.
         (weight_b > inside && weight_c > inside && weight_b + weight_c < 1.0 - inside)
-            .then(|| coordinate_texel(weight_b, weight_c))
+            .then(|| coordinate_texel(weight_b, 1.0 - weight_c))
     });
     assert!(checked > 30, "only {checked} pixels on the triangle");
+}
+
+fn check_square_mapping(pipeline: Pipeline) {
+    // A wall facing the camera (+Z): T = +X, B = +Y, side 2 around (0.2, −0.1, 0).
+    let center = DVec3::new(0.2, -0.1, 0.0);
+    let case = Case {
+        eye: DVec3::new(0.0, 0.0, 3.0),
+        direction: DVec3::NEG_Z,
+        texture_line: "TF coords coords.png",
+        object_line: "sq 0.2,-0.1,0 0,0,1 2",
+        shape: TestShape::Model(model::Shape::Square {
+            center,
+            normal: DVec3::Z,
+            side: 2.0,
+        }),
+        texture: COORDS,
+    };
+    let checked = assert_red_green(&case, pipeline, |ray| {
+        let point = case.eye + ray * (case.eye.z / -ray.z);
+        // One copy of the image across the square, row 0 at its top (+B) edge.
+        let u = 0.5 + (point.x - center.x) / 2.0;
+        let v = 0.5 + (point.y - center.y) / 2.0;
+        let inside = 0.02;
+        (u > inside && u < 1.0 - inside && v > inside && v < 1.0 - inside).then(|| coordinate_texel(u, 1.0 - v))
+    });
+    assert!(checked > 30, "only {checked} pixels on the square");
+}
+
+#[test]
+fn image_on_a_square_covers_it_once_upright() {
+    check_square_mapping(Pipeline::SurfaceOnly);
+    check_square_mapping(Pipeline::Rendered);
 }
 
 #[test]
@@ -408,7 +445,7 @@ fn unit_cylinder() -> model::Shape {
 }
 
 /// Where `ray` from `eye` first meets the side of [`unit_cylinder`], and its
-/// (u, v) by FORMAT.md: u = atan2(−z, x) / 2π in [0, 1) (angle 0 is the
+/// (u, v) by docs/format.md: u = atan2(−z, x) / 2π in [0, 1) (angle 0 is the
 /// tangent of the plane frame of the axis, +X for +Y, a quarter turn its
 /// bitangent −Z), v = 0 at the top (the end the axis points to), 1 at the
 /// bottom. `None` near the caps and the outline.

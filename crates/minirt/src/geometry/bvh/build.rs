@@ -187,7 +187,7 @@ fn build_parallel(
     }
     let (middle, left_range, right_range) = split(primitives, depth, &range.centroid_bounds);
     let (left_primitives, right_primitives) = primitives.split_at_mut(middle);
-    let ((left_nodes, left, left_bounds), (right_nodes, right, right_bounds)) = crate::render::pool::join(
+    let ((left_nodes, left, left_bounds), (right_nodes, right, right_bounds)) = crate::threads::join(
         || build_parallel(left_primitives, offset, depth + 1, left_range),
         || build_parallel(right_primitives, offset + middle, depth + 1, right_range),
     );

@@ -1,5 +1,5 @@
 //! Bump mapping: tilting a shading normal by the gradient of a height image
-//! (FORMAT.md §4, `B`).
+//! (docs/textures.md, `B`).
 //!
 //! The height h ∈ [0, 1] is the image's luminance. Its gradient (∂h/∂u, ∂h/∂v)
 //! is taken in texture coordinates (one copy of the image spans 1), by central

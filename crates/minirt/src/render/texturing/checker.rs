@@ -1,5 +1,5 @@
 //! Checkerboards: the solid (3-D) checker of `TC` and the (u, v)
-//! checker of `TUC` (FORMAT.md §4). Both only decide a cell's parity; the
+//! checker of `TUC` (docs/textures.md). Both only decide a cell's parity; the
 //! caller picks the even or odd color.
 
 use glam::{Vec2, Vec3};

@@ -1,10 +1,9 @@
-//! Running the kernel's blocks on threads: over a rayon pool with the
-//! `parallel` feature (on by default), else one after another on the calling
-//! thread (the browser build). Either way each block gets a
-//! [`TraceContext`] of the thread it runs on and the results come back in
-//! block order, so the picture is the same bytes.
-
-use crate::render::context::TraceContext;
+//! Running work on threads, on the ground floor of the crate (the BVH
+//! build and the renderers both use it): over a rayon pool with the
+//! `parallel` feature (on by default), else one after another on the
+//! calling thread (the browser build). Blocks get the per-thread state of
+//! the thread they run on (the renderers' `TraceContext`) and their results
+//! come back in block order, so a picture is the same bytes either way.
 
 /// Threads started once and used for many calls (a picture's bands).
 pub struct Pool {
@@ -39,47 +38,47 @@ pub enum Threads<'a> {
     Current,
 }
 
-/// `work(context, block)` for every block, in any order on `threads`; the
-/// results in block order.
+/// `work(state, block)` for every block, in any order on `threads`, each
+/// thread with its own `state` made by `init`; the results in block order.
 #[cfg(feature = "parallel")]
-pub fn map_blocks<B, R, F>(threads: Threads<'_>, blocks: &[B], work: F) -> Vec<R>
+pub fn map_blocks<S, B, R, F>(threads: Threads<'_>, blocks: &[B], init: fn() -> S, work: F) -> Vec<R>
 where
     B: Sync,
     R: Send,
-    F: Fn(&mut TraceContext, &B) -> R + Sync,
+    F: Fn(&mut S, &B) -> R + Sync,
 {
     use rayon::prelude::*;
     let run = || {
         blocks
             .par_iter()
             .with_max_len(1)
-            .map_init(TraceContext::new, |context, block| work(context, block))
+            .map_init(init, |state, block| work(state, block))
             .collect()
     };
     match threads {
         Threads::Current => run(),
         Threads::Pool(Pool { pool: Some(pool) }) => pool.install(run),
-        // No threads could be started: the calling thread does it all (same pixels).
-        Threads::Pool(Pool { pool: None }) => sequential(blocks, work),
+        // No threads could be started: the calling thread does it all (same results).
+        Threads::Pool(Pool { pool: None }) => sequential(blocks, init, work),
     }
 }
 
-/// `work(context, block)` for every block, on the calling thread.
+/// `work(state, block)` for every block, on the calling thread.
 #[cfg(not(feature = "parallel"))]
-pub fn map_blocks<B, R, F>(_threads: Threads<'_>, blocks: &[B], work: F) -> Vec<R>
+pub fn map_blocks<S, B, R, F>(_threads: Threads<'_>, blocks: &[B], init: fn() -> S, work: F) -> Vec<R>
 where
-    F: Fn(&mut TraceContext, &B) -> R,
+    F: Fn(&mut S, &B) -> R,
 {
-    sequential(blocks, work)
+    sequential(blocks, init, work)
 }
 
-/// `work` over `blocks` in order with one context.
-fn sequential<B, R, F>(blocks: &[B], work: F) -> Vec<R>
+/// `work` over `blocks` in order with one state.
+fn sequential<S, B, R, F>(blocks: &[B], init: fn() -> S, work: F) -> Vec<R>
 where
-    F: Fn(&mut TraceContext, &B) -> R,
+    F: Fn(&mut S, &B) -> R,
 {
-    let mut context = TraceContext::new();
-    blocks.iter().map(|block| work(&mut context, block)).collect()
+    let mut state = init();
+    blocks.iter().map(|block| work(&mut state, block)).collect()
 }
 
 /// `(left(), right())`, side by side on the pool with the `parallel`
