@@ -12,6 +12,9 @@ const decoder = new TextDecoder();
 const SCENE_OK = 1;
 const REFUSED = -1;
 
+/** The modes minirt_set_mode takes, by their codes. */
+export const MODES = ['scene', 'classic', 'path'];
+
 /** An error thrown when the module refuses a call (the message is the module's). */
 export class EngineError extends Error {}
 
@@ -66,6 +69,16 @@ export class Engine {
       this.#status(this.exports.minirt_complete(pointer, length, at));
       return JSON.parse(decoder.decode(this.#result()));
     });
+  }
+
+  /**
+   * Renders from now on in `mode`: 'scene' (path mode when the scene has a
+   * PT line, else classic), 'classic' or 'path', as `minirt render --mode`.
+   */
+  setMode(mode) {
+    const code = MODES.indexOf(mode);
+    if (code < 0) throw new EngineError(`mode ${mode} is not one of ${MODES.join(', ')}`);
+    this.#status(this.exports.minirt_set_mode(code));
   }
 
   /** Renders from now on through a camera at `position` looking along `direction`. */

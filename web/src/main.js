@@ -93,7 +93,7 @@ async function start() {
     if (report.ok) {
       if (!sameCamera(state.shown?.camera, report.scene.camera)) state.camera = null;
       state.shown = report.scene;
-      renderer.render(text, report.scene, state.camera);
+      renderer.render(text, report.scene, state.camera, { mode: $('mode').value });
     }
     setStatus();
   };
@@ -157,6 +157,10 @@ async function start() {
     check();
   });
   $('reset-camera').addEventListener('click', resetCamera);
+  $('mode').addEventListener('change', () => {
+    clearTimeout(timer);
+    check();
+  });
   $('copy-camera').addEventListener('click', () => {
     const camera = currentCamera();
     if (!camera) return;

@@ -4,7 +4,10 @@
 /** Seconds with one decimal. */
 const seconds = (ms) => `${(ms / 1000).toFixed(1)} s`;
 
-/** The status line for the renderer's `progress` and the checker's `report` (either may be null). */
+/**
+ * The status line for the renderer's `progress` and the checker's `report`
+ * (either may be null); a render in path mode says so.
+ */
 export function formatProgress(progress, report) {
   if (report && !report.ok) {
     const errors = report.diagnostics.filter((d) => d.severity === 'error').length + report.omitted;
@@ -12,7 +15,7 @@ export function formatProgress(progress, report) {
     return `The scene has ${errors} ${noun} (marked in the editor); the picture is the last good one.`;
   }
   if (!progress) return report ? 'Starting…' : 'Reading the scene…';
-  const samples = `${progress.samplesDone}/${progress.samples} samples`;
+  const samples = `${progress.samplesDone}/${progress.samples} samples${progress.mode === 'path' ? ' (path mode)' : ''}`;
   switch (progress.state) {
     case 'rendering':
       return progress.samplesDone === 0 && progress.previewOnly

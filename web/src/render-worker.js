@@ -27,6 +27,7 @@ async function handle(message) {
       for (const [name, bytes] of message.files) engine.addAsset(name, bytes);
       return;
     case 'load': {
+      engine.setMode(message.mode);
       const report = engine.load(message.text);
       generation = report.ok ? message.generation : -1;
       self.postMessage({ type: 'loaded', generation: message.generation, report });

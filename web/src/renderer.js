@@ -23,7 +23,8 @@ export class Renderer {
   /**
    * `canvas`: the picture; `module`: the compiled minirt WebAssembly.Module;
    * `workers`: how many; `workerUrl`: the render worker's script;
-   * `onProgress({state, samplesDone, samples, elapsed, error})` after each change.
+   * `onProgress({state, samplesDone, samples, mode, elapsed, error})` after
+   * each change (`mode`: 'classic' or 'path', the one rendered in).
    */
   constructor({ canvas, module, workers, workerUrl, onProgress }) {
     this.canvas = canvas;
@@ -35,7 +36,7 @@ export class Renderer {
     this.pool = [];
     this.files = [];
     this.generation = 0;
-    this.scene = null; // {text, summary, camera}
+    this.scene = null; // {text, summary, camera, mode}
     this.job = null; // the current generation's schedule and state
   }
 
@@ -45,9 +46,12 @@ export class Renderer {
     for (const member of this.pool) member.worker.postMessage({ type: 'assets', files });
   }
 
-  /** Renders `text` (checked: `summary` is its report's scene) through `camera` (null: the scene's). */
-  render(text, summary, camera, { previewOnly = false } = {}) {
-    this.scene = { text, summary, camera };
+  /**
+   * Renders `text` (checked: `summary` is its report's scene) through
+   * `camera` (null: the scene's) in `mode` ('scene', 'classic' or 'path').
+   */
+  render(text, summary, camera, { previewOnly = false, mode = 'scene' } = {}) {
+    this.scene = { text, summary, camera, mode };
     this.#ensureWorkers();
     const generation = this.#nextGeneration();
     for (const member of this.pool) this.#sendScene(member, generation);
@@ -59,7 +63,7 @@ export class Renderer {
     if (!this.scene) return;
     this.scene.camera = camera;
     if (this.pool.length === 0) {
-      this.render(this.scene.text, this.scene.summary, camera, { previewOnly });
+      this.render(this.scene.text, this.scene.summary, camera, { previewOnly, mode: this.scene.mode });
       return;
     }
     const generation = this.#nextGeneration();
@@ -128,7 +132,7 @@ export class Renderer {
   }
 
   #sendScene(member, generation) {
-    member.worker.postMessage({ type: 'load', generation, text: this.scene.text });
+    member.worker.postMessage({ type: 'load', generation, text: this.scene.text, mode: this.scene.mode });
     if (this.scene.camera) member.worker.postMessage(this.#cameraMessage(generation));
   }
 
@@ -249,6 +253,7 @@ export class Renderer {
       previewOnly: job.previewOnly,
       samplesDone: job.schedule.samplesDone(),
       samples: job.schedule.samples,
+      mode: this.scene.mode === 'scene' ? this.scene.summary.mode : this.scene.mode,
       elapsed: job.elapsed,
       error: job.error,
     });

@@ -184,6 +184,35 @@ test('the example scenes render as minirt render renders them', () => {
   engine.clearAssets();
 });
 
+test('path mode renders as minirt render renders it, whether the scene or the page asks for it', () => {
+  // The Cornell box of scenes/path, smaller and with fewer samples.
+  const cornell = readFileSync(path.join(repo, 'scenes', 'path', 'cornell.rt'), 'utf8')
+    .replace(/^R .*$/m, 'R 40 40')
+    .replace(/^(C .*) 512 8$/m, '$1 6 4');
+  assert.match(cornell, /^C .* 6 4$/m);
+  engine.setMode('scene');
+  const report = engine.load(cornell);
+  assert.equal(report.ok, true, report.text);
+  assert.equal(report.scene.mode, 'path');
+  const native = renderNative(cornell);
+  const scheduled = renderScheduled(40, 40, 6, 3);
+  assert.equal(differingPixels(scheduled, native.rgb), 0, 'path mode: pixels differ from minirt render');
+  // The page's switch over the scene's PT: classic, as --mode classic.
+  engine.setMode('classic');
+  assert.equal(differingPixels(renderScheduled(40, 40, 6), renderNative(cornell, { args: ['--mode', 'classic'] }).rgb), 0);
+  assert.ok(differingPixels(renderScheduled(40, 40, 6), scheduled) > 100, 'the mode did change the picture');
+  // A classic scene in path mode, as --mode path; the switch holds over loads.
+  const classic = 'R 32 24\nA 0.2 255,255,255\nC 0,0,-5 0,0,1 60 4 2\nL 0,3,-3 0.8\nsp 0,0,0 2 255,0,0\npl 0,-1,0 0,1,0 200,200,200\n';
+  engine.setMode('path');
+  assert.equal(engine.load(classic).scene.mode, 'classic');
+  const pathNative = renderNative(classic, { args: ['--mode', 'path'] });
+  assert.equal(differingPixels(renderScheduled(32, 24, 4), pathNative.rgb), 0);
+  const onePass = renderNative(classic, { args: ['--mode', 'path', '--samples', '1'] });
+  assert.deepEqual(engine.preview(1), new Uint8Array(rgbaOf(onePass.rgb)), 'the preview is path mode, sRGB-encoded, too');
+  assert.throws(() => engine.setMode('fast'), /not one of scene, classic, path/);
+  engine.setMode('scene');
+});
+
 test('the coarse preview has one pixel per 8x8 block', () => {
   engine.load('R 20 10\nA 0.2 255,255,255\nC 0,0,-5 0,0,1 60 1\nL 0,3,-3 0.8\nsp 0,0,0 2 255,0,0\n');
   assert.equal(engine.preview(8).length, 3 * 2 * 4);
@@ -209,6 +238,13 @@ test('a moved camera renders what that camera line renders', () => {
   assert.ok(differingPixels(moved, native.rgb) <= 2, 'the moved camera matches its C line (to its rounding)');
   assert.ok(differingPixels(moved, renderNative(scene('C 0,0,-5 0,0,1 60 1')).rgb) > 50, 'the camera did move');
 });
+
+/** RGB bytes with an opaque alpha added, as the canvas takes them. */
+function rgbaOf(rgb) {
+  const rgba = Buffer.alloc((rgb.length / 3) * 4, 255);
+  for (let pixel = 0; pixel < rgb.length / 3; pixel += 1) rgb.copy(rgba, pixel * 4, pixel * 3, pixel * 3 + 3);
+  return rgba;
+}
 
 test('PNG decoding of the native output keeps 8-bit RGB', () => {
   const { width, height, rgb } = decodePng(readFileSync(path.join(repo, 'scenes', 'textures', 'uv_grid.png')));

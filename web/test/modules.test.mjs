@@ -1,4 +1,4 @@
-// The page's pure modules: the progressive schedule, the camera moves and
+// The page's pure modules: the status line, the progressive schedule, the camera moves and
 // its `C` line (read back by the library), the share link's encoding, and
 // the `.rt` highlighter's token kinds.
 
@@ -9,7 +9,14 @@ import { cLine, dolly, look, number, orbit, pivot } from '../src/camera.js';
 import { decodeScene, encodeScene, hashOf, sceneFromHash } from '../src/share.js';
 import { Engine } from '../src/engine.js';
 import { parseInline, parseMarkdown } from '../src/markdown.js';
+import { formatProgress } from '../src/progress.js';
 import { wasmBytes } from './native.mjs';
+
+test('the status line names path mode, and only path mode', () => {
+  const done = { state: 'done', samplesDone: 4, samples: 4, elapsed: 1234 };
+  assert.equal(formatProgress({ ...done, mode: 'path' }, { ok: true }), 'Done: 4/4 samples (path mode) in 1.2 s');
+  assert.equal(formatProgress({ ...done, mode: 'classic' }, { ok: true }), 'Done: 4/4 samples in 1.2 s');
+});
 
 test('sample ranges double up to MAX_STEP and end at the total', () => {
   const ends = [];

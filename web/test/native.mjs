@@ -30,15 +30,16 @@ export function wasmBytes() {
 
 /**
  * `minirt render` of scene `text` (written as `name` in a fresh folder with
- * `files`, {name: path}): its pixels as {width, height, rgb}.
+ * `files`, {name: path}, the command given `args` too): its pixels as
+ * {width, height, rgb}.
  */
-export function renderNative(text, { name = 'scene.rt', files = {} } = {}) {
+export function renderNative(text, { name = 'scene.rt', files = {}, args = [] } = {}) {
   const folder = mkdtempSync(path.join(os.tmpdir(), 'minirt-native-'));
   const scene = path.join(folder, name);
   writeFileSync(scene, text);
   for (const [fileName, source] of Object.entries(files)) copyFileSync(source, path.join(folder, fileName));
   const output = path.join(folder, 'out.png');
-  execFileSync(minirtCli(), ['render', scene, '-o', output, '--quiet']);
+  execFileSync(minirtCli(), ['render', scene, '-o', output, '--quiet', ...args]);
   return decodePng(readFileSync(output));
 }
 

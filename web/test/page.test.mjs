@@ -1,6 +1,7 @@
 // The page in real headless Chromium (Debian's, through playwright-core),
 // served by scripts/serve-web.sh from web/dist: a scene from the link
-// renders to the bytes of `minirt render` (and downloads as them); an error is marked on its line
+// renders to the bytes of `minirt render` (and downloads as them), in
+// either mode of the mode switch; an error is marked on its line
 // with the library's message and the picture stays; a texture and an OBJ
 // model come in through the file input; Stop stops; an example renders with its
 // textures; the mouse and the keys move the camera, which is copied as a
@@ -76,6 +77,21 @@ test('a scene in the link renders to the bytes of minirt render', async () => {
   const [rt] = await Promise.all([page.waitForEvent('download'), page.click('#download-rt')]);
   assert.equal(rt.suggestedFilename(), 'scene.rt');
   assert.equal(readFileSync(await rt.path(), 'utf8'), SMALL);
+  assertNoProblems(page);
+  await page.close();
+});
+
+test('the mode switch renders path mode as minirt render --mode path does, and back', async () => {
+  const page = await open(SMALL);
+  await page.selectOption('#mode', 'path');
+  await page.waitForFunction(() => /Done: 4\/4 samples \(path mode\)/.test(document.getElementById('progress').textContent));
+  await waitForStatus(page, 'done');
+  const path = await canvasPixels(page);
+  assert.equal(differingPixels(path.rgb, renderNative(SMALL, { args: ['--mode', 'path'] }).rgb), 0, 'path mode differs from minirt render --mode path');
+  await page.selectOption('#mode', 'classic');
+  await page.waitForFunction(() => /Done: 4\/4 samples in/.test(document.getElementById('progress').textContent));
+  await waitForStatus(page, 'done');
+  assert.equal(differingPixels((await canvasPixels(page)).rgb, renderNative(SMALL).rgb), 0, 'classic again differs from minirt render');
   assertNoProblems(page);
   await page.close();
 });

@@ -9,7 +9,7 @@
 //!
 //! The protocol the page follows: `minirt_init` once; files with
 //! `minirt_add_asset`; then `minirt_check` (the checker) or `minirt_load`
-//! followed by `minirt_set_camera`, `minirt_preview` and
+//! followed by `minirt_set_camera`, `minirt_set_mode`, `minirt_preview` and
 //! `minirt_render_block` calls (a render worker). Text and sums are copied
 //! into blocks from `minirt_alloc`, which the page gives back with
 //! `minirt_free`.
@@ -18,6 +18,7 @@ use crate::buffer;
 use crate::pixels::{rgba_of_sums, sums_from_bytes, sums_to_bytes};
 use crate::Session;
 use minirt::render::TileRect;
+use minirt::scene::RenderMode;
 use std::cell::RefCell;
 
 thread_local! {
@@ -159,6 +160,20 @@ pub extern "C" fn minirt_set_camera(px: f64, py: f64, pz: f64, dx: f64, dy: f64,
     }
 }
 
+/// Renders from now on in mode `mode`: `0` the scene's (path mode when it
+/// has a `PT` line), `1` classic, `2` path — `minirt render --mode`.
+#[no_mangle]
+pub extern "C" fn minirt_set_mode(mode: u32) -> i32 {
+    let mode = match mode {
+        0 => None,
+        1 => Some(RenderMode::Classic),
+        2 => Some(RenderMode::Path),
+        other => return refuse(format!("mode {other} is not 0 (the scene's), 1 (classic) or 2 (path)")),
+    };
+    with_session(|session| session.set_mode(mode));
+    OK
+}
+
 /// Adds samples `first..end` of the `width × height` block at (`x`, `y`) to
 /// the sums at `sums` (`width × height × 3` little-endian `f32`, row-major,
 /// updated in place); the result is the block's RGBA bytes for
@@ -187,10 +202,14 @@ pub unsafe extern "C" fn minirt_render_block(
     // SAFETY: the caller guarantees `len` readable and writable bytes at `sums`.
     let sum_bytes = unsafe { std::slice::from_raw_parts_mut(sums, len) };
     let mut colors = sums_from_bytes(sum_bytes);
-    match with_session(|session| session.render_block(rect, first..end, &mut colors)) {
-        Ok(()) => {
+    let rendered = with_session(|session| {
+        session.render_block(rect, first..end, &mut colors)?;
+        session.encoding()
+    });
+    match rendered {
+        Ok(encoding) => {
             sums_to_bytes(&colors, sum_bytes);
-            buffer::set_result(rgba_of_sums(width, height, &colors, end));
+            buffer::set_result(rgba_of_sums(width, height, &colors, end, encoding));
             OK
         }
         Err(message) => refuse(message),

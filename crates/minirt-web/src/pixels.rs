@@ -2,10 +2,12 @@
 //! little-endian `f32` triples (the page keeps them between passes in
 //! `Float32Array`s, and copies their bytes in, so no alignment is assumed);
 //! the canvas takes RGBA bytes, made by the library's own conversion
-//! ([`Film::from_sums`], then [`Film::to_rgb8`]: the average, clamp, ×255,
-//! round of `minirt render`), with an opaque alpha added.
+//! ([`Film::from_sums`], encoded as the mode encodes, then
+//! [`Film::to_rgb8`]: the average, encoding, clamp, ×255, round of
+//! `minirt render`), with an opaque alpha added.
 
 use glam::Vec3;
+use minirt::render::film::Encoding;
 use minirt::Film;
 
 /// Bytes of flat `[r, g, b, r, g, b, …]` values as colors (a trailing
@@ -27,10 +29,13 @@ pub fn sums_to_bytes(sums: &[Vec3], bytes: &mut [u8]) {
 }
 
 /// The canvas bytes (RGBA, alpha 255) of a `width × height` block whose
-/// pixels hold the sums of `samples` samples: the bytes `minirt render`
-/// writes for those pixels once `samples` is the scene's count.
-pub fn rgba_of_sums(width: u32, height: u32, sums: &[Vec3], samples: u32) -> Vec<u8> {
-    let rgb = Film::from_sums(width, height, sums, samples).to_rgb8();
+/// pixels hold the sums of `samples` samples, turned into bytes by
+/// `encoding` (the mode's): the bytes `minirt render` writes for those
+/// pixels once `samples` is the scene's count.
+pub fn rgba_of_sums(width: u32, height: u32, sums: &[Vec3], samples: u32, encoding: Encoding) -> Vec<u8> {
+    let rgb = Film::from_sums(width, height, sums, samples)
+        .encoded(encoding)
+        .to_rgb8();
     let mut rgba = Vec::with_capacity(rgb.len() / 3 * 4);
     for pixel in rgb.chunks_exact(3) {
         rgba.extend_from_slice(pixel);
@@ -52,6 +57,14 @@ mod tests {
         let mut back = vec![0u8; bytes.len()];
         sums_to_bytes(&sums, &mut back);
         assert_eq!(back, bytes);
-        assert_eq!(rgba_of_sums(2, 1, &sums, 2), [255, 128, 0, 255, 0, 64, 255, 255]);
+        assert_eq!(
+            rgba_of_sums(2, 1, &sums, 2, Encoding::Linear),
+            [255, 128, 0, 255, 0, 64, 255, 255]
+        );
+        // Path mode's pictures are sRGB-encoded: a linear 0.25 is 137.
+        assert_eq!(
+            rgba_of_sums(2, 1, &sums, 2, Encoding::Srgb),
+            [255, 188, 0, 255, 0, 137, 255, 255]
+        );
     }
 }

@@ -72,8 +72,10 @@ pub struct Summary {
     pub height: u32,
     /// Samples per pixel of the converged picture.
     pub samples: u32,
-    /// Mirror bounces.
+    /// Mirror bounces (classic mode), scattering events (path mode).
     pub bounces: u32,
+    /// The mode the scene asks for: `"path"` with a `PT` line, else `"classic"`.
+    pub mode: &'static str,
     /// The camera rendered.
     pub camera: CameraSummary,
 }
@@ -131,6 +133,7 @@ impl Summary {
             height: settings.height,
             samples: settings.samples_per_pixel(),
             bounces: settings.bounces,
+            mode: settings.mode.name(),
             camera: CameraSummary {
                 position: camera.position.to_array(),
                 direction: camera.direction.to_array(),

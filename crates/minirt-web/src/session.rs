@@ -9,8 +9,9 @@ use crate::pixels::rgba_of_sums;
 use crate::report::{Report, Summary};
 use glam::{DVec3, Vec3};
 use minirt::diagnostic::Diagnostics;
+use minirt::render::film::Encoding;
 use minirt::render::{render_block, RenderJob, TileRect, TraceContext};
-use minirt::scene::Camera;
+use minirt::scene::{Camera, RenderMode};
 use minirt::{Diagnostic, DiagnosticKind, LoadOptions, MemoryLoader, PreparedScene, RenderSettings, Scene};
 use std::ops::Range;
 
@@ -26,6 +27,8 @@ pub const SCENE_NAME: &str = "scene.rt";
 struct Loaded {
     prepared: PreparedScene,
     settings: RenderSettings,
+    /// The mode the scene asks for (`PT` or not).
+    scene_mode: RenderMode,
     camera: Camera,
 }
 
@@ -34,6 +37,9 @@ struct Loaded {
 pub struct Session {
     assets: MemoryLoader,
     loaded: Option<Loaded>,
+    /// The mode the page chose over the scene's (`PT` or not), as
+    /// `minirt render --mode` does; `None` renders in the scene's.
+    mode: Option<RenderMode>,
 }
 
 impl Session {
@@ -64,6 +70,15 @@ impl Session {
         self.read(text).0
     }
 
+    /// Renders in `mode` from now on (`None`: the mode the scene asks for),
+    /// the loaded scene too.
+    pub fn set_mode(&mut self, mode: Option<RenderMode>) {
+        self.mode = mode;
+        if let Some(loaded) = &mut self.loaded {
+            loaded.settings.mode = mode.unwrap_or(loaded.scene_mode);
+        }
+    }
+
     /// Like [`Session::check`], and on success prepares the scene for
     /// rendering (the previous scene stays when this one has errors).
     pub fn load(&mut self, text: &str) -> Report {
@@ -71,7 +86,11 @@ impl Session {
         if let Some((scene, settings)) = read {
             self.loaded = Some(Loaded {
                 prepared: PreparedScene::new(&scene),
-                settings,
+                settings: RenderSettings {
+                    mode: self.mode.unwrap_or(scene.mode),
+                    ..settings
+                },
+                scene_mode: scene.mode,
                 camera: scene.camera().clone(),
             });
         }
@@ -106,6 +125,12 @@ impl Session {
     /// The loaded scene's picture size, or `None` before a scene loaded.
     pub fn size(&self) -> Option<(u32, u32)> {
         self.loaded.as_ref().map(|l| (l.settings.width, l.settings.height))
+    }
+
+    /// How the loaded scene's sums become bytes (its mode's encoding).
+    pub fn encoding(&self) -> Result<Encoding, String> {
+        let loaded = self.loaded.as_ref().ok_or("no scene is loaded")?;
+        Ok(loaded.settings.encoding())
     }
 
     /// Renders through a camera at `position` looking along `direction`
@@ -180,7 +205,7 @@ impl Session {
         Ok((
             settings.width,
             settings.height,
-            rgba_of_sums(rect.width, rect.height, &sums, 1),
+            rgba_of_sums(rect.width, rect.height, &sums, 1, settings.encoding()),
         ))
     }
 }
