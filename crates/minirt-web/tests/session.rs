@@ -1,10 +1,11 @@
 //! The browser build's session, natively: its blocks, added pass by pass in
-//! any order of blocks, give `minirt::render`'s bytes; its reports carry the
+//! any order of blocks, give `minirt::render`'s bytes in either mode; its reports carry the
 //! library's diagnostics; the C-ABI functions answer through the result
 //! buffer and refuse bad calls with a message.
 
 use glam::Vec3;
 use minirt::render::TileRect;
+use minirt::scene::RenderMode;
 use minirt::{render, NoProgress, PreparedScene, RenderSettings, Scene};
 use minirt_web::abi;
 use minirt_web::buffer::result_bytes;
@@ -18,39 +19,46 @@ const SCENE: &str = "R 50 30\nA 0.2 255,255,255\nC 0,1,6 0,-0.15,-1 60 5 2\nL -3
 
 #[test]
 fn blocks_added_pass_by_pass_give_the_batch_bytes() {
-    let mut session = Session::new();
-    assert!(session.load(SCENE).ok);
-    let (width, height) = session.size().expect("loaded");
-    let blocks: Vec<TileRect> = minirt::render::tiles::tiles(TileRect::whole(width, height));
-    let mut sums: Vec<Vec<Vec3>> = blocks
-        .iter()
-        .map(|b| vec![Vec3::ZERO; b.pixel_count() as usize])
-        .collect();
-    // Sample ranges 0..1, 1..3, 3..5, blocks in reverse order each pass.
-    for samples in [0..1, 1..3, 3..5] {
-        for (block, sums) in blocks.iter().zip(&mut sums).rev() {
-            session.render_block(*block, samples.clone(), sums).expect("inside");
+    for mode in [RenderMode::Classic, RenderMode::Path] {
+        let mut session = Session::new();
+        session.set_mode(Some(mode));
+        assert!(session.load(SCENE).ok);
+        let (width, height) = session.size().expect("loaded");
+        let blocks: Vec<TileRect> = minirt::render::tiles::tiles(TileRect::whole(width, height));
+        let mut sums: Vec<Vec<Vec3>> = blocks
+            .iter()
+            .map(|b| vec![Vec3::ZERO; b.pixel_count() as usize])
+            .collect();
+        // Sample ranges 0..1, 1..3, 3..5, blocks in reverse order each pass.
+        for samples in [0..1, 1..3, 3..5] {
+            for (block, sums) in blocks.iter().zip(&mut sums).rev() {
+                session.render_block(*block, samples.clone(), sums).expect("inside");
+            }
         }
-    }
-    let mut picture = vec![0u8; (width * height * 4) as usize];
-    for (block, sums) in blocks.iter().zip(&sums) {
-        let rgba = rgba_of_sums(block.width, block.height, sums, 5);
-        for row in 0..block.height {
-            let from = (row * block.width * 4) as usize;
-            let to = (((block.y + row) * width + block.x) * 4) as usize;
-            picture[to..to + (block.width * 4) as usize]
-                .copy_from_slice(&rgba[from..from + (block.width * 4) as usize]);
+        let encoding = session.encoding().expect("loaded");
+        let mut picture = vec![0u8; (width * height * 4) as usize];
+        for (block, sums) in blocks.iter().zip(&sums) {
+            let rgba = rgba_of_sums(block.width, block.height, sums, 5, encoding);
+            for row in 0..block.height {
+                let from = (row * block.width * 4) as usize;
+                let to = (((block.y + row) * width + block.x) * 4) as usize;
+                picture[to..to + (block.width * 4) as usize]
+                    .copy_from_slice(&rgba[from..from + (block.width * 4) as usize]);
+            }
         }
+        let scene = Scene::from_str(SCENE, "scene.rt").expect("valid");
+        let settings = RenderSettings {
+            mode,
+            ..RenderSettings::from_scene(&scene)
+        };
+        let (film, _) = render(&PreparedScene::new(&scene), &settings, &NoProgress).expect("done");
+        let rgb: Vec<u8> = picture.chunks(4).flat_map(|pixel| pixel[..3].to_vec()).collect();
+        let batch = film.encoded(settings.encoding()).to_rgb8();
+        assert!(
+            rgb == batch,
+            "{mode:?}: the session's blocks differ from minirt::render"
+        );
     }
-    let scene = Scene::from_str(SCENE, "scene.rt").expect("valid");
-    let (film, _) = render(
-        &PreparedScene::new(&scene),
-        &RenderSettings::from_scene(&scene),
-        &NoProgress,
-    )
-    .expect("done");
-    let rgb: Vec<u8> = picture.chunks(4).flat_map(|pixel| pixel[..3].to_vec()).collect();
-    assert!(rgb == film.to_rgb8(), "the session's blocks differ from minirt::render");
 }
 
 #[test]
