@@ -3,8 +3,11 @@
 # a small scene, wait until it converges, press Ctrl+S, check the saved PNG has
 # exactly the pixels `minirt render` writes; save the scene by rename (write
 # e2e.rt.tmp, mv it over e2e.rt, as vim and many editors do) and check it is
-# reloaded exactly once and the new picture is again `minirt render`'s; drag
-# the mouse and expect the `--stats` line; press Escape, expect status 0.
+# reloaded exactly once and the new picture is again `minirt render`'s, saved
+# as e2e-2.png with e2e.png left as it was; drag the mouse and expect the
+# `--stats` line; save the moved view (e2e-3.png), press C, paste the printed
+# `C` line into the scene and check `minirt render` gives that picture; press
+# Escape, expect status 0.
 # First, check that without any display `minirt view` exits with status 2.
 # Installs xvfb, xdotool and imagemagick with apt-get when they are missing.
 set -euo pipefail
@@ -106,13 +109,15 @@ sleep 0.3
 xdotool key --clearmodifiers ctrl+s
 wait_for_line "^saved " 30 "the picture to be saved"
 [[ -f "$work/e2e.png" ]] || fail "saved line printed but $work/e2e.png is missing"
+first_save=$(cksum <"$work/e2e.png")
 
 "$minirt" render e2e.rt -o "$work/reference.png" -q || fail "minirt render failed"
 same_pixels "$work/e2e.png" "$work/reference.png" "saved picture"
 echo "viewer-e2e: ok: converged picture is identical to minirt render"
 
 # 3. A save by rename reloads the scene, once (reading the scene again and
-# writing e2e.png beside it must not count as changes), and shows the new one.
+# writing e2e-2.png beside it must not count as changes), and shows the new
+# one; the second Ctrl+S takes the next name and leaves the first picture.
 sed 's/200,40,40/40,40,200/' e2e.rt >e2e.rt.tmp
 mv e2e.rt.tmp e2e.rt
 wait_for_line "^reloaded " 20 "the reload after a save by rename"
@@ -122,9 +127,12 @@ wait_for_lines "^saved " 2 30 "the reloaded picture to be saved"
 sleep 1
 reloads=$(count_lines "^reloaded ")
 [[ $reloads -eq 1 ]] || fail "one save by rename gave $reloads reloads, expected 1"
+[[ "$(grep "^saved " "$work/viewer.out" | sed -n 2p)" == "saved $work/e2e-2.png" ]] ||
+    fail "the second save is not announced as $work/e2e-2.png"
+[[ "$(cksum <"$work/e2e.png")" == "$first_save" ]] || fail "the second save changed e2e.png"
 "$minirt" render e2e.rt -o "$work/reference2.png" -q || fail "minirt render failed"
-same_pixels "$work/e2e.png" "$work/reference2.png" "the reloaded picture"
-echo "viewer-e2e: ok: a save by rename reloads once and shows the new scene"
+same_pixels "$work/e2e-2.png" "$work/reference2.png" "the reloaded picture"
+echo "viewer-e2e: ok: a save by rename reloads once and shows the new scene; Ctrl+S took e2e-2.png, e2e.png kept"
 
 # 4. --stats: a drag across the window turns the camera; when it settles the
 # viewer reports the coarse frames it drew.
@@ -136,6 +144,21 @@ done
 xdotool "${drag[@]}" mouseup 1
 wait_for_line "^moving: [0-9]* coarse frames in " 20 "the --stats line after a drag"
 echo "viewer-e2e: ok: --stats reports the frames drawn while moving: $(grep "^moving:" "$work/viewer.out" | head -n 1)"
+
+# 5. The moved view: once it converges, Ctrl+S saves it (e2e-3.png) and C
+# prints its camera; that line pasted in place of the scene's renders it.
+wait_for_lines "^converged:" 3 120 "convergence after the drag"
+xdotool key --clearmodifiers ctrl+s
+wait_for_lines "^saved " 3 30 "the moved view to be saved"
+[[ -f "$work/e2e-3.png" ]] || fail "the third save is not $work/e2e-3.png"
+xdotool key --clearmodifiers c
+wait_for_line "^C " 20 "the camera's C line"
+c_line=$(grep "^C " "$work/viewer.out" | tail -n 1)
+[[ "$c_line" != "$(grep "^C " e2e.rt)" ]] || fail "the drag did not move the camera: $c_line"
+awk -v line="$c_line" '/^C / { print line; next } { print }' e2e.rt >moved.rt
+"$minirt" render moved.rt -o "$work/reference3.png" -q || fail "minirt render of the pasted C line failed"
+same_pixels "$work/e2e-3.png" "$work/reference3.png" "the moved view"
+echo "viewer-e2e: ok: the printed line renders the moved view exactly: $c_line"
 
 xdotool key Escape
 deadline=$((SECONDS + 20))

@@ -171,7 +171,8 @@ pub struct LspArgs {
 pub const VIEW_KEYS: &str = "Keys:\n  W/A/S/D          move forward / left / back / right\n  \
 Q/E, Shift/Space  move down / up\n  arrows, left drag look around\n  wheel            move forward / back\n  \
 + / -            larger / smaller steps\n  R                reset the camera to the scene's\n  \
-C                print the camera as a `C` line\n  Ctrl+S or P      save the picture as SCENE.png in the current directory\n  \
+C                print the camera as a `C` line (exact: pasted into the scene, it renders this view)\n  \
+Ctrl+S or P      save the picture as SCENE.png in the current directory (SCENE-2.png, ... if taken)\n  \
 Escape, close    quit\n\nThe window reloads the scene when the file or its textures change; a broken save keeps \
 the last good picture and prints the errors. Without a display, or in a build without window support \
 (cargo feature `view`), `minirt view` exits with status 2.";

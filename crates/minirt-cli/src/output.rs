@@ -1,15 +1,15 @@
-//! Writing the picture so that no half-written file ever sits under the output
-//! name: the image goes to a hidden temporary file beside it (`tempfile`),
-//! created before rendering starts (so an unwritable folder is reported at
-//! once), and is renamed into place (`persist`) only when complete. A failed
-//! run removes the temporary file when the [`PendingOutput`] is dropped; a
-//! second Ctrl-C, which exits at once, removes it through
-//! [`remove_unfinished`].
+//! The output file of `minirt render`: the library's [`OutputFile`] (a
+//! hidden temporary file beside the output, created before rendering starts
+//! so that an unwritable folder is reported at once, renamed over the output
+//! name only when complete), remembered while it is being written so that a
+//! second Ctrl-C, which exits at once, can remove it
+//! ([`remove_unfinished`]). A failed run removes it when the
+//! [`PendingOutput`] is dropped.
 
-use std::io::{BufWriter, Write};
+use minirt::io::{OutputFile, OutputFileError};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, PoisonError};
-use tempfile::NamedTempFile;
 
 /// The temporary file being written, if any: the one piece of global state,
 /// so that the Ctrl-C handler can remove it before exiting at once.
@@ -17,68 +17,51 @@ static UNFINISHED: Mutex<Option<PathBuf>> = Mutex::new(None);
 
 /// The output file being produced.
 pub struct PendingOutput {
-    final_path: PathBuf,
-    temporary_path: PathBuf,
-    file: Option<NamedTempFile>,
+    // Dropped in this order: the file (removing its temporary file unless
+    // it was renamed into place), then its registration.
+    file: OutputFile,
+    registered: Registered,
 }
 
 impl PendingOutput {
     /// Reserves `path`: creates the temporary file beside it.
-    pub fn create(path: &Path) -> Result<PendingOutput, String> {
-        let failed = |e: std::io::Error| format!("cannot write {}: {e}", path.display());
-        let name = path
-            .file_name()
-            .ok_or_else(|| format!("cannot write {}: not a file name", path.display()))?;
-        let folder = match path.parent() {
-            Some(parent) if !parent.as_os_str().is_empty() => parent,
-            _ => Path::new("."),
-        };
-        // `make_in` with a plain `create_new`: the file gets the permissions
-        // `File::create` would give (tempfile's own are owner-only), and an
-        // error reads as the system's, without tempfile's path annotation.
-        let file = tempfile::Builder::new()
-            .prefix(&format!(".{}.", name.to_string_lossy()))
-            .suffix(".partial")
-            .make_in(folder, |temporary| {
-                std::fs::File::options().write(true).create_new(true).open(temporary)
-            })
-            .map_err(failed)?;
-        let temporary_path = file.path().to_path_buf();
-        *UNFINISHED.lock().unwrap_or_else(PoisonError::into_inner) = Some(temporary_path.clone());
-        Ok(PendingOutput {
-            final_path: path.to_path_buf(),
-            temporary_path,
-            file: Some(file),
-        })
+    pub fn create(path: &Path) -> Result<PendingOutput, OutputFileError> {
+        let file = OutputFile::create(path)?;
+        let registered = Registered::new(file.temporary_path());
+        Ok(PendingOutput { file, registered })
     }
 
     /// The name the picture will have.
     pub fn path(&self) -> &Path {
-        &self.final_path
+        self.file.path()
     }
 
-    /// Encodes with `write` into the temporary file, then renames it into place.
-    pub fn commit(mut self, write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), String> {
-        let failed = |e: std::io::Error| format!("cannot write {}: {e}", self.final_path.display());
-        let file = self
-            .file
-            .take()
-            .ok_or_else(|| failed(std::io::Error::other("already written")))?;
-        let mut writer = BufWriter::new(file);
-        write(&mut writer).map_err(failed)?;
-        let file = writer.into_inner().map_err(|e| failed(e.into_error()))?;
-        file.as_file().sync_all().map_err(failed)?;
-        file.persist(&self.final_path).map_err(|e| failed(e.error))?;
-        Ok(())
+    /// Encodes with `write` into the temporary file (still removable by a
+    /// second Ctrl-C meanwhile), then renames it over the output name
+    /// (replacing a file of that name).
+    pub fn commit(self, write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), OutputFileError> {
+        let PendingOutput { file, registered } = self;
+        let committed = file.commit(write);
+        drop(registered);
+        committed
     }
 }
 
-impl Drop for PendingOutput {
-    /// Forgets the temporary file (its own drop has removed it, unless it was renamed into place).
+/// A temporary file remembered in [`UNFINISHED`] until this is dropped.
+struct Registered(PathBuf);
+
+impl Registered {
+    fn new(temporary: &Path) -> Registered {
+        *UNFINISHED.lock().unwrap_or_else(PoisonError::into_inner) = Some(temporary.to_path_buf());
+        Registered(temporary.to_path_buf())
+    }
+}
+
+impl Drop for Registered {
+    /// Forgets the temporary file, unless a newer one took its place.
     fn drop(&mut self) {
-        drop(self.file.take());
         let mut unfinished = UNFINISHED.lock().unwrap_or_else(PoisonError::into_inner);
-        if unfinished.as_ref() == Some(&self.temporary_path) {
+        if unfinished.as_ref() == Some(&self.0) {
             *unfinished = None;
         }
     }
@@ -112,56 +95,49 @@ mod tests {
     }
 
     #[test]
-    fn the_picture_appears_whole_under_its_name_with_the_usual_permissions() {
-        let _serial = one_at_a_time();
-        let dir = tempfile::tempdir().expect("tempdir");
-        let path = dir.path().join("out.png");
-        let output = PendingOutput::create(&path).expect("created");
-        let temporary = names_in(dir.path());
-        assert_eq!(temporary.len(), 1);
-        assert!(temporary[0].starts_with(".out.png.") && temporary[0].ends_with(".partial"));
-        assert!(!path.exists(), "nothing under the output name before the commit");
-        output.commit(|w| w.write_all(b"picture")).expect("committed");
-        assert_eq!(names_in(dir.path()), vec!["out.png".to_string()]);
-        assert_eq!(std::fs::read(&path).expect("read"), b"picture");
-        #[cfg(unix)]
-        {
-            use std::os::unix::fs::PermissionsExt as _;
-            let mode = std::fs::metadata(&path).expect("meta").permissions().mode();
-            assert_ne!(
-                mode & 0o044,
-                0,
-                "readable by others as File::create makes it (umask allowing)"
-            );
-        }
-    }
-
-    #[test]
-    fn a_failed_write_leaves_the_old_picture_and_no_temporary_file() {
+    fn the_picture_replaces_the_old_one_whole() {
         let _serial = one_at_a_time();
         let dir = tempfile::tempdir().expect("tempdir");
         let path = dir.path().join("out.png");
         std::fs::write(&path, "old").expect("written");
         let output = PendingOutput::create(&path).expect("created");
-        let error = output
-            .commit(|w| {
-                w.write_all(b"half")?;
-                Err(std::io::Error::other("disk full"))
-            })
-            .expect_err("fails");
-        assert!(error.contains("out.png") && error.contains("disk full"), "{error}");
+        assert_eq!(output.path(), path);
+        assert_eq!(
+            names_in(dir.path()).len(),
+            2,
+            "the temporary file beside the old picture"
+        );
+        output.commit(|w| w.write_all(b"picture")).expect("committed");
         assert_eq!(names_in(dir.path()), vec!["out.png".to_string()]);
-        assert_eq!(std::fs::read(&path).expect("read"), b"old");
+        assert_eq!(std::fs::read(&path).expect("read"), b"picture");
     }
 
     #[test]
-    fn a_missing_folder_is_reported_at_once_in_the_system_s_words() {
+    fn errors_name_the_output_as_the_command_prints_them() {
         let _serial = one_at_a_time();
         let error = PendingOutput::create(Path::new("no/such/folder/out.png"))
             .err()
             .expect("refused");
-        assert!(error.starts_with("cannot write no/such/folder/out.png: "), "{error}");
-        assert!(!error.contains(".partial"), "no temporary name in the message: {error}");
+        let message = error.to_string();
+        assert!(
+            message.starts_with("cannot write no/such/folder/out.png: "),
+            "{message}"
+        );
+        assert!(
+            !message.contains(".partial"),
+            "no temporary name in the message: {message}"
+        );
+        let dir = tempfile::tempdir().expect("tempdir");
+        let path = dir.path().join("out.png");
+        let failed = PendingOutput::create(&path)
+            .expect("created")
+            .commit(|_| Err(std::io::Error::other("disk full")))
+            .expect_err("fails");
+        assert_eq!(
+            failed.to_string(),
+            format!("cannot write {}: disk full", path.display())
+        );
+        assert!(names_in(dir.path()).is_empty());
     }
 
     #[test]
@@ -173,5 +149,29 @@ mod tests {
         assert!(names_in(dir.path()).is_empty());
         drop(output);
         remove_unfinished();
+        // While the picture is being written (rendered) too.
+        let output = PendingOutput::create(&dir.path().join("out.png")).expect("created");
+        let interrupted = output.commit(|w| {
+            w.write_all(b"half")?;
+            remove_unfinished();
+            Ok(())
+        });
+        assert!(interrupted.is_err(), "nothing left to rename into place");
+        assert!(names_in(dir.path()).is_empty());
+    }
+
+    #[test]
+    fn a_finished_or_dropped_output_is_forgotten() {
+        let _serial = one_at_a_time();
+        let dir = tempfile::tempdir().expect("tempdir");
+        let path = dir.path().join("out.png");
+        PendingOutput::create(&path)
+            .expect("created")
+            .commit(|w| w.write_all(b"picture"))
+            .expect("committed");
+        drop(PendingOutput::create(&dir.path().join("other.png")).expect("created"));
+        remove_unfinished();
+        assert_eq!(names_in(dir.path()), vec!["out.png".to_string()]);
+        assert!(UNFINISHED.lock().unwrap_or_else(PoisonError::into_inner).is_none());
     }
 }

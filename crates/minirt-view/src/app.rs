@@ -10,7 +10,7 @@ use crate::input::{key_action, wheel_action, Action, Drag};
 use crate::motion_stats::MotionStats;
 use crate::navigation::Navigator;
 use crate::reload::{Outcome, Reloader};
-use crate::snapshot::{save, snapshot_path};
+use crate::snapshot::save;
 use crate::title::window_title;
 use crate::worker::{self, Frame, Job};
 use crate::{ViewError, ViewOptions};
@@ -226,7 +226,8 @@ impl App {
         }
     }
 
-    /// Writes the current picture as `<scene stem>.png` in the working directory.
+    /// Writes the current picture as `<scene stem>.png` in the working
+    /// directory, or `<scene stem>-2.png`, … when that name is taken.
     fn save(&self) {
         let film = match self.frame.lock().unwrap_or_else(PoisonError::into_inner).as_ref() {
             Some(frame) => frame.film.clone(),
@@ -235,11 +236,10 @@ impl App {
                 return;
             }
         };
-        let path = snapshot_path(&self.options.scene_path);
-        let shown = std::env::current_dir().map_or(path.clone(), |dir| dir.join(&path));
-        match save(&film, &path) {
-            Ok(()) => say(format_args!("saved {}", shown.display())),
-            Err(error) => eprintln!("error: cannot write {}: {error}", shown.display()),
+        let folder = std::env::current_dir().unwrap_or_default();
+        match save(&film, &folder, &self.options.scene_path) {
+            Ok(path) => say(format_args!("saved {}", path.display())),
+            Err(error) => eprintln!("error: {error}"),
         }
     }
 
@@ -278,7 +278,7 @@ impl App {
         match action {
             Action::Quit => event_loop.exit(),
             Action::Save => self.save(),
-            Action::PrintCamera => say(crate::camera_control::c_line(self.navigator.camera())),
+            Action::PrintCamera => say(crate::c_line::c_line(self.navigator.camera())),
             Action::ScaleStep(factor) => say(format_args!("step {}", self.navigator.scale_step(factor))),
             Action::ResetCamera => {
                 self.navigator.reset();

@@ -1,23 +1,28 @@
-//! Moving the camera from the keyboard and mouse, and printing it back as a
-//! ready-to-paste `C` line. Pure functions on `minirt::scene::Camera`.
+//! Moving the camera from the keyboard and mouse: pure functions on
+//! `minirt::scene::Camera` that keep it one a `C` line can hold (a position
+//! within the format's range of numbers, a direction normalized as a scene
+//! normalizes its own), so that `c_line` can print it exactly.
 
 use glam::DVec3;
-use minirt::render::settings::{DEFAULT_BOUNCES, DEFAULT_SAMPLES};
-use minirt::scene::Camera;
+use minirt::format::fields::{LARGEST, SMALLEST};
+use minirt::scene::{unit_direction, Camera};
 
 /// How far the pitch may go from the horizon, in degrees (never straight up or down).
 const MAX_PITCH_DEGREES: f64 = 89.0;
 
 /// Moves `camera` by `forward`, `right` and `up` steps of `step` world units,
-/// along its viewing direction, its image right and world +Y.
+/// along its viewing direction, its image right and world +Y, stopping at
+/// the edge of the numbers a scene may hold (±2147483647).
 pub fn translate(camera: &mut Camera, forward: f64, right: f64, up: f64, step: f64) {
     let direction = camera.direction.normalize();
     let (right_axis, _) = minirt::render::camera::right_and_up(direction);
-    camera.position += (direction * forward + right_axis * right + DVec3::Y * up) * step;
+    let moved = camera.position + (direction * forward + right_axis * right + DVec3::Y * up) * step;
+    camera.position = moved.clamp(DVec3::splat(SMALLEST), DVec3::splat(LARGEST));
 }
 
 /// Turns `camera` by `yaw` degrees to the right (about world +Y) and `pitch`
-/// degrees up, keeping it within [`MAX_PITCH_DEGREES`] of the horizon.
+/// degrees up, keeping it within [`MAX_PITCH_DEGREES`] of the horizon; the
+/// new direction is normalized as a scene normalizes an orientation.
 pub fn look(camera: &mut Camera, yaw: f64, pitch: f64) {
     let direction = camera.direction.normalize();
     let current_pitch = direction.y.clamp(-1.0, 1.0).asin().to_degrees();
@@ -26,55 +31,12 @@ pub fn look(camera: &mut Camera, yaw: f64, pitch: f64) {
         .clamp(-MAX_PITCH_DEGREES, MAX_PITCH_DEGREES)
         .to_radians();
     let new_heading = (heading + yaw).to_radians();
-    camera.direction = DVec3::new(
+    let turned = DVec3::new(
         new_pitch.cos() * new_heading.sin(),
         new_pitch.sin(),
         -new_pitch.cos() * new_heading.cos(),
     );
-}
-
-/// The camera as a `C` line: position, orientation (unit length), FOV, and
-/// the samples / bounces / threads fields the scene's camera line had.
-pub fn c_line(camera: &Camera) -> String {
-    let direction = camera.direction.normalize();
-    let mut line = format!(
-        "C {} {} {}",
-        vector(camera.position),
-        vector(direction),
-        number(camera.fov_degrees)
-    );
-    let given = if camera.threads.is_some() {
-        3
-    } else if camera.bounces.is_some() {
-        2
-    } else {
-        usize::from(camera.samples.is_some())
-    };
-    let fields = [
-        camera.samples.unwrap_or(DEFAULT_SAMPLES),
-        camera.bounces.unwrap_or(DEFAULT_BOUNCES),
-        camera.threads.unwrap_or(1),
-    ];
-    for field in &fields[..given] {
-        line.push_str(&format!(" {field}"));
-    }
-    line
-}
-
-/// `x,y,z` with [`number`] components.
-fn vector(value: DVec3) -> String {
-    format!("{},{},{}", number(value.x), number(value.y), number(value.z))
-}
-
-/// A number with at most six decimals and no trailing zeros (`-0` as `0`).
-fn number(value: f64) -> String {
-    let text = format!("{value:.6}");
-    let text = text.trim_end_matches('0').trim_end_matches('.');
-    if text == "-0" || text.is_empty() {
-        "0".to_string()
-    } else {
-        text.to_string()
-    }
+    camera.direction = unit_direction(turned).unwrap_or(turned);
 }
 
 #[cfg(test)]
@@ -101,6 +63,13 @@ mod tests {
     }
 
     #[test]
+    fn moves_stop_at_the_largest_numbers_a_scene_holds() {
+        let mut camera = camera_of(&format!("{BASE}C 2147483000,0,-2147483000 1,0,-1 60\n"));
+        translate(&mut camera, 1.0, 0.0, 0.0, 1e6);
+        assert_eq!((camera.position.x, camera.position.z), (LARGEST, SMALLEST));
+    }
+
+    #[test]
     fn looking_turns_and_stops_short_of_the_pole() {
         let mut camera = camera_of(&format!("{BASE}C 0,0,0 0,0,-1 60\n"));
         look(&mut camera, 90.0, 0.0);
@@ -111,32 +80,5 @@ mod tests {
         let pitch = camera.direction.y.asin().to_degrees();
         assert!((pitch - MAX_PITCH_DEGREES).abs() < 1e-9, "{pitch}");
         assert!((camera.direction.length() - 1.0).abs() < 1e-12);
-    }
-
-    #[test]
-    fn c_line_round_trips_through_the_parser() {
-        for camera_line in [
-            "C -1.5,2,10 0.3,-0.2,-1 70",
-            "C 0,1,6 0,0,-1 90 16 4",
-            "C 3,3,3 -1,-1,-1 45 8 2 2",
-        ] {
-            let mut camera = camera_of(&format!("{BASE}{camera_line}\n"));
-            look(&mut camera, 17.0, -8.0);
-            translate(&mut camera, 0.7, -0.3, 0.2, 1.3);
-            let line = c_line(&camera);
-            let parsed = camera_of(&format!("{BASE}{line}\n"));
-            assert!((parsed.position - camera.position).length() < 1e-5, "{line}");
-            assert!(
-                (parsed.direction - camera.direction.normalize()).length() < 1e-5,
-                "{line}"
-            );
-            assert_eq!(parsed.fov_degrees, camera.fov_degrees, "{line}");
-            assert_eq!(
-                (parsed.samples, parsed.bounces, parsed.threads),
-                (camera.samples, camera.bounces, camera.threads)
-            );
-        }
-        let camera = camera_of(&format!("{BASE}C 0,0,0 0,0,-1 60 5\n"));
-        assert_eq!(c_line(&camera), "C 0,0,0 0,0,-1 60 5");
     }
 }

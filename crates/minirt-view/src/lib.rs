@@ -5,6 +5,7 @@
 //! file or textures change. winit stays out of the `minirt` library.
 
 mod app;
+pub mod c_line;
 pub mod camera_control;
 mod console;
 pub mod display;

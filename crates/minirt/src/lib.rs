@@ -31,7 +31,8 @@
 //!   [`Progress`] that can cancel. One kernel, [`render_block`], makes every
 //!   pixel, so every front end gives the same bytes for the same settings,
 //!   whatever the threads or the cut into regions.
-//! - **encode**: [`encode`] a [`Film`] as PNG, PPM or EXR ([`ImageFormat`]).
+//! - **encode**: [`encode`] a [`Film`] as PNG, PPM or EXR ([`ImageFormat`]),
+//!   into an [`io::OutputFile`] so that no half-written file is ever seen.
 //! - **turntables**: [`orbit::Orbit`] gives the cameras of an orbit about
 //!   the vertical through a pivot (by default found from
 //!   [`orbit::scene_bounds`], the box of the scene's bounded objects).
@@ -64,10 +65,11 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
-//! Cargo features: `parallel` (rendering on a rayon thread pool) and `exr`
-//! (OpenEXR output), both on by default. Without them the library renders
-//! on the calling thread (the same pixels) and builds for
-//! `wasm32-unknown-unknown`.
+//! Cargo features: `parallel` (rendering on a rayon thread pool), `exr`
+//! (OpenEXR output) and `output-files` ([`io::OutputFile`]: a file written
+//! whole or not at all, through a temporary file renamed into place), all
+//! on by default. Without them the library renders on the calling thread
+//! (the same pixels) and builds for `wasm32-unknown-unknown`.
 //!
 //! The modules below the front door (`format`, `scene`, `geometry`,
 //! `render`, `io`) stay public for tools and tests that work at one stage

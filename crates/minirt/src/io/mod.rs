@@ -4,10 +4,14 @@
 
 #[cfg(feature = "exr")]
 mod exr_file;
+#[cfg(feature = "output-files")]
+mod output_file;
 mod png_file;
 mod ppm;
 mod streaming;
 
+#[cfg(feature = "output-files")]
+pub use output_file::{OutputFile, OutputFileError, OutputStep};
 pub use streaming::{render_to, RenderToError};
 
 use crate::render::Film;

@@ -128,9 +128,8 @@ pub fn direction(diagnostics: &mut Diagnostics, element: &str, field: &str, valu
         );
         return None;
     }
-    // Scaling by the largest component first keeps tiny (subnormal) vectors exact.
-    let largest = written.abs().max_element();
-    if largest == 0.0 || !largest.is_finite() {
+    let unit = unit_direction(written);
+    if unit.is_none() {
         diagnostics.push(
             Diagnostic::error(
                 DiagnosticKind::BadDirection,
@@ -142,6 +141,19 @@ pub fn direction(diagnostics: &mut Diagnostics, element: &str, field: &str, valu
             )
             .with_help("give the direction it points to, e.g. `0,1,0`"),
         );
+    }
+    unit
+}
+
+/// The unit vector a direction, normal or axis field written as `written`
+/// becomes in a scene, or `None` for the zero vector (or a non-finite one).
+/// A program that writes a direction back into a scene (the viewer's `C`
+/// line) checks its digits with it: they are exact when they give back
+/// the very vector it holds.
+pub fn unit_direction(written: DVec3) -> Option<DVec3> {
+    // Scaling by the largest component first keeps tiny (subnormal) vectors exact.
+    let largest = written.abs().max_element();
+    if largest == 0.0 || !largest.is_finite() {
         return None;
     }
     let scaled = written / largest;

@@ -26,6 +26,7 @@ pub use crate::format::Rgb;
 pub use assets::{AssetLoader, FileLoader, LoadedAsset, MemoryLoader, NoAssets};
 pub use bounds::{scene_bounds, shape_bounds, Bounds};
 pub use builder::SceneBuilder;
+pub use checks::unit_direction;
 pub use images::{MAX_DECODER_BYTES, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE};
 pub use model::*;
 pub use names::{DEFAULT_BUMP_STRENGTH, DEFAULT_IMAGE_SCALE};
