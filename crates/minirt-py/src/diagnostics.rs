@@ -18,18 +18,32 @@ pyo3::create_exception!(
 /// The text of a `SceneError`: the report the `minirt` command prints for
 /// the scene (`Error`, then each problem as `FILE:LINE:COLUMN: error:
 /// MESSAGE` with its source line, a caret under the field, its help and
-/// notes), through the library's one printer, without colors.
-pub fn error_text(error: &minirt::SceneError) -> String {
-    error.render(RenderOptions::default()).trim_end().to_string()
+/// notes), through the library's one printer, without colors; `strict`
+/// prints warnings as errors, as `--strict` does.
+pub fn error_text(error: &minirt::SceneError, strict: bool) -> String {
+    let options = RenderOptions {
+        warnings_as_errors: strict,
+        ..RenderOptions::default()
+    };
+    error.render(options).trim_end().to_string()
 }
 
-/// The Python exception for a scene that failed to load.
-pub fn scene_error(py: Python<'_>, error: &minirt::SceneError) -> PyErr {
-    let exception = SceneError::new_err(error_text(error));
+/// The Python exception for a scene that failed to load; `strict` (a load
+/// with `strict=True`) reports its warnings as errors, in the text and in
+/// the diagnostics' `severity`, as `--strict` prints them.
+pub fn scene_error(py: Python<'_>, error: &minirt::SceneError, strict: bool) -> PyErr {
+    let exception = SceneError::new_err(error_text(error, strict));
     let diagnostics: Vec<PyDiagnostic> = error
         .diagnostics
         .iter()
-        .map(|diagnostic| PyDiagnostic::new(&error.file, diagnostic))
+        .map(|diagnostic| {
+            let found = PyDiagnostic::new(&error.file, diagnostic);
+            if strict {
+                found.into_error()
+            } else {
+                found
+            }
+        })
         .collect();
     let value = exception.value(py);
     // Setting attributes on a fresh exception instance cannot fail short of
@@ -97,6 +111,14 @@ impl PyDiagnostic {
             message: diagnostic.message.clone(),
             help: diagnostic.help.clone(),
             notes,
+        }
+    }
+
+    /// The same problem reported as an error (a warning under `strict=True`).
+    pub fn into_error(self) -> PyDiagnostic {
+        PyDiagnostic {
+            severity: "error",
+            ..self
         }
     }
 }

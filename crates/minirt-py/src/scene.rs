@@ -1,12 +1,15 @@
-//! `minirt.Scene`, `minirt.load` and `minirt.loads`. A scene keeps its
-//! text and the bytes of the files it read, so that it pickles (to send it
-//! to another process or machine) as `minirt.loads(text, name, assets)`
-//! and its camera.
+//! `minirt.Scene`, `minirt.load` and `minirt.loads` (with the command's
+//! `--camera`, `--strict` and `--width`/`--height` as keywords,
+//! `load_options.rs`). A scene keeps its text and the bytes of the files it
+//! read, so that it pickles (to send it to another process or machine) as
+//! `minirt.loads(text, name, assets, camera=, width=, height=)` and its
+//! camera.
 
 use crate::arguments::shown;
 use crate::assets::Recording;
 use crate::camera::PyCamera;
 use crate::diagnostics::{scene_error, PyDiagnostic};
+use crate::load_options::LoadChoices;
 use minirt::{
     FileLoader, LoadOptions, LoadedScene, MemoryLoader, PreparedScene, RenderSettings, Scene, SceneError, SizeOverride,
 };
@@ -21,7 +24,8 @@ use std::sync::{Arc, Mutex, MutexGuard};
 /// A loaded scene, ready to render with `minirt.render(scene)`.
 ///
 /// `width`, `height`, `samples`, `bounces` and `threads` are what a render
-/// uses when not told otherwise: the `R` line (1200×800 without one), the
+/// uses when not told otherwise: the `R` line (1200×800 without one; the
+/// `width`/`height` given to `load` or `loads` instead), the
 /// camera's samples (100) and bounces (3), its threads (at most one per
 /// CPU; all CPUs without). `camera` can be replaced; the scene's samples,
 /// bounces and threads stay. The acceleration structure is built once, at
@@ -39,6 +43,8 @@ pub struct PyScene {
     files: BTreeMap<String, Vec<u8>>,
     /// Problems found that did not stop the load.
     warnings: Vec<PyDiagnostic>,
+    /// How it was loaded: its camera's number and the size renders default to.
+    choices: LoadChoices,
     /// The camera renders use (the file's, or the last one assigned).
     camera: Mutex<minirt::Camera>,
     /// The prepared scene of the last render and the camera it has.
@@ -46,7 +52,7 @@ pub struct PyScene {
 }
 
 impl PyScene {
-    fn new(loaded: LoadedScene, files: BTreeMap<String, Vec<u8>>) -> PyScene {
+    fn new(loaded: LoadedScene, files: BTreeMap<String, Vec<u8>>, choices: LoadChoices) -> PyScene {
         let LoadedScene {
             scene,
             warnings,
@@ -61,12 +67,17 @@ impl PyScene {
             source,
             files,
             warnings,
+            choices,
             prepared: Mutex::new(None),
         }
     }
 
-    /// The scene's settings at `size` (no side: the scene's own).
+    /// The scene's settings at `size`; no side given: the size it was
+    /// loaded with, else its own. A side given replaces both of the loaded
+    /// size, as `--width`/`--height` replace `R` (one side alone keeps
+    /// `R`'s aspect ratio), so the picture is the command's with those flags.
     pub fn settings(&self, size: SizeOverride) -> RenderSettings {
+        let size = if size.is_none() { self.choices.size } else { size };
         RenderSettings::from_scene_sized(&self.scene, size)
     }
 
@@ -108,30 +119,27 @@ fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
     mutex.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
-/// Loads with `options`' loader recording what it serves, then makes the
-/// Python scene of the result.
+/// Loads under `choices` with `loader` recording what it serves, then
+/// makes the Python scene of the result.
 fn load_recording(
     loader: &dyn minirt::AssetLoader,
-    options: LoadOptions<'_>,
+    choices: LoadChoices,
     load: impl FnOnce(LoadOptions<'_>) -> Result<LoadedScene, SceneError>,
 ) -> Result<PyScene, SceneError> {
     let recording = Recording::new(loader);
-    let loaded = load(LoadOptions {
-        loader: &recording,
-        ..options
-    })?;
-    Ok(PyScene::new(loaded, recording.into_files()))
+    let loaded = choices.outcome(load(choices.options(&recording)))?;
+    Ok(PyScene::new(loaded, recording.into_files(), choices))
 }
 
 #[pymethods]
 impl PyScene {
-    /// Picture width in pixels: `R`'s, or 1200.
+    /// Picture width in pixels: `R`'s, or 1200 (the `width`/`height` it was loaded with instead).
     #[getter]
     fn width(&self) -> u32 {
         self.settings(SizeOverride::default()).width
     }
 
-    /// Picture height in pixels: `R`'s, or 800.
+    /// Picture height in pixels: `R`'s, or 800 (the `width`/`height` it was loaded with instead).
     #[getter]
     fn height(&self) -> u32 {
         self.settings(SizeOverride::default()).height
@@ -180,13 +188,25 @@ impl PyScene {
     }
 
     /// `pickle` support: `minirt.loads(text, name, assets)` with the files
-    /// the scene read, then the camera if it was moved.
+    /// the scene read (and the `camera`, `width` and `height` it was loaded
+    /// with, if any), then the camera if it was moved.
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
         let assets = PyDict::new(py);
         for (path, bytes) in &self.files {
             assets.set_item(path, PyBytes::new(py, bytes))?;
         }
-        let loads = py.import("minirt._minirt")?.getattr("loads")?;
+        let mut loads = py.import("minirt._minirt")?.getattr("loads")?;
+        let LoadChoices { camera, size, .. } = self.choices;
+        if camera.is_some() || !size.is_none() {
+            let keywords = PyDict::new(py);
+            keywords.set_item("camera", camera)?;
+            keywords.set_item("width", size.width)?;
+            keywords.set_item("height", size.height)?;
+            loads = py
+                .import("functools")?
+                .getattr("partial")?
+                .call((loads,), Some(&keywords))?;
+        }
         let arguments = (&*self.source, &self.scene.name, assets);
         let current = self.current_camera();
         let state = (current != *self.scene.camera()).then(|| PyCamera::of(&current));
@@ -218,15 +238,30 @@ impl PyScene {
 /// them: beside the scene file, then in the working directory. Raises
 /// `minirt.SceneError` when the file is missing or unreadable or the
 /// scene has errors; warnings are in `scene.warnings`.
+///
+/// The keywords are the command's flags: `camera=N` uses the scene's Nth
+/// camera (`--camera N`: numbered from 1 in file order; N above their
+/// number is a `SceneError`); `strict=True` makes warnings errors
+/// (`--strict`: the `SceneError` lists them as errors); `width`/`height`
+/// (1–16384) are the size renders default to instead of `R`'s (`--width`/
+/// `--height`: one alone keeps `R`'s aspect ratio, and with either an `R`
+/// above 16384 loads).
 #[pyfunction]
-pub fn load(py: Python<'_>, path: PathBuf) -> PyResult<PyScene> {
+#[pyo3(signature = (path, *, camera = None, strict = false, width = None, height = None))]
+pub fn load(
+    py: Python<'_>,
+    path: PathBuf,
+    camera: Option<i64>,
+    strict: bool,
+    width: Option<i64>,
+    height: Option<i64>,
+) -> PyResult<PyScene> {
+    let choices = LoadChoices::new(camera, strict, width, height)?;
     let result = py.detach(|| {
         let loader = FileLoader::for_scene_file(&path);
-        load_recording(&loader, LoadOptions::default(), |options| {
-            Scene::from_file_with(&path, options)
-        })
+        load_recording(&loader, choices, |options| Scene::from_file_with(&path, options))
     });
-    result.map_err(|error| scene_error(py, &error))
+    result.map_err(|error| scene_error(py, &error, strict))
 }
 
 /// Loads a scene from its text.
@@ -237,13 +272,26 @@ pub fn load(py: Python<'_>, path: PathBuf) -> PyResult<PyScene> {
 /// name has no folder part, for any path ending in that file name (so
 /// `{"earth.png": data}` serves `textures/earth.png`). Nothing is read
 /// from disk. Raises `minirt.SceneError` when the scene has errors
-/// (including an image it names that `assets` lacks).
+/// (including an image it names that `assets` lacks). `camera`, `strict`,
+/// `width` and `height` are `load`'s.
 #[pyfunction]
 #[pyo3(
-    signature = (text, name = "inline.rt".to_string(), assets = None),
-    text_signature = "(text, name='inline.rt', assets=None)"
+    signature = (text, name = "inline.rt".to_string(), assets = None, *, camera = None, strict = false,
+                 width = None, height = None),
+    text_signature = "(text, name='inline.rt', assets=None, *, camera=None, strict=False, width=None, height=None)"
 )]
-pub fn loads(py: Python<'_>, text: String, name: String, assets: Option<&Bound<'_, PyDict>>) -> PyResult<PyScene> {
+#[allow(clippy::too_many_arguments)]
+pub fn loads(
+    py: Python<'_>,
+    text: String,
+    name: String,
+    assets: Option<&Bound<'_, PyDict>>,
+    camera: Option<i64>,
+    strict: bool,
+    width: Option<i64>,
+    height: Option<i64>,
+) -> PyResult<PyScene> {
+    let choices = LoadChoices::new(camera, strict, width, height)?;
     let mut loader = MemoryLoader::new();
     if let Some(assets) = assets {
         for (key, value) in assets.iter() {
@@ -254,12 +302,8 @@ pub fn loads(py: Python<'_>, text: String, name: String, assets: Option<&Bound<'
             loader.insert(file, bytes.to_vec());
         }
     }
-    let result = py.detach(|| {
-        load_recording(&loader, LoadOptions::default(), |options| {
-            Scene::from_str_with(&text, &name, options)
-        })
-    });
-    result.map_err(|error| scene_error(py, &error))
+    let result = py.detach(|| load_recording(&loader, choices, |options| Scene::from_str_with(&text, &name, options)));
+    result.map_err(|error| scene_error(py, &error, strict))
 }
 
 /// The bytes of `assets[file]`: `bytes`, `bytearray` or a `memoryview`.

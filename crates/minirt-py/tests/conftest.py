@@ -1,5 +1,6 @@
 """Shared fixtures: the repository's paths, the `minirt` command to compare
-with, and a helper that renders a scene with it and reads the PNG back."""
+with, and a helper that renders a scene with it and reads the picture back
+(as a PPM, whose bytes are the PNG's pixels: no image library needed)."""
 
 import json
 import os
@@ -9,7 +10,6 @@ from typing import Callable, List, Union
 
 import numpy as np
 import pytest
-from PIL import Image
 
 ROOT = Path(__file__).resolve().parents[3]
 SCENES = ROOT / "scenes"
@@ -47,21 +47,30 @@ def cli() -> Path:
 CliRender = Callable[..., np.ndarray]
 
 
+def read_ppm(path: Path) -> np.ndarray:
+    """The pixels of a binary PPM `minirt render` wrote (`P6\\nW H\\n255\\n`,
+    then the rows), as an (H, W, 3) uint8 array."""
+    data = path.read_bytes()
+    magic, size, depth, pixels = data.split(b"\n", 3)
+    width, height = (int(side) for side in size.split())
+    assert (magic, depth, len(pixels)) == (b"P6", b"255", width * height * 3), path
+    return np.frombuffer(pixels, np.uint8).reshape(height, width, 3).copy()
+
+
 @pytest.fixture
 def cli_render(cli: Path, tmp_path: Path) -> CliRender:
-    """`cli_render(scene, "--width", "96", ...)`: the PNG `minirt render`
-    writes for `scene` with those flags, as an (H, W, 3) uint8 array."""
+    """`cli_render(scene, "--width", "96", ...)`: the picture `minirt render`
+    writes for `scene` with those flags (the PNG's pixels, read from the
+    PPM it writes), as an (H, W, 3) uint8 array."""
     count = [0]
 
     def render(scene: Union[str, Path], *flags: str) -> np.ndarray:
         count[0] += 1
-        out = tmp_path / f"cli-{count[0]}.png"
+        out = tmp_path / f"cli-{count[0]}.ppm"
         command: List[str] = [str(cli), "render", str(scene), "--quiet", "-o", str(out), *flags]
         done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         assert done.returncode == 0, f"{' '.join(command)} failed:\n{done.stderr}"
-        with Image.open(out) as png:
-            assert png.mode == "RGB"
-            return np.asarray(png).copy()
+        return read_ppm(out)
 
     return render
 

@@ -17,7 +17,6 @@ from typing import Any, Dict, Iterator, List
 
 import numpy as np
 import pytest
-from PIL import Image
 
 import minirt
 from conftest import SCENES
@@ -114,8 +113,8 @@ def test_path_mode_tiles_and_frames_are_a_local_render_s_bytes(client: Client, c
     frames = distributed.render_frames(scene, client, cameras, timeout=JOB_TIMEOUT, **settings)
     run_cli(cli, tmp_path, str(scene_path), "--orbit", "90", "--frames", "2", "--frame", "1",
             "--width", "72", "--samples", "3", "--mode", "path", "-o", "cli_%04d.png")
-    with Image.open(tmp_path / "cli_0001.png") as png:
-        assert np.array_equal(frames[1], np.asarray(png))
+    minirt.save(frames[1], tmp_path / "py.png")
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli_0001.png").read_bytes()
 
 
 def test_progress_counts_tiles_as_they_complete(client: Client) -> None:
@@ -169,9 +168,9 @@ def test_frames_of_an_orbit_are_the_cli_s_frame_k_renders(client: Client, cli: P
         run_cli(cli, tmp_path, str(scene_path), "--orbit", "360", "--frames", "4", "--frame", str(k),
                 "--width", "96", "--samples", "2", "-o", "cli_%04d.png")
         cli_png = tmp_path / f"cli_{k:04d}.png"
-        with Image.open(cli_png) as png:
-            assert np.array_equal(frames[k], np.asarray(png)), f"frame {k}"
-        # The files themselves: the same bytes as the command's.
+        minirt.save(frames[k], tmp_path / "frame.png")
+        assert (tmp_path / "frame.png").read_bytes() == cli_png.read_bytes(), f"frame {k}"
+        # The files written by the workers: the same bytes as the command's.
         assert Path(written[k]).read_bytes() == cli_png.read_bytes(), f"file of frame {k}"
     assert not np.array_equal(frames[0], frames[2])
 

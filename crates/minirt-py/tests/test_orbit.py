@@ -1,18 +1,18 @@
 """Turntables: `minirt.orbit_cameras` gives the cameras of `minirt render
---orbit`, frame for frame; the command's GIF has every frame; and scenes and
-cameras pickle exactly (what `minirt.distributed` sends to workers)."""
+--orbit`, frame for frame; the command's GIF is `minirt.save` of those
+frames; and scenes and cameras pickle exactly (what `minirt.distributed`
+sends to workers)."""
 
 import pickle
 import subprocess
 from pathlib import Path
-from typing import List
+from typing import List, Optional
 
 import numpy as np
 import pytest
-from PIL import Image
 
 import minirt
-from conftest import SCENES
+from conftest import SCENES, read_ppm
 
 # A sphere at the origin and a cylinder beside it on a floor; the camera
 # looks along +Z. The box of the bounded objects has its centre at z = 0, so
@@ -33,11 +33,6 @@ def run_cli(cli: Path, folder: Path, *arguments: str) -> None:
     assert done.returncode == 0, f"{' '.join(command)} failed:\n{done.stderr}"
 
 
-def png(path: Path) -> np.ndarray:
-    with Image.open(path) as image:
-        return np.asarray(image.convert("RGB")).copy()
-
-
 def test_each_orbit_camera_renders_the_cli_frame(cli: Path, tmp_path: Path) -> None:
     scene_path = SCENES / "showcase.rt"
     scene = minirt.load(scene_path)
@@ -45,38 +40,39 @@ def test_each_orbit_camera_renders_the_cli_frame(cli: Path, tmp_path: Path) -> N
     assert len(cameras) == 4 and cameras[0] == scene.camera
     for k, camera in enumerate(cameras):
         run_cli(cli, tmp_path, str(scene_path), "--orbit", "360", "--frames", "4", "--frame", str(k),
-                "--width", "96", "-o", "f_%04d.png")
+                "--width", "96", "-o", "f_%04d.ppm")
         picture = minirt.render(scene, camera=camera, width=96)
-        assert np.array_equal(picture, png(tmp_path / f"f_{k:04d}.png")), f"frame {k}"
+        assert np.array_equal(picture, read_ppm(tmp_path / f"f_{k:04d}.ppm")), f"frame {k}"
     # Rendering through a camera leaves the scene's own alone.
     assert scene.camera == cameras[0]
 
 
 def test_orbit_360_in_4_frames_has_frame_2_the_camera_turned_180_degrees_by_hand(cli: Path, tmp_path: Path) -> None:
     (tmp_path / "ball.rt").write_text(BALL)
-    run_cli(cli, tmp_path, "ball.rt", "--orbit", "360", "--frames", "4", "--width", "80", "-o", "t_%d.png")
+    run_cli(cli, tmp_path, "ball.rt", "--orbit", "360", "--frames", "4", "--width", "80", "-o", "t_%d.ppm")
     scene = minirt.loads(BALL, "ball.rt")
     cameras = minirt.orbit_cameras(scene, 360, 4)
     turned = minirt.Camera((0, 1, 6), (0, 0, -1), 60)
     assert cameras[2] == turned
     by_hand = minirt.render(scene, camera=turned, width=80)
-    assert np.array_equal(png(tmp_path / "t_2.png"), by_hand)
-    assert not np.array_equal(png(tmp_path / "t_0.png"), by_hand)
+    assert np.array_equal(read_ppm(tmp_path / "t_2.ppm"), by_hand)
+    assert not np.array_equal(read_ppm(tmp_path / "t_0.ppm"), by_hand)
 
 
-def test_the_gif_has_one_frame_per_orbit_step(cli: Path, tmp_path: Path) -> None:
+@pytest.mark.parametrize("fps", [None, 10])
+def test_the_gif_is_the_orbit_s_frames_saved(cli: Path, tmp_path: Path, fps: Optional[int]) -> None:
     (tmp_path / "ball.rt").write_text(BALL)
-    run_cli(cli, tmp_path, "ball.rt", "--orbit", "90", "--frames", "5", "--width", "64", "-o", "turn.gif")
-    run_cli(cli, tmp_path, "ball.rt", "--orbit", "90", "--frames", "5", "--width", "64", "-o", "turn_%d.png")
-    with Image.open(tmp_path / "turn.gif") as gif:
-        assert gif.n_frames == 5
-        assert gif.size == (64, 43)
-        for k in range(5):
-            gif.seek(k)
-            frame = np.asarray(gif.convert("RGB")).astype(int)
-            # 256 colours per frame: close to the PNG frame, not equal to another.
-            error = np.abs(frame - png(tmp_path / f"turn_{k}.png")).mean()
-            assert error < 3.0, f"frame {k}: mean error {error}"
+    timing = [] if fps is None else ["--fps", str(fps)]
+    run_cli(cli, tmp_path, "ball.rt", "--orbit", "90", "--frames", "5", "--width", "64", "-o", "turn.gif", *timing)
+    scene = minirt.loads(BALL, "ball.rt")
+    frames = [minirt.render(scene, camera=camera, width=64) for camera in minirt.orbit_cameras(scene, 90, 5)]
+    assert frames[0].shape == (43, 64, 3)
+    timed = {} if fps is None else {"fps": fps}
+    minirt.save(frames, tmp_path / "py.gif", **timed)
+    assert (tmp_path / "py.gif").read_bytes() == (tmp_path / "turn.gif").read_bytes()
+    # The frames stacked in one array make the same file.
+    minirt.save(np.stack(frames), tmp_path / "stacked.gif", **timed)
+    assert (tmp_path / "stacked.gif").read_bytes() == (tmp_path / "turn.gif").read_bytes()
 
 
 def test_a_pivot_can_be_given_and_planes_alone_need_one() -> None:

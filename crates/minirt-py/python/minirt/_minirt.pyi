@@ -7,7 +7,7 @@ import numpy as np
 import numpy.typing as npt
 
 __version__: str
-__all__ = ["Camera", "Diagnostic", "Scene", "SceneError", "__version__", "load", "loads", "orbit_cameras", "render"]
+__all__ = ["Camera", "Diagnostic", "Scene", "SceneError", "__version__", "load", "loads", "orbit_cameras", "render", "save"]
 
 _Vector = Union[Sequence[float], npt.NDArray[np.floating]]
 """Three numbers (x, y, z): a tuple, a list or a numpy array."""
@@ -95,10 +95,10 @@ class Scene:
 
     @property
     def width(self) -> int:
-        """Picture width in pixels: ``R``'s, or 1200."""
+        """Picture width in pixels: ``R``'s, or 1200 (the ``width``/``height`` it was loaded with instead)."""
     @property
     def height(self) -> int:
-        """Picture height in pixels: ``R``'s, or 800."""
+        """Picture height in pixels: ``R``'s, or 800 (the ``width``/``height`` it was loaded with instead)."""
     @property
     def samples(self) -> int:
         """Samples per pixel: the camera's, or 100."""
@@ -122,20 +122,45 @@ class Scene:
     def camera(self, camera: Camera) -> None: ...
     def __reduce__(self) -> Tuple[Callable[..., Scene], Tuple[str, str, Dict[str, bytes]], Optional[Camera]]:
         """Pickles as ``loads(text, name, assets)`` with the bytes of every file
-        the scene read, and its camera if it was moved: the copy needs no files."""
+        the scene read (and the ``camera``, ``width`` and ``height`` it was
+        loaded with), and its camera if it was moved: the copy needs no files."""
     def __setstate__(self, camera: Camera, /) -> None:
         """Restores the camera of a pickled scene."""
 
-def load(path: Union[str, os.PathLike[str]]) -> Scene:
+def load(
+    path: Union[str, os.PathLike[str]],
+    *,
+    camera: Optional[int] = None,
+    strict: bool = False,
+    width: Optional[int] = None,
+    height: Optional[int] = None,
+) -> Scene:
     """Loads the scene file at ``path``; images are found beside it, then in the
     working directory. Raises :class:`SceneError` when the file is missing or
-    unreadable or the scene has errors."""
+    unreadable or the scene has errors.
 
-def loads(text: str, name: str = "inline.rt", assets: Optional[Mapping[str, Union[bytes, bytearray, memoryview]]] = None) -> Scene:
+    The keywords are the command's flags: ``camera=N`` uses the Nth camera
+    (``--camera N``, numbered from 1 in file order; N above their number is
+    a :class:`SceneError`); ``strict=True`` makes warnings errors
+    (``--strict``); ``width``/``height`` (1-16384) are the size renders
+    default to instead of ``R``'s (``--width``/``--height``: one alone keeps
+    ``R``'s aspect ratio, and with either an ``R`` above 16384 loads)."""
+
+def loads(
+    text: str,
+    name: str = "inline.rt",
+    assets: Optional[Mapping[str, Union[bytes, bytearray, memoryview]]] = None,
+    *,
+    camera: Optional[int] = None,
+    strict: bool = False,
+    width: Optional[int] = None,
+    height: Optional[int] = None,
+) -> Scene:
     """Loads a scene from its text; ``name`` is used in messages; ``assets``
     maps image file names to their bytes (``{"earth.png": data}`` also serves
     ``textures/earth.png``). Nothing is read from disk. Raises
-    :class:`SceneError` when the scene has errors, including a missing image."""
+    :class:`SceneError` when the scene has errors, including a missing image.
+    ``camera``, ``strict``, ``width`` and ``height`` are :func:`load`'s."""
 
 _Region = Tuple[int, int, int, int]
 _Progress = Callable[[int, int], object]
@@ -195,6 +220,22 @@ def orbit_cameras(scene: Scene, degrees: float, frames: int, pivot: Optional[_Ve
     point on the camera's viewing axis nearest to the centre of the bounding
     box of the scene's objects, planes left out (ValueError for a scene of
     planes alone). The cameras of ``minirt render --orbit DEGREES --frames N``."""
+
+_Picture = Union[npt.NDArray[np.uint8], npt.NDArray[np.float32]]
+
+def save(
+    image: Union[_Picture, Sequence[npt.NDArray[np.uint8]]],
+    path: Union[str, os.PathLike[str]],
+    *,
+    fps: Optional[int] = None,
+) -> None:
+    """Writes a picture of :func:`render` to ``path`` as ``minirt render`` writes
+    it, in the format of the extension: ``.png`` or ``.ppm`` (a uint8
+    picture), ``.exr`` (a float32 picture, linear), or ``.gif`` (uint8 frames
+    of one size, a list or a (frames, height, width, 3) array, looping at
+    ``fps`` frames per second, 1-100, default 24: the bytes of ``--orbit …
+    -o FILE.gif --fps N``). A picture of the wrong kind for the format is a
+    ValueError; a file that cannot be written an OSError."""
 
 # For minirt.distributed: render's keywords (``_plan`` all but ``progress``;
 # ``_render_file`` width, height, samples, bounces, threads, camera, mode).
