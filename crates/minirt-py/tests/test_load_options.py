@@ -82,7 +82,7 @@ def test_a_camera_the_scene_lacks_is_the_command_s_error(tmp_path: Path, cli: Pa
     assert (diagnostic.kind, diagnostic.line) == ("no_such_camera", None)
     assert diagnostic.message == "camera 4 was asked for, but the scene has 3 cameras"
     assert str(raised.value) + "\n" == cli_failure(cli, "render", str(path), "--camera", "4", "-o", str(tmp_path / "x.png"))
-    with pytest.raises(minirt.SceneError, match="camera 2 was asked for, but the scene has 1 camera$|has 1 camera\n"):
+    with pytest.raises(minirt.SceneError, match="inline.rt: error: camera 2 was asked for, but the scene has 1 camera\n"):
         minirt.loads(WIDE, camera=2)
 
 
