@@ -1,5 +1,5 @@
 //! `minirt render --orbit`: turntable frames, each the picture of a plain
-//! render with that frame's camera; `--frame K`; the animated GIF; and the
+//! render with that frame's camera (in either mode); `--frame K`; the animated GIF; and the
 //! command lines that do not fit together.
 
 mod common;
@@ -71,6 +71,34 @@ fn each_frame_is_a_plain_render_with_the_camera_turned_by_hand() {
         );
     }
     assert_ne!(read(&dir.path().join(&frames[0])), read(&dir.path().join(&frames[2])));
+}
+
+#[test]
+fn a_path_mode_orbit_is_path_mode_renders_with_the_cameras_turned() {
+    let dir = ball_folder();
+    run_ok(
+        dir.path(),
+        "render ball.rt --mode path --samples 2 --orbit 360 --frames 4 --width 48 -q -o turn_%04d.png",
+    );
+    for (frame, camera) in [(0, "C 0,0,-5 0,0,1 60 1 1"), (1, "C -5,0,0 1,0,0 60 1 1")] {
+        write_scene(
+            dir.path(),
+            "plain.rt",
+            &SMALL_SCENE.replace("C 0,0,-5 0,0,1 60 1 1", camera),
+        );
+        run_ok(
+            dir.path(),
+            "render plain.rt --mode path --samples 2 --width 48 -q -o plain.png",
+        );
+        let path_mode = read(&dir.path().join("plain.png"));
+        let classic = plain_render(dir.path(), camera);
+        let picture = read(&dir.path().join(format!("turn_{frame:04}.png")));
+        assert!(
+            picture == path_mode,
+            "frame {frame} differs from `{camera}` in path mode"
+        );
+        assert!(picture != classic, "frame {frame} is the classic picture");
+    }
 }
 
 #[test]
