@@ -7,7 +7,9 @@
 // the coarse preview and the pass); "cold" is the first render after
 // opening the page (workers started and the module instantiated too),
 // "warm" a second render of the same scene (the Render button).
-// Usage: node web/bench/speed.mjs PATH/TO/minirt [RUNS]   (after scripts/build-web.sh)
+// With a SCENE (an example under scenes/, whose textures the page serves),
+// that scene instead, as written.
+// Usage: node web/bench/speed.mjs PATH/TO/minirt [RUNS] [SCENE.rt]   (after scripts/build-web.sh)
 
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
@@ -16,19 +18,20 @@ import path from 'node:path';
 import { launch, openPage, repo, serve, waitForStatus } from '../test/browser.mjs';
 import { hashOf } from '../src/share.js';
 
-const [cli, runsText = '5'] = process.argv.slice(2);
+const [cli, runsText = '5', sceneFile] = process.argv.slice(2);
 if (!cli) {
-  console.error('usage: node web/bench/speed.mjs PATH/TO/minirt [RUNS]');
+  console.error('usage: node web/bench/speed.mjs PATH/TO/minirt [RUNS] [SCENE.rt]');
   process.exit(2);
 }
 const runs = Number(runsText);
 const typical = execFileSync('python3', ['-c', 'import bench_vs_povray as b; print(b.typical_scene(1), end="")'], {
   cwd: path.join(repo, 'scripts'),
 }).toString();
-const scene = `R 960 540\n${typical}`;
 const work = mkdtempSync(path.join(os.tmpdir(), 'minirt-speed-'));
-const file = path.join(work, 'typical.rt');
-writeFileSync(file, scene);
+const scene = sceneFile ? readFileSync(sceneFile, 'utf8') : `R 960 540\n${typical}`;
+// An example renders where it lies (its textures beside it).
+const file = sceneFile ? path.resolve(sceneFile) : path.join(work, 'typical.rt');
+if (!sceneFile) writeFileSync(file, scene);
 
 const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 const server = await serve();
@@ -39,17 +42,19 @@ const warm = [];
 try {
   for (let run = 0; run < runs; run += 1) {
     const started = performance.now();
-    execFileSync(cli, ['render', file, '-o', path.join(work, 'typical.png'), '--threads', '2', '--quiet']);
+    execFileSync(cli, ['render', file, '-o', path.join(work, 'out.png'), '--threads', '2', '--quiet']);
     native.push(performance.now() - started);
 
     const page = await openPage(browser.context, `${server.url}?workers=2${hashOf(scene)}`);
-    await waitForStatus(page, 'done');
+    await waitForStatus(page, 'done', 600_000);
     cold.push(Number(await page.evaluate(() => document.body.dataset.renderMs)));
     await page.evaluate(() => {
       delete document.body.dataset.renderMs;
       document.getElementById('render').click();
     });
-    await page.waitForFunction(() => document.body.dataset.status === 'done' && document.body.dataset.renderMs);
+    await page.waitForFunction(() => document.body.dataset.status === 'done' && document.body.dataset.renderMs, null, {
+      timeout: 600_000,
+    });
     warm.push(Number(await page.evaluate(() => document.body.dataset.renderMs)));
     if (page.problems.length) throw new Error(page.problems.join('\n'));
     await page.close();

@@ -70,5 +70,6 @@ pub fn read_scene(args: &SceneArgs, size: SizeOverride) -> Result<(Scene, usize)
             report::warnings(&loaded.file, &loaded.source, &loaded.warnings, false)
         );
     }
-    Ok((loaded.scene, loaded.warnings.len()))
+    // The warnings listed and those left out of the list alike.
+    Ok((loaded.scene, loaded.warnings.len() + loaded.omitted_warnings))
 }

@@ -659,6 +659,25 @@ fn check_counts_the_warnings_of_a_scene_that_is_ok() {
 }
 
 #[test]
+fn check_counts_the_warnings_left_out_of_the_listing_too() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    // 60 cameras of FOV 180, one warning each: more than the 50 listed.
+    let cameras = "c 0,0,-5 0,0,1 180\n".repeat(60);
+    write_scene(
+        dir.path(),
+        "many.rt",
+        &format!("A 0.2 255,255,255\n{cameras}L 0,3,-3 0.5\nsp 0,0,0 2 255,0,0\n"),
+    );
+    let out = minirt(&["check", "many.rt"], dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(
+        stdout(&out).starts_with("many.rt: ok, 60 warnings: 60 cameras,"),
+        "{}",
+        stdout(&out)
+    );
+}
+
+#[test]
 fn check_ends_with_a_count_of_errors_and_warnings_when_the_scene_fails() {
     let dir = tempfile::tempdir().expect("tempdir");
     // One error (the typo), one warning (FOV 180).

@@ -6,11 +6,12 @@
 
 use crate::arguments::integer_in;
 use glam::Vec3;
-use minirt::io::{encode_rgb8, GifWriter};
+use minirt::io::{encode_rgb8, GifWriter, OutputFile};
 use minirt::{Film, ImageFormat};
 use numpy::{Element, PyArrayDyn, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
+use std::io::Write;
 use std::path::Path;
 
 /// Frames per second of a GIF, as the command's `--fps`.
@@ -80,8 +81,10 @@ pub fn save(py: Python<'_>, image: &Bound<'_, PyAny>, path: std::path::PathBuf, 
             encode_gif(py, image, fps, unencodable)?
         }
     };
-    py.detach(|| std::fs::write(&path, bytes))
-        .map_err(|error| os_error(py, &error, &path))
+    // The command's writer: a temporary file beside `path`, renamed onto it
+    // once whole, so a failed or interrupted save leaves any old file as it was.
+    py.detach(|| OutputFile::create(&path)?.commit(|file| file.write_all(&bytes)))
+        .map_err(|error| os_error(py, error.io_error(), &path))
 }
 
 /// The format `path`'s extension names.
