@@ -11,7 +11,6 @@ use minirt::{Film, ImageFormat};
 use numpy::{Element, PyArrayDyn, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use std::io::Write;
 use std::path::Path;
 
 /// Frames per second of a GIF, as the command's `--fps`.
