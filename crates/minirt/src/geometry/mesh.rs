@@ -51,17 +51,13 @@ impl PartialEq for Mesh {
 impl Mesh {
     /// Builds the BVH over `data`'s triangles (shared, not copied).
     pub fn new(data: Arc<TriangleMesh>) -> Mesh {
-        let boxes: Vec<Aabb> = (0..data.triangle_count())
-            .map(|k| {
-                Triangle {
-                    vertices: data.corners(k),
-                }
-                .bounds()
-            })
-            .collect();
-        let bounds = boxes.iter().copied().reduce(Aabb::union);
-        let (bvh, order) = Bvh::build(&boxes);
-        drop(boxes);
+        let (bvh, order) = Bvh::build_with(data.triangle_count(), |k| {
+            Triangle {
+                vertices: data.corners(k),
+            }
+            .bounds()
+        });
+        let bounds = bvh.bounds();
         let ordered = order.iter().map(|&k| data.triangles[k as usize]).collect();
         Mesh {
             data,

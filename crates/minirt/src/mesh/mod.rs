@@ -23,7 +23,7 @@ mod obj_read;
 mod placement;
 
 pub use obj::{ObjError, ObjModel, MAX_OBJ_TRIANGLES, MAX_OBJ_VERTICES};
-pub use obj_read::read_obj;
+pub use obj_read::{read_obj, read_well_formed_obj};
 pub use placement::Placement;
 
 use glam::{DVec3, Vec2, Vec3};

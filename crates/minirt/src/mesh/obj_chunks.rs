@@ -19,36 +19,41 @@ use super::obj::{
 };
 use super::NO_INDEX;
 use glam::{DVec3, Vec2};
+use std::io::Read;
 use std::ops::Range;
 
 /// Bytes per chunk, about (each ends at a line end).
 const CHUNK_BYTES: usize = 1 << 20;
 /// Chunks parsed side by side before they are added to the model: bounds
 /// the memory held by parsed lines not yet added (two groups at a time,
-/// about 8 MB of records for 4 MB of text each).
+/// about 8 MB of records for 4 MB of text each). The text is read a group
+/// at a time too, so a model of any size holds two groups of its text.
 const CHUNKS_AT_ONCE: usize = 4;
 
-/// The model in `bytes` when it is well formed and within `limits`;
-/// `None` otherwise (the line reader then says why).
-pub(super) fn read_well_formed(bytes: &[u8], limits: Limits) -> Option<ObjModel> {
-    read_in_chunks(bytes, limits, CHUNK_BYTES)
+/// The model `reader` gives when it is well formed and within `limits`;
+/// `None` otherwise, or when it cannot be read to its end (the line reader
+/// then says why).
+pub(super) fn read_well_formed(reader: impl Read + Send, limits: Limits) -> Option<ObjModel> {
+    read_in_chunks(reader, limits, CHUNK_BYTES)
 }
 
 /// [`read_well_formed`] with chunks of about `chunk_bytes` (small ones in tests).
-fn read_in_chunks(bytes: &[u8], limits: Limits, chunk_bytes: usize) -> Option<ObjModel> {
-    let chunks = chunk_ranges(bytes, chunk_bytes);
+fn read_in_chunks(reader: impl Read + Send, limits: Limits, chunk_bytes: usize) -> Option<ObjModel> {
+    let chunk_bytes = chunk_bytes.max(1);
+    let mut groups = LineGroups::new(reader, CHUNKS_AT_ONCE * chunk_bytes);
+    let parse_group = |text: &[u8]| parse_chunks(text, &chunk_ranges(text, chunk_bytes));
     let mut model = ObjModel::default();
     let mut lines_before = 0u32;
     let mut corners = Vec::new();
-    let mut groups = chunks.chunks(CHUNKS_AT_ONCE);
-    let Some(first) = groups.next() else {
+    let Some(first) = groups.next_group().ok()? else {
         return Some(model);
     };
-    let mut parsed = parse_chunks(bytes, first)?;
-    // Each group is added to the model while the next one is parsed.
-    for group in groups.map(Some).chain([None]) {
+    let mut parsed = parse_group(&first)?;
+    drop(first);
+    // Each group is added to the model while the next one is read and parsed.
+    loop {
         let (next, added) = both(
-            || group.map(|group| parse_chunks(bytes, group)),
+            || groups.next_group().map(|text| text.map(|text| parse_group(&text))),
             || {
                 parsed.iter().try_fold(lines_before, |lines, chunk| {
                     add_chunk(&mut model, chunk, lines, limits, &mut corners)?;
@@ -57,12 +62,56 @@ fn read_in_chunks(bytes: &[u8], limits: Limits, chunk_bytes: usize) -> Option<Ob
             },
         );
         lines_before = added?;
-        match next {
+        match next.ok()? {
             Some(next) => parsed = next?,
-            None => break,
+            None => return Some(model),
         }
     }
-    Some(model)
+}
+
+/// A model's text in groups of whole lines, read as they are asked for.
+struct LineGroups<R> {
+    reader: R,
+    /// Bytes per group, about (a group ends at the last line end in what was read).
+    group_bytes: usize,
+    /// Bytes read after the last group's final line end.
+    rest: Vec<u8>,
+    /// Set once the reader has given its last byte.
+    finished: bool,
+}
+
+impl<R: Read> LineGroups<R> {
+    fn new(reader: R, group_bytes: usize) -> Self {
+        LineGroups {
+            reader,
+            group_bytes,
+            rest: Vec::new(),
+            finished: false,
+        }
+    }
+
+    /// The next group: the text up to the last line end once at least
+    /// `group_bytes` bytes are read (more when a line is longer), or the rest
+    /// of the text at its end; `None` after the last.
+    fn next_group(&mut self) -> std::io::Result<Option<Vec<u8>>> {
+        let mut text = std::mem::take(&mut self.rest);
+        let mut searched = 0;
+        loop {
+            if let Some(end) = text[searched..].iter().rposition(|&byte| byte == b'\n') {
+                if text.len() >= self.group_bytes {
+                    self.rest = text.split_off(searched + end + 1);
+                    return Ok(Some(text));
+                }
+            }
+            if self.finished {
+                return Ok((!text.is_empty()).then_some(text));
+            }
+            searched = text.len();
+            let wanted = self.group_bytes as u64;
+            let read = (&mut self.reader).take(wanted).read_to_end(&mut text)?;
+            self.finished = (read as u64) < wanted;
+        }
+    }
 }
 
 /// `(left(), right())`, side by side with the `parallel` feature.
@@ -311,7 +360,78 @@ mod tests {
             read_in_chunks(no_final_newline.as_bytes(), limits, 9),
             Some(read_obj_within(no_final_newline.as_bytes(), limits).unwrap())
         );
-        assert_eq!(read_in_chunks(b"", limits, 9), Some(ObjModel::default()));
+        assert_eq!(read_in_chunks(&b""[..], limits, 9), Some(ObjModel::default()));
+    }
+
+    /// A reader giving at most `piece` bytes per call, failing after `fail_after` bytes if set.
+    struct Trickle<'a> {
+        text: &'a [u8],
+        piece: usize,
+        fail_after: Option<usize>,
+        given: usize,
+    }
+
+    impl Read for Trickle<'_> {
+        fn read(&mut self, buffer: &mut [u8]) -> std::io::Result<usize> {
+            if self.fail_after.is_some_and(|limit| self.given >= limit) {
+                return Err(std::io::Error::other("the disk went away"));
+            }
+            let count = self.piece.min(buffer.len()).min(self.text.len());
+            buffer[..count].copy_from_slice(&self.text[..count]);
+            self.text = &self.text[count..];
+            self.given += count;
+            Ok(count)
+        }
+    }
+
+    #[test]
+    fn a_model_read_in_pieces_of_any_size_is_the_same_model() {
+        let limits = Limits::default();
+        let text = grid(40).replace("\n", "\r\n") + "# no newline at the end";
+        let whole = read_obj_within(text.as_bytes(), limits).expect("a well-formed grid");
+        for piece in [1, 2, 5, 64, 1000] {
+            for chunk_bytes in [1, 9, 300, 5000] {
+                let reader = Trickle {
+                    text: text.as_bytes(),
+                    piece,
+                    fail_after: None,
+                    given: 0,
+                };
+                let model = read_in_chunks(reader, limits, chunk_bytes);
+                assert!(
+                    model.as_ref() == Some(&whole),
+                    "pieces of {piece} bytes, chunks of {chunk_bytes}"
+                );
+            }
+        }
+        let failing = Trickle {
+            text: text.as_bytes(),
+            piece: 100,
+            fail_after: Some(text.len() / 2),
+            given: 0,
+        };
+        assert_eq!(
+            read_in_chunks(failing, limits, 64),
+            None,
+            "a read error leaves it to the line reader"
+        );
+    }
+
+    #[test]
+    fn groups_end_at_line_ends_and_hold_the_whole_text() {
+        let text = b"v 1 2 3\nv 4 5 6\n\nf 1 2 3\nvery long line without an end";
+        for group_bytes in [1, 3, 8, 100] {
+            let mut groups = LineGroups::new(&text[..], group_bytes);
+            let mut joined = Vec::new();
+            while let Some(group) = groups.next_group().expect("reading a slice") {
+                assert!(!group.is_empty());
+                let at_end = joined.len() + group.len() == text.len();
+                assert!(at_end || group.ends_with(b"\n"), "{group_bytes}: {group:?}");
+                joined.extend_from_slice(&group);
+            }
+            assert_eq!(joined, text);
+        }
+        assert_eq!(LineGroups::new(&b""[..], 4).next_group().expect("empty"), None);
     }
 
     #[test]
@@ -335,14 +455,17 @@ mod tests {
         }
         let mut garbage = good.into_bytes();
         garbage.extend_from_slice(&[0x80, 0xff, b'\n']);
-        assert_eq!(read_in_chunks(&garbage, limits, 64), None);
+        assert_eq!(read_in_chunks(garbage.as_slice(), limits, 64), None);
         let small = Limits {
             vertices: 3,
             triangles: 1,
         };
-        assert_eq!(read_in_chunks(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n", small, 4), None);
         assert_eq!(
-            read_in_chunks(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 3 2 1\n", small, 4),
+            read_in_chunks(&b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"[..], small, 4),
+            None
+        );
+        assert_eq!(
+            read_in_chunks(&b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 3 2 1\n"[..], small, 4),
             None
         );
     }

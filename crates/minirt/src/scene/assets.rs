@@ -12,6 +12,24 @@ pub trait AssetLoader: Sync {
     /// The bytes of `path` as written in the scene, or a message saying why
     /// they cannot be had (shown to the author after the path).
     fn load(&self, path: &str) -> Result<LoadedAsset, String>;
+
+    /// `path` opened to be read in pieces, so that a large model need not
+    /// be held whole (the errors are [`AssetLoader::load`]'s); by default
+    /// the bytes `load` gives.
+    fn open(&self, path: &str) -> Result<OpenedAsset<'_>, String> {
+        self.load(path).map(|asset| OpenedAsset {
+            resolved: asset.resolved,
+            reader: Box::new(std::io::Cursor::new(asset.bytes)),
+        })
+    }
+}
+
+/// An asset being read in pieces, and the name it was found under.
+pub struct OpenedAsset<'a> {
+    /// The path actually read (as [`LoadedAsset::resolved`]).
+    pub resolved: String,
+    /// The file's contents, from the start.
+    pub reader: Box<dyn std::io::Read + Send + 'a>,
 }
 
 /// Bytes of one asset and the name it was found under.
@@ -39,6 +57,17 @@ impl FileLoader {
         }
     }
 
+    /// The file `path` refers to: the first candidate that is a file, or
+    /// the message naming every place looked in.
+    fn locate(&self, path: &str) -> Result<PathBuf, String> {
+        let candidates = self.candidates(path);
+        if let Some(found) = candidates.iter().find(|candidate| candidate.is_file()) {
+            return Ok(found.clone());
+        }
+        let tried: Vec<String> = candidates.iter().map(|c| format!("`{}`", c.display())).collect();
+        Err(format!("file not found (looked for {})", tried.join(" and ")))
+    }
+
     fn candidates(&self, path: &str) -> Vec<PathBuf> {
         let written = Path::new(path);
         if written.is_absolute() {
@@ -57,20 +86,28 @@ impl FileLoader {
 
 impl AssetLoader for FileLoader {
     fn load(&self, path: &str) -> Result<LoadedAsset, String> {
-        let candidates = self.candidates(path);
-        for candidate in &candidates {
-            if candidate.is_file() {
-                return std::fs::read(candidate)
-                    .map(|bytes| LoadedAsset {
-                        resolved: candidate.display().to_string(),
-                        bytes,
-                    })
-                    .map_err(|e| format!("cannot read `{}`: {e}", candidate.display()));
-            }
-        }
-        let tried: Vec<String> = candidates.iter().map(|c| format!("`{}`", c.display())).collect();
-        Err(format!("file not found (looked for {})", tried.join(" and ")))
+        let file = self.locate(path)?;
+        std::fs::read(&file)
+            .map(|bytes| LoadedAsset {
+                resolved: file.display().to_string(),
+                bytes,
+            })
+            .map_err(|e| cannot_read(&file, e))
     }
+
+    fn open(&self, path: &str) -> Result<OpenedAsset<'_>, String> {
+        let file = self.locate(path)?;
+        let reader = std::fs::File::open(&file).map_err(|e| cannot_read(&file, e))?;
+        Ok(OpenedAsset {
+            resolved: file.display().to_string(),
+            reader: Box::new(std::io::BufReader::with_capacity(1 << 20, reader)),
+        })
+    }
+}
+
+/// The message for a file that is there but cannot be read.
+fn cannot_read(file: &Path, error: std::io::Error) -> String {
+    format!("cannot read `{}`: {error}", file.display())
 }
 
 /// A loader with no files at all: every image is missing. For scenes from
@@ -121,6 +158,18 @@ impl MemoryLoader {
             .get_key_value(file_name)
             .map(|(name, bytes)| (name.as_str(), bytes.as_slice()))
     }
+
+    /// [`MemoryLoader::find`], or the message saying what was supplied instead.
+    fn found(&self, path: &str) -> Result<(&str, &[u8]), String> {
+        match self.find(path) {
+            Some(found) => Ok(found),
+            None if self.files.is_empty() => Err("no files were supplied with the scene".to_string()),
+            None => {
+                let names: Vec<String> = self.files.keys().map(|name| format!("`{name}`")).collect();
+                Err(format!("not among the files supplied ({})", names.join(", ")))
+            }
+        }
+    }
 }
 
 /// `path` without a leading `./`.
@@ -130,17 +179,19 @@ fn normalized(path: &str) -> &str {
 
 impl AssetLoader for MemoryLoader {
     fn load(&self, path: &str) -> Result<LoadedAsset, String> {
-        match self.find(path) {
-            Some((name, bytes)) => Ok(LoadedAsset {
-                resolved: name.to_string(),
-                bytes: bytes.to_vec(),
-            }),
-            None if self.files.is_empty() => Err("no files were supplied with the scene".to_string()),
-            None => {
-                let names: Vec<String> = self.files.keys().map(|name| format!("`{name}`")).collect();
-                Err(format!("not among the files supplied ({})", names.join(", ")))
-            }
-        }
+        let (name, bytes) = self.found(path)?;
+        Ok(LoadedAsset {
+            resolved: name.to_string(),
+            bytes: bytes.to_vec(),
+        })
+    }
+
+    fn open(&self, path: &str) -> Result<OpenedAsset<'_>, String> {
+        let (name, bytes) = self.found(path)?;
+        Ok(OpenedAsset {
+            resolved: name.to_string(),
+            reader: Box::new(bytes),
+        })
     }
 }
 

@@ -23,7 +23,7 @@ mod shapes;
 mod view;
 
 pub use crate::format::Rgb;
-pub use assets::{AssetLoader, FileLoader, LoadedAsset, MemoryLoader, NoAssets};
+pub use assets::{AssetLoader, FileLoader, LoadedAsset, MemoryLoader, NoAssets, OpenedAsset};
 pub use bounds::{scene_bounds, shape_bounds, Bounds};
 pub use builder::SceneBuilder;
 pub use checks::unit_direction;

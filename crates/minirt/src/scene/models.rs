@@ -1,12 +1,13 @@
-//! Loading the OBJ models of `mesh` lines: bytes from the [`AssetLoader`],
-//! read with [`read_obj`] once per file however many lines use it, and the
+//! Loading the OBJ models of `mesh` lines: from the [`AssetLoader`], read
+//! in pieces (a well-formed model's text is never held whole) or, when that
+//! fails, whole by [`read_obj`], once per file however many lines use it; the
 //! problems said at the right place: a missing file at the line's path, a
 //! malformed model at `FILE.obj:LINE:COL` with a note at the `mesh` line
 //! (once per file), faces without area as one warning per `mesh` line.
 
 use super::assets::AssetLoader;
 use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, OtherFile, Span, Spanned};
-use crate::mesh::{read_obj, ObjError, ObjModel};
+use crate::mesh::{read_obj, read_well_formed_obj, ObjError, ObjModel};
 use std::collections::HashMap;
 use std::sync::Arc;
 
@@ -82,22 +83,36 @@ impl<'l> ModelCache<'l> {
     }
 
     fn load(&mut self, path: &str, line: Span, diagnostics: &mut Diagnostics) -> Outcome {
+        let opened = match self.loader.open(path) {
+            Ok(opened) => opened,
+            Err(why) => return Outcome::Missing(why),
+        };
+        if let Some(known) = self.by_resolved.get(&opened.resolved) {
+            return known.clone();
+        }
+        let resolved = opened.resolved;
+        let outcome = match read_well_formed_obj(opened.reader) {
+            Some(model) => Outcome::Read(Arc::new(model)),
+            None => self.read_whole(path, &resolved, line, diagnostics),
+        };
+        self.by_resolved.insert(resolved, outcome.clone());
+        outcome
+    }
+
+    /// A model that is not well formed, or could not be read to its end in
+    /// pieces: read whole by the line reader, which says where and what.
+    fn read_whole(&self, path: &str, resolved: &str, line: Span, diagnostics: &mut Diagnostics) -> Outcome {
         let asset = match self.loader.load(path) {
             Ok(asset) => asset,
             Err(why) => return Outcome::Missing(why),
         };
-        if let Some(known) = self.by_resolved.get(&asset.resolved) {
-            return known.clone();
-        }
-        let outcome = match read_obj(&asset.bytes) {
+        match read_obj(&asset.bytes) {
             Ok(model) => Outcome::Read(Arc::new(model)),
             Err(error) => {
-                diagnostics.push(malformed(error, &asset.resolved, line));
+                diagnostics.push(malformed(error, resolved, line));
                 Outcome::Malformed
             }
-        };
-        self.by_resolved.insert(asset.resolved, outcome.clone());
-        outcome
+        }
     }
 }
 

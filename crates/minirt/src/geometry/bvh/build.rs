@@ -37,27 +37,79 @@ impl BinaryNode {
 /// root's box, and the primitive order its leaves index into (entries are
 /// indices into the input boxes).
 pub(super) struct BinaryTree {
-    pub nodes: Vec<BinaryNode>,
+    pub nodes: BinaryNodes,
     pub root: Child,
     pub root_bounds: Aabb,
     pub order: Vec<u32>,
 }
 
-/// Builds the binary tree over one box per primitive.
-pub(super) fn build_binary(boxes: &[Aabb]) -> BinaryTree {
-    let mut primitives: Vec<Primitive> = boxes
-        .iter()
-        .enumerate()
-        .map(|(index, &bounds)| Primitive {
-            bounds,
+/// The nodes of a binary tree, numbered depth first (parent, left subtree,
+/// right subtree), kept in the parts the threads built them in rather than
+/// copied into one array: a 10-million-triangle tree is 300 MB.
+pub(super) struct BinaryNodes {
+    /// Each part's first node number, increasing.
+    starts: Vec<u32>,
+    /// The parts: nodes whose interior children are numbered from the
+    /// part's start (`true`) or already numbered in the whole tree.
+    parts: Vec<(bool, Vec<BinaryNode>)>,
+    len: usize,
+}
+
+impl BinaryNodes {
+    fn new() -> BinaryNodes {
+        BinaryNodes {
+            starts: Vec::new(),
+            parts: Vec::new(),
+            len: 0,
+        }
+    }
+
+    /// Number of nodes.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Node `index` (below [`BinaryNodes::len`]), its children numbered in the whole tree.
+    pub fn get(&self, index: u32) -> BinaryNode {
+        let part = self.starts.partition_point(|&start| start <= index) - 1;
+        let start = self.starts[part];
+        let (local, nodes) = &self.parts[part];
+        let node = nodes[(index - start) as usize];
+        if *local {
+            node.shifted(start)
+        } else {
+            node
+        }
+    }
+
+    /// Appends `nodes` (numbered from the part's start when `local`); returns the part's start.
+    fn push_part(&mut self, local: bool, nodes: Vec<BinaryNode>) -> u32 {
+        let start = self.len as u32;
+        self.len += nodes.len();
+        if !nodes.is_empty() {
+            self.starts.push(start);
+            self.parts.push((local, nodes));
+        }
+        start
+    }
+}
+
+/// Builds the binary tree over `count` primitives, `box_of(k)` being the box
+/// of primitive `k` (asked once each).
+pub(super) fn build_binary(count: usize, box_of: impl Fn(usize) -> Aabb) -> BinaryTree {
+    let mut primitives: Vec<Primitive> = (0..count)
+        .map(|index| Primitive {
+            bounds: box_of(index),
             index: index as u32,
         })
         .collect();
-    let (nodes, root, root_bounds) = if primitives.is_empty() {
-        (Vec::new(), Child { index: 0, count: 0 }, Aabb::EMPTY)
+    let mut nodes = BinaryNodes::new();
+    let (root, root_bounds) = if primitives.is_empty() {
+        (Child { index: 0, count: 0 }, Aabb::EMPTY)
     } else {
         let range = RangeBounds::of(&primitives);
-        build_parallel(&mut primitives, 0, 0, range)
+        let root = build_parallel(&mut primitives, 0, 0, range).number_into(&mut nodes);
+        (root, range.bounds)
     };
     BinaryTree {
         nodes,
@@ -170,38 +222,64 @@ impl RangeBounds {
 /// any number of threads).
 pub(super) const PARALLEL_THRESHOLD: usize = 32 * 1024;
 
+/// A subtree built by [`build_parallel`]: the top levels, split on several
+/// threads, as a small tree of their own over the subtrees below them, each
+/// built on one thread into its own nodes. [`Subtree::number_into`] numbers
+/// them all as one thread would have.
+enum Subtree {
+    /// Built on one thread: its nodes (depth first, numbered from 0) and its root.
+    Built { nodes: Vec<BinaryNode>, root: Child },
+    /// A node split on several threads: its children's boxes and the children.
+    Joined {
+        bounds: [Aabb; 2],
+        children: Box<[Subtree; 2]>,
+    },
+}
+
+impl Subtree {
+    /// Adds the subtree's nodes to `nodes` depth first (parent, left
+    /// subtree, right subtree: the order one thread builds them in) and
+    /// returns the reference to its root there.
+    fn number_into(self, nodes: &mut BinaryNodes) -> Child {
+        match self {
+            Subtree::Built { nodes: own, root } => root.shifted(nodes.push_part(true, own)),
+            Subtree::Joined { bounds, children } => {
+                let unknown = [Child { index: 0, count: 0 }; 2];
+                let part = nodes.parts.len();
+                let own = nodes.push_part(
+                    false,
+                    vec![BinaryNode {
+                        bounds,
+                        children: unknown,
+                    }],
+                );
+                let [left, right] = *children;
+                let children = [left.number_into(nodes), right.number_into(nodes)];
+                nodes.parts[part].1[0].children = children;
+                Child { index: own, count: 0 }
+            }
+        }
+    }
+}
+
 /// Builds the subtree over `primitives` (whose boxes are `range`; leaf
 /// indices are offset by `offset`, the slice's place in the whole order).
-/// Returns its nodes (indices local to the returned `Vec`), the reference to
-/// it and its box.
-fn build_parallel(
-    primitives: &mut [Primitive],
-    offset: usize,
-    depth: usize,
-    range: RangeBounds,
-) -> (Vec<BinaryNode>, Child, Aabb) {
+fn build_parallel(primitives: &mut [Primitive], offset: usize, depth: usize, range: RangeBounds) -> Subtree {
     if primitives.len() < PARALLEL_THRESHOLD {
         let mut nodes = Vec::with_capacity(primitives.len() / 2 + 1);
-        let (child, bounds) = build_sequential(&mut nodes, primitives, offset, depth, range);
-        return (nodes, child, bounds);
+        let (root, _) = build_sequential(&mut nodes, primitives, offset, depth, range);
+        return Subtree::Built { nodes, root };
     }
     let (middle, left_range, right_range) = split(primitives, depth, &range.centroid_bounds);
     let (left_primitives, right_primitives) = primitives.split_at_mut(middle);
-    let ((left_nodes, left, left_bounds), (right_nodes, right, right_bounds)) = crate::threads::join(
+    let (left, right) = crate::threads::join(
         || build_parallel(left_primitives, offset, depth + 1, left_range),
         || build_parallel(right_primitives, offset + middle, depth + 1, right_range),
     );
-    // Parent first, then the left subtree, then the right one (depth-first order).
-    let left_shift = 1;
-    let right_shift = 1 + left_nodes.len() as u32;
-    let mut nodes = Vec::with_capacity(1 + left_nodes.len() + right_nodes.len());
-    nodes.push(BinaryNode {
-        bounds: [left_bounds, right_bounds],
-        children: [left.shifted(left_shift), right.shifted(right_shift)],
-    });
-    nodes.extend(left_nodes.into_iter().map(|node| node.shifted(left_shift)));
-    nodes.extend(right_nodes.into_iter().map(|node| node.shifted(right_shift)));
-    (nodes, Child { index: 0, count: 0 }, range.bounds)
+    Subtree::Joined {
+        bounds: [left_range.bounds, right_range.bounds],
+        children: Box::new([left, right]),
+    }
 }
 
 /// Builds the subtree over `primitives` (whose boxes are `range`) into
@@ -367,5 +445,44 @@ fn partition<T>(items: &mut [T], mut goes_left: impl FnMut(&T) -> bool) -> usize
         items.swap(front, back - 1);
         front += 1;
         back -= 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Nodes in the subtree at `child`, checking that it is numbered depth
+    /// first from `child.index` (parent, left subtree, right subtree).
+    fn depth_first_size(nodes: &BinaryNodes, child: Child) -> u32 {
+        if child.is_leaf() {
+            return 0;
+        }
+        let node = nodes.get(child.index);
+        let mut size = 1;
+        for next in node.children {
+            if !next.is_leaf() {
+                assert_eq!(
+                    next.index,
+                    child.index + size,
+                    "a child numbered out of depth-first order"
+                );
+            }
+            size += depth_first_size(nodes, next);
+        }
+        size
+    }
+
+    #[test]
+    fn a_tree_built_in_parallel_parts_is_numbered_as_one_thread_numbers_it() {
+        let count = 5 * PARALLEL_THRESHOLD + 3;
+        let tree = build_binary(count, |i| {
+            let x = ((i * 7919) % count) as f32;
+            let y = ((i * 104_729) % 1000) as f32;
+            Aabb::from_corners(Vec3::new(x, y, 0.0), Vec3::new(x + 1.5, y + 0.5, 1.0))
+        });
+        assert!(tree.nodes.parts.len() > 4, "the build was split into parts");
+        assert_eq!(tree.root.index, 0);
+        assert_eq!(depth_first_size(&tree.nodes, tree.root) as usize, tree.nodes.len());
     }
 }

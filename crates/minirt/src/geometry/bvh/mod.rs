@@ -84,7 +84,14 @@ impl Bvh {
     /// primitive order: leaf ranges index into that order, whose entries are
     /// indices into `boxes`.
     pub fn build(boxes: &[Aabb]) -> (Bvh, Vec<u32>) {
-        let binary = build_binary(boxes);
+        Bvh::build_with(boxes.len(), |k| boxes[k])
+    }
+
+    /// [`Bvh::build`] over `count` primitives whose boxes `box_of(k)` gives
+    /// (asked once each), without a slice of them: a 10-million-triangle
+    /// mesh saves its 240 MB.
+    pub fn build_with(count: usize, box_of: impl Fn(usize) -> Aabb) -> (Bvh, Vec<u32>) {
+        let binary = build_binary(count, box_of);
         let (nodes, root) = widen(&binary.nodes, binary.root);
         drop(binary.nodes);
         let stack_need = if root.is_leaf() {
@@ -99,6 +106,11 @@ impl Bvh {
             stack_need,
         };
         (bvh, binary.order)
+    }
+
+    /// The box around every primitive (`None` without primitives).
+    pub fn bounds(&self) -> Option<Aabb> {
+        (!self.root_bounds.is_empty()).then_some(self.root_bounds)
     }
 
     /// Number of interior (four-wide) nodes, for tests and statistics.

@@ -5,7 +5,7 @@
 //! reads one child's bounds as plain floats). The tree is half as deep as the
 //! binary one and a ray visits fewer, fuller nodes.
 
-use super::build::BinaryNode;
+use super::build::BinaryNodes;
 use super::{Child, MAX_LEAF_SIZE};
 use crate::geometry::aabb::{Aabb, ROUNDING_GUARD};
 use glam::Vec4;
@@ -128,19 +128,19 @@ impl WideNode {
 
 /// The wide tree over a binary one: its nodes (parent before children) and
 /// the new root (a leaf root stays a leaf).
-pub(super) fn widen(binary: &[BinaryNode], root: Child) -> (Vec<WideNode>, Child) {
+pub(super) fn widen(binary: &BinaryNodes, root: Child) -> (Vec<WideNode>, Child) {
     let mut nodes = Vec::with_capacity(binary.len() / 2 + 1);
-    if root.is_leaf() || binary.is_empty() {
+    if root.is_leaf() || binary.len() == 0 {
         return (nodes, root);
     }
-    let index = widen_node(binary, root.index as usize, &mut nodes);
+    let index = widen_node(binary, root.index, &mut nodes);
     (nodes, Child { index, count: 0 })
 }
 
 /// Appends the wide node made from binary node `index` and its subtrees to
 /// `nodes`; returns its index there.
-fn widen_node(binary: &[BinaryNode], index: usize, nodes: &mut Vec<WideNode>) -> u32 {
-    let node = &binary[index];
+fn widen_node(binary: &BinaryNodes, index: u32, nodes: &mut Vec<WideNode>) -> u32 {
+    let node = binary.get(index);
     let mut slots = [(Child { index: 0, count: 0 }, Aabb::EMPTY); WIDTH];
     slots[0] = (node.children[0], node.bounds[0]);
     slots[1] = (node.children[1], node.bounds[1]);
@@ -156,7 +156,7 @@ fn widen_node(binary: &[BinaryNode], index: usize, nodes: &mut Vec<WideNode>) ->
         let Some(position) = widest else {
             break;
         };
-        let opened = &binary[slots[position].0.index as usize];
+        let opened = binary.get(slots[position].0.index);
         slots[position] = (opened.children[0], opened.bounds[0]);
         slots[used] = (opened.children[1], opened.bounds[1]);
         used += 1;
@@ -166,7 +166,7 @@ fn widen_node(binary: &[BinaryNode], index: usize, nodes: &mut Vec<WideNode>) ->
     // Interior children still point into `binary`; give them their wide indices.
     for (lane, (child, _)) in slots[..used].iter().enumerate() {
         if !child.is_leaf() {
-            nodes[own].index[lane] = widen_node(binary, child.index as usize, nodes);
+            nodes[own].index[lane] = widen_node(binary, child.index, nodes);
         }
     }
     own as u32
