@@ -366,7 +366,7 @@ fn uv_frame(p: [Vec3; 3], t: [Vec2; 3], normal: Vec3) -> Option<(Vec3, Vec3)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::NO_INDEX;
+    use crate::mesh::{CornerIndices, NO_INDEX};
 
     fn quad() -> TriangleMesh {
         TriangleMesh {
@@ -382,8 +382,8 @@ mod tests {
                 Vec2::new(0.0, 2.0),
             ],
             triangles: vec![[0, 1, 2], [0, 2, 3]],
-            normal_triangles: vec![[0, 1, 1], [NO_INDEX; 3]],
-            uv_triangles: vec![[0, 1, 2], [0, 2, 3]],
+            normal_indices: CornerIndices::PerTriangle(vec![[0, 1, 1], [NO_INDEX; 3]]),
+            uv_indices: CornerIndices::SameAsPositions,
         }
     }
 

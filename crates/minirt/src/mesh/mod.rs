@@ -17,11 +17,13 @@
 //! (`scene`) fills meshes, the geometry builds a BVH over them, and both
 //! share one [`TriangleMesh`] through an `Arc`.
 
+mod corner_indices;
 pub mod obj;
 mod obj_chunks;
 mod obj_read;
 mod placement;
 
+pub use corner_indices::CornerIndices;
 pub use obj::{ObjError, ObjModel, MAX_OBJ_TRIANGLES, MAX_OBJ_VERTICES};
 pub use obj_read::{read_obj, read_well_formed_obj};
 pub use placement::Placement;
@@ -56,12 +58,12 @@ pub struct TriangleMesh {
     pub uvs: Vec<Vec2>,
     /// For each triangle, its three corners' indices into `positions`.
     pub triangles: Vec<[u32; 3]>,
-    /// Empty, or for each triangle its corners' indices into `normals`
-    /// ([`NO_INDEX`] for a face without normals: it is shaded flat).
-    pub normal_triangles: Vec<[u32; 3]>,
-    /// Empty, or for each triangle its corners' indices into `uvs`
-    /// ([`NO_INDEX`] for a face without (u, v): it gets a `tr`'s barycentric ones).
-    pub uv_triangles: Vec<[u32; 3]>,
+    /// Which entries of `normals` each triangle's corners use (a face
+    /// without normals is shaded flat).
+    pub normal_indices: CornerIndices,
+    /// Which entries of `uvs` each triangle's corners use (a face without
+    /// (u, v) gets a `tr`'s barycentric ones).
+    pub uv_indices: CornerIndices,
 }
 
 impl TriangleMesh {
@@ -90,13 +92,15 @@ impl TriangleMesh {
     /// The vertex normals of triangle `k`, when its face has them.
     #[inline]
     pub fn corner_normals(&self, k: usize) -> Option<[Vec3; 3]> {
-        corner_values(&self.normal_triangles, &self.normals, k)
+        let indices = self.normal_indices.of_triangle(k, self.triangles[k])?;
+        Some(indices.map(|index| self.normals[index as usize]))
     }
 
     /// The (u, v) of triangle `k`'s corners, when its face has them.
     #[inline]
     pub fn corner_uvs(&self, k: usize) -> Option<[Vec2; 3]> {
-        corner_values(&self.uv_triangles, &self.uvs, k)
+        let indices = self.uv_indices.of_triangle(k, self.triangles[k])?;
+        Some(indices.map(|index| self.uvs[index as usize]))
     }
 
     /// The smallest and largest coordinates of the vertices the triangles
@@ -110,17 +114,6 @@ impl TriangleMesh {
         let first = corners.next()?;
         Some(corners.fold((first, first), |(low, high), p| (low.min(p), high.max(p))))
     }
-}
-
-/// The values at triangle `k`'s corners through an attribute's index
-/// triples (empty, or [`NO_INDEX`] for a face without the attribute: `None`).
-#[inline]
-fn corner_values<T: Copy>(triangles: &[[u32; 3]], values: &[T], k: usize) -> Option<[T; 3]> {
-    let indices = triangles.get(k)?;
-    if indices[0] == NO_INDEX {
-        return None;
-    }
-    Some(indices.map(|index| values[index as usize]))
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@ use super::assets::AssetLoader;
 use crate::diagnostic::{Diagnostic, DiagnosticKind, Diagnostics, OtherFile, Span, Spanned};
 use crate::mesh::{read_obj, read_well_formed_obj, ObjError, ObjModel};
 use std::collections::HashMap;
-use std::sync::Arc;
+use std::sync::{Arc, Weak};
 
 /// What became of one model file.
 #[derive(Clone)]
@@ -21,20 +21,38 @@ enum Outcome {
     Malformed,
 }
 
-/// Models read so far, by written and by resolved path.
+/// Models read so far, by written and by resolved path. A model is given
+/// away with its last use (by written path): the cache then holds it no
+/// more, so the last `mesh` line naming a model moves its arrays into the
+/// scene's mesh instead of copying them.
 pub struct ModelCache<'l> {
     loader: &'l dyn AssetLoader,
     by_written: HashMap<String, Outcome>,
-    by_resolved: HashMap<String, Outcome>,
+    /// Outcomes by the path read; a model only while a written path holds it.
+    by_resolved: HashMap<String, Resolved>,
+    /// How many `mesh` lines name each written path and have not asked yet.
+    uses_left: HashMap<String, usize>,
+}
+
+/// What became of one model file, as the cache keeps it by resolved path.
+enum Resolved {
+    Read(Weak<ObjModel>),
+    Other(Outcome),
 }
 
 impl<'l> ModelCache<'l> {
-    /// An empty cache reading through `loader`.
-    pub fn new(loader: &'l dyn AssetLoader) -> Self {
+    /// An empty cache reading through `loader` for the `mesh` lines naming
+    /// `written` (one path per line).
+    pub fn new<'p>(loader: &'l dyn AssetLoader, written: impl IntoIterator<Item = &'p str>) -> Self {
+        let mut uses_left = HashMap::new();
+        for path in written {
+            *uses_left.entry(path.to_string()).or_insert(0) += 1;
+        }
         ModelCache {
             loader,
             by_written: HashMap::new(),
             by_resolved: HashMap::new(),
+            uses_left,
         }
     }
 
@@ -49,6 +67,12 @@ impl<'l> ModelCache<'l> {
                 outcome
             }
         };
+        if let Some(left) = self.uses_left.get_mut(path.value) {
+            *left = left.saturating_sub(1);
+            if *left == 0 {
+                self.by_written.remove(path.value);
+            }
+        }
         match outcome {
             Outcome::Read(model) => {
                 if model.triangles.is_empty() {
@@ -87,15 +111,26 @@ impl<'l> ModelCache<'l> {
             Ok(opened) => opened,
             Err(why) => return Outcome::Missing(why),
         };
-        if let Some(known) = self.by_resolved.get(&opened.resolved) {
-            return known.clone();
+        match self.by_resolved.get(&opened.resolved) {
+            Some(Resolved::Other(known)) => return known.clone(),
+            Some(Resolved::Read(model)) => {
+                if let Some(model) = model.upgrade() {
+                    return Outcome::Read(model);
+                }
+                // Given away already: read again.
+            }
+            None => {}
         }
         let resolved = opened.resolved;
         let outcome = match read_well_formed_obj(opened.reader) {
             Some(model) => Outcome::Read(Arc::new(model)),
             None => self.read_whole(path, &resolved, line, diagnostics),
         };
-        self.by_resolved.insert(resolved, outcome.clone());
+        let kept = match &outcome {
+            Outcome::Read(model) => Resolved::Read(Arc::downgrade(model)),
+            other => Resolved::Other(other.clone()),
+        };
+        self.by_resolved.insert(resolved, kept);
         outcome
     }
 
@@ -149,4 +184,35 @@ fn degenerate_warning(path: Spanned<&str>, model: &ObjModel) -> Diagnostic {
         format!("mesh model `{}`: {faces} left out{first}", path.value),
     )
     .with_help("faces whose corners are on one line cannot be seen; the rest of the model renders")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::MemoryLoader;
+
+    const MODEL: &str = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n";
+
+    #[test]
+    fn the_last_line_naming_a_model_gets_it_for_itself() {
+        let loader: MemoryLoader = [("m.obj", MODEL)].into_iter().collect();
+        let mut diagnostics = Diagnostics::new();
+        let mut models = ModelCache::new(&loader, ["m.obj", "./m.obj", "m.obj"]);
+        let line = Span::new(1, 1, 4);
+        let path = |value| Spanned::new(value, Span::new(1, 6, 5));
+        let first = models.get(path("m.obj"), line, &mut diagnostics).expect("read");
+        assert_eq!(Arc::strong_count(&first), 2, "kept for the third line");
+        let second = models
+            .get(path("./m.obj"), line, &mut diagnostics)
+            .expect("the same file");
+        assert!(Arc::ptr_eq(&first, &second), "read once for both written paths");
+        assert_eq!(Arc::strong_count(&second), 3, "./m.obj's only use: not kept for it");
+        drop((first, second));
+        let last = models.get(path("m.obj"), line, &mut diagnostics).expect("read");
+        assert_eq!(Arc::strong_count(&last), 1, "given away with its last use");
+        assert_eq!(last.triangles, vec![[0, 1, 2]]);
+        let again = models.get(path("m.obj"), line, &mut diagnostics).expect("read again");
+        assert_eq!(again, last, "a use beyond the count reads the file again");
+        assert_eq!(diagnostics.error_count(), 0);
+    }
 }

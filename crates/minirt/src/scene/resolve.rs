@@ -31,7 +31,7 @@ pub fn resolve(
     let resolution = scene_wide::resolution(desc, options.size_override, diagnostics);
     let mut images = ImageCache::new(options.loader);
     let names = Names::resolve(desc, &mut images, diagnostics);
-    let mut models = ModelCache::new(options.loader);
+    let mut models = ModelCache::new(options.loader, desc.mesh_paths.iter().map(|path| path.value));
     let (objects, meshes) = objects(desc, &names, &mut models, diagnostics);
     if desc.objects.is_empty() && desc.partial_shapes.is_empty() && diagnostics.error_count() == 0 {
         diagnostics.push(
@@ -138,7 +138,7 @@ fn shape_of(
         Geometry::Model { path, placement } => {
             let path = *desc.mesh_paths.get(path as usize)?;
             let model = models.get(path, line, diagnostics)?;
-            (placement.place(&model), MeshKind::Model)
+            (placement.place(model), MeshKind::Model)
         }
     };
     let id = MeshId(u32::try_from(meshes.len()).ok()?);
