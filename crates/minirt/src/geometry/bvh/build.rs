@@ -53,6 +53,8 @@ pub(super) struct BinaryNodes {
     /// part's start (`true`) or already numbered in the whole tree.
     parts: Vec<(bool, Vec<BinaryNode>)>,
     len: usize,
+    /// The part of the last node asked for: the next one is most often in it.
+    last_part: std::cell::Cell<usize>,
 }
 
 impl BinaryNodes {
@@ -61,6 +63,7 @@ impl BinaryNodes {
             starts: Vec::new(),
             parts: Vec::new(),
             len: 0,
+            last_part: std::cell::Cell::new(0),
         }
     }
 
@@ -71,7 +74,13 @@ impl BinaryNodes {
 
     /// Node `index` (below [`BinaryNodes::len`]), its children numbered in the whole tree.
     pub fn get(&self, index: u32) -> BinaryNode {
-        let part = self.starts.partition_point(|&start| start <= index) - 1;
+        let holds =
+            |part: usize| self.starts[part] <= index && self.starts.get(part + 1).is_none_or(|&next| index < next);
+        let mut part = self.last_part.get();
+        if !holds(part) {
+            part = self.starts.partition_point(|&start| start <= index) - 1;
+            self.last_part.set(part);
+        }
         let start = self.starts[part];
         let (local, nodes) = &self.parts[part];
         let node = nodes[(index - start) as usize];
