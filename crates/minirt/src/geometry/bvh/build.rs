@@ -75,7 +75,7 @@ impl BinaryNodes {
     /// Node `index` (below [`BinaryNodes::len`]), its children numbered in the whole tree.
     pub fn get(&self, index: u32) -> BinaryNode {
         let holds =
-            |part: usize| self.starts[part] <= index && self.starts.get(part + 1).is_none_or(|&next| index < next);
+            |part: usize| self.starts[part] <= index && self.starts.get(part + 1).map_or(true, |&next| index < next);
         let mut part = self.last_part.get();
         if !holds(part) {
             part = self.starts.partition_point(|&start| start <= index) - 1;
