@@ -85,6 +85,11 @@ impl Accelerator {
         self.bvh.node_count()
     }
 
+    /// The node width of the scene's BVH (see [`super::BvhLayout`]).
+    pub fn bvh_layout(&self) -> super::BvhLayout {
+        self.bvh.layout()
+    }
+
     /// The nearest hit with `0 < t < t_max`.
     pub fn nearest(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
         let mut nearest = Nearest::new(ray, self.frame(ray), t_max);

@@ -73,6 +73,11 @@ impl Mesh {
         &self.data
     }
 
+    /// The node width of the mesh's BVH (see [`super::BvhLayout`]).
+    pub fn bvh_layout(&self) -> super::BvhLayout {
+        self.bvh.layout()
+    }
+
     /// Bounding box of every triangle; `None` for a mesh without any.
     pub fn bounds(&self) -> Option<Aabb> {
         self.bounds

@@ -32,7 +32,7 @@ pub mod warp;
 pub use aabb::{safe_inverse, Aabb};
 pub use accelerator::{lane_mask, Accelerator, NO_HINT};
 pub use area::{AreaSample, AreaSampler};
-pub use bvh::PACKET_SIZE;
+pub use bvh::{with_layout as with_bvh_layout, Layout as BvhLayout, PACKET_SIZE};
 pub use cone::Cone;
 pub use cylinder::Cylinder;
 pub use frame::{tangent_frame, turn_fraction};

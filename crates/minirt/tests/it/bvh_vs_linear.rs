@@ -2,10 +2,13 @@
 //! (planes included) and thousands of random rays, `nearest` equals
 //! `nearest_linear` (same shape, same distance, same part), `occluded`
 //! equals `occluded_linear`, and the four-ray `nearest_packet` gives each ray
-//! exactly its `nearest` answer.
+//! exactly its `nearest` answer; with this CPU's BVH node width and with
+//! four-wide nodes.
 
 use glam::Vec3;
-use minirt::geometry::{Accelerator, Cone, Cylinder, Plane, Ray, Shape, Sphere, Square, Triangle, NO_HINT};
+use minirt::geometry::{
+    with_bvh_layout, Accelerator, BvhLayout, Cone, Cylinder, Plane, Ray, Shape, Sphere, Square, Triangle, NO_HINT,
+};
 
 use crate::common::Rng;
 
@@ -43,7 +46,7 @@ fn random_shape(rng: &mut Rng, center: Vec3, size: f32) -> Shape {
 }
 
 /// `count` random shapes in a cube of half-edge `extent` around `offset`, plus a few planes.
-fn random_scene(rng: &mut Rng, count: usize, extent: f32, offset: Vec3, size: f32) -> Vec<Shape> {
+pub(crate) fn random_scene(rng: &mut Rng, count: usize, extent: f32, offset: Vec3, size: f32) -> Vec<Shape> {
     let mut shapes: Vec<Shape> = (0..count)
         .map(|_| {
             let center = offset + rng.point(extent);
@@ -63,9 +66,18 @@ fn random_scene(rng: &mut Rng, count: usize, extent: f32, offset: Vec3, size: f3
     shapes
 }
 
-/// Compares the BVH against the linear scan for `ray_count` random rays.
+/// Compares the BVH, of each width, against the linear scan for
+/// `ray_count` random rays.
 fn compare(shapes: Vec<Shape>, rng: &mut Rng, ray_count: usize, extent: f32, offset: Vec3) {
-    let accelerator = Accelerator::new(shapes);
+    for layout in [BvhLayout::best(), BvhLayout::Four] {
+        let accelerator = with_bvh_layout(layout, || Accelerator::new(shapes.clone()));
+        assert_eq!(accelerator.bvh_layout(), layout);
+        compare_with(&accelerator, rng, ray_count, extent, offset);
+    }
+}
+
+/// [`compare`] for one accelerator.
+fn compare_with(accelerator: &Accelerator, rng: &mut Rng, ray_count: usize, extent: f32, offset: Vec3) {
     let mut hits = 0;
     for ray_number in 0..ray_count {
         let ray = Ray {
@@ -118,7 +130,7 @@ fn compare(shapes: Vec<Shape>, rng: &mut Rng, ray_count: usize, extent: f32, off
     }
     // The scenes are dense enough that a good share of rays hit something.
     assert!(hits > ray_count / 10, "only {hits} of {ray_count} rays hit");
-    compare_packets(&accelerator, rng, ray_count / 4, extent, offset);
+    compare_packets(accelerator, rng, ray_count / 4, extent, offset);
 }
 
 /// Packets of four rays — from one origin or from four, in close directions

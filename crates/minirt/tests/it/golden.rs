@@ -11,7 +11,11 @@
 //! written to `target/golden-diff/NAME-{actual,diff}.png`.
 //! `UPDATE_GOLDEN=1 cargo test -p minirt --test it golden` rewrites the references
 //! (look at every one before committing it).
+//!
+//! Each scene is also rendered with four-wide BVH nodes (what CPUs without
+//! AVX2 and the browser use), which must give the same bytes.
 
+use minirt::geometry::{with_bvh_layout, BvhLayout};
 use minirt::render::{render, NoProgress, PreparedScene, RenderSettings};
 use minirt::Scene;
 use std::path::{Path, PathBuf};
@@ -31,8 +35,18 @@ fn diff_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/golden-diff")
 }
 
-/// Renders `tests/golden/NAME.rt` with its own settings (threads: 2) to 8-bit RGB.
+/// Renders `tests/golden/NAME.rt` with its own settings (threads: 2) to 8-bit
+/// RGB, with this CPU's BVH width and again with four-wide nodes, which
+/// must give the same bytes.
 fn render_scene(name: &str) -> (u32, u32, Vec<u8>) {
+    let picture = render_scene_as(name, BvhLayout::best());
+    let four_wide = render_scene_as(name, BvhLayout::Four);
+    assert!(picture == four_wide, "{name}: four-wide BVH nodes change the picture");
+    picture
+}
+
+/// [`render_scene`] with the BVHs laid out as `layout`.
+fn render_scene_as(name: &str, layout: BvhLayout) -> (u32, u32, Vec<u8>) {
     let path = golden_dir().join(format!("{name}.rt"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{}: {error}", path.display()));
     let scene = Scene::from_str(&text, &format!("{name}.rt")).unwrap_or_else(|error| panic!("{name}.rt: {error:?}"));
@@ -40,7 +54,8 @@ fn render_scene(name: &str) -> (u32, u32, Vec<u8>) {
         threads: 2,
         ..RenderSettings::from_scene(&scene)
     };
-    let prepared = PreparedScene::new(&scene);
+    let prepared = with_bvh_layout(layout, || PreparedScene::new(&scene));
+    assert_eq!(prepared.accelerator().bvh_layout(), layout);
     let (film, _) = render(&prepared, &settings, &NoProgress).expect("not cancelled");
     (film.width, film.height, film.to_rgb8())
 }

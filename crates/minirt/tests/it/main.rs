@@ -4,6 +4,7 @@
 mod common;
 
 mod bvh_vs_linear;
+mod bvh_widths;
 mod classic_extensions;
 mod determinism;
 mod element_docs;

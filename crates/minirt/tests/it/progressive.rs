@@ -2,6 +2,7 @@
 //! render: same kernel, same order of summation, same bits. And the kernel's
 //! packets must change nothing: the picture equals one traced ray by ray.
 
+use minirt::geometry::{with_bvh_layout, BvhLayout};
 use minirt::render::camera::camera_ray;
 use minirt::render::sampler::SamplePattern;
 use minirt::render::shade::trace;
@@ -81,10 +82,20 @@ fn packets_give_the_picture_of_single_rays_bit_for_bit() {
 }
 
 /// The batch render (2×2 packets, shadow and mirror packets) of `scene`
-/// equals tracing every sample ray by ray, bit for bit, and counts the same rays.
+/// equals tracing every sample ray by ray, bit for bit, and counts the same
+/// rays; with this CPU's BVH width and with four-wide nodes.
 fn packets_equal_single_rays(scene: &Scene, settings: &RenderSettings) {
+    let best = packets_equal_single_rays_as(scene, settings, BvhLayout::best());
+    let four_wide = packets_equal_single_rays_as(scene, settings, BvhLayout::Four);
+    assert!(best == four_wide, "four-wide BVH nodes change the picture");
+}
+
+/// [`packets_equal_single_rays`] with the BVHs laid out as `layout`; returns
+/// the picture's bits.
+fn packets_equal_single_rays_as(scene: &Scene, settings: &RenderSettings, layout: BvhLayout) -> Vec<u32> {
     let settings = *settings;
-    let prepared = PreparedScene::new(scene);
+    let prepared = with_bvh_layout(layout, || PreparedScene::new(scene));
+    assert_eq!(prepared.accelerator().bvh_layout(), layout);
     let (batch, batch_stats) = render(&prepared, &settings, &NoProgress).expect("not cancelled");
     let pattern = SamplePattern::new(settings.samples_per_pixel());
     let mut context = TraceContext::new();
@@ -105,6 +116,10 @@ fn packets_equal_single_rays(scene: &Scene, settings: &RenderSettings) {
         }
     }
     assert_eq!(context.stats, batch_stats);
+    (0..settings.height)
+        .flat_map(|y| (0..settings.width).map(move |x| (x, y)))
+        .flat_map(|(x, y)| batch.pixel(x, y).to_array().map(f32::to_bits))
+        .collect()
 }
 
 #[test]

@@ -1,22 +1,36 @@
 //! Bounding volume hierarchy over primitive boxes: a binary tree built with
-//! binned SAH ([`build`]), collapsed into four-wide nodes ([`wide`]) whose
-//! four child boxes one SIMD pass tests, traversed iteratively with a small
+//! binned SAH ([`build`]), collapsed into wide nodes ([`wide`]: four
+//! children, or eight where the CPU has AVX2, [`layout`], [`wide8`]) whose
+//! child boxes one SIMD pass tests, traversed iteratively with a small
 //! stack, nearer children first — one ray at a time, or four coherent rays
 //! together ([`packet`]).
 //!
 //! The BVH knows nothing about shapes: it orders primitive indices and
 //! calls back for each leaf's range; [`super::Accelerator`] does the rest.
+//!
+//! Both widths give every ray the same answer: their leaves are the binary
+//! tree's leaves, each tested by the caller's own arithmetic, and a wide
+//! node's box test has per lane the arithmetic of [`Aabb::hit_distance`].
+//! An eight-wide node skips some of the four-wide tree's boxes, but those
+//! only enclose the boxes below them (and the slab distances are monotonic
+//! in the bounds), so the leaves a ray can reach within a limit are the
+//! same; the nearest hit, ties to the lower index, does not depend on the
+//! order the leaves come in.
 
 mod build;
+mod layout;
 mod packet;
 mod wide;
+#[cfg(target_arch = "x86_64")]
+mod wide8;
 
 use super::aabb::{safe_inverse, Aabb};
 use super::Ray;
 use build::{build_binary, MEDIAN_DEPTH};
 use glam::{Vec3A, Vec4};
+pub use layout::{with_layout, Layout};
 pub use packet::PACKET_SIZE;
-use wide::{widen, WideNode, WIDTH};
+use wide::{widen, WideNode, MAX_WIDTH};
 
 /// Largest number of primitives in a leaf.
 pub const MAX_LEAF_SIZE: usize = 4;
@@ -24,8 +38,9 @@ pub const MAX_LEAF_SIZE: usize = 4;
 /// splits, which halve the count, for any u32 primitive count.
 const BINARY_DEPTH_LIMIT: usize = MEDIAN_DEPTH + 34;
 /// Traversal stack capacity that covers any tree: a wide path is no longer
-/// than a binary one, and each wide node leaves at most `WIDTH − 1` entries.
-const STACK_SIZE: usize = (WIDTH - 1) * BINARY_DEPTH_LIMIT + 1;
+/// than a binary one, and each wide node leaves at most `MAX_WIDTH − 1`
+/// entries.
+const STACK_SIZE: usize = (MAX_WIDTH - 1) * BINARY_DEPTH_LIMIT + 1;
 /// Smaller stacks for shallower trees: the stack is cleared for every ray, and
 /// clearing the largest one cost a third of the traversal time of a
 /// 15-shape scene.
@@ -61,10 +76,18 @@ impl Child {
     }
 }
 
+/// The interior nodes, in one of the two widths.
+#[derive(Debug, Clone)]
+enum Nodes {
+    Four(Vec<WideNode<4>>),
+    #[cfg(target_arch = "x86_64")]
+    Eight(Vec<WideNode<8>>),
+}
+
 /// A built hierarchy.
 #[derive(Debug, Clone)]
 pub struct Bvh {
-    nodes: Vec<WideNode>,
+    nodes: Nodes,
     root: Child,
     root_bounds: Aabb,
     /// The most entries the traversal stack can hold at once.
@@ -79,10 +102,20 @@ pub enum Visit {
     Stop,
 }
 
+/// The most stack entries a traversal of the tree rooted at `root` needs.
+fn stack_need<const W: usize>(nodes: &[WideNode<W>], root: Child) -> usize {
+    if root.is_leaf() {
+        0
+    } else {
+        nodes.get(root.index as usize).map_or(0, |node| node.stack_need(nodes))
+    }
+}
+
 impl Bvh {
-    /// Builds the hierarchy over one box per primitive. Returns it and the
-    /// primitive order: leaf ranges index into that order, whose entries are
-    /// indices into `boxes`.
+    /// Builds the hierarchy over one box per primitive, with the node width
+    /// of [`Layout::best`] (or the one [`with_layout`] asks for). Returns it
+    /// and the primitive order: leaf ranges index into that order, whose
+    /// entries are indices into `boxes`.
     pub fn build(boxes: &[Aabb]) -> (Bvh, Vec<u32>) {
         Bvh::build_with(boxes.len(), |k| boxes[k])
     }
@@ -91,14 +124,22 @@ impl Bvh {
     /// (asked once each), without a slice of them: a 10-million-triangle
     /// mesh saves its 240 MB.
     pub fn build_with(count: usize, box_of: impl Fn(usize) -> Aabb) -> (Bvh, Vec<u32>) {
+        let layout = Layout::current();
         let binary = build_binary(count, box_of);
-        let (nodes, root) = widen(&binary.nodes, binary.root);
-        drop(binary.nodes);
-        let stack_need = if root.is_leaf() {
-            0
-        } else {
-            nodes.get(root.index as usize).map_or(0, |node| node.stack_need(&nodes))
+        let (nodes, root, stack_need) = match layout {
+            #[cfg(target_arch = "x86_64")]
+            Layout::Eight => {
+                let (nodes, root) = widen::<8>(&binary.nodes, binary.root);
+                let need = stack_need(&nodes, root);
+                (Nodes::Eight(nodes), root, need)
+            }
+            _ => {
+                let (nodes, root) = widen::<4>(&binary.nodes, binary.root);
+                let need = stack_need(&nodes, root);
+                (Nodes::Four(nodes), root, need)
+            }
         };
+        drop(binary.nodes);
         let bvh = Bvh {
             nodes,
             root,
@@ -113,9 +154,22 @@ impl Bvh {
         (!self.root_bounds.is_empty()).then_some(self.root_bounds)
     }
 
-    /// Number of interior (four-wide) nodes, for tests and statistics.
+    /// Number of interior (wide) nodes, for tests and statistics.
     pub fn node_count(&self) -> usize {
-        self.nodes.len()
+        match &self.nodes {
+            Nodes::Four(nodes) => nodes.len(),
+            #[cfg(target_arch = "x86_64")]
+            Nodes::Eight(nodes) => nodes.len(),
+        }
+    }
+
+    /// The width the nodes were built with.
+    pub fn layout(&self) -> Layout {
+        match &self.nodes {
+            Nodes::Four(_) => Layout::Four,
+            #[cfg(target_arch = "x86_64")]
+            Nodes::Eight(_) => Layout::Eight,
+        }
     }
 
     /// Visits, nearer first, every leaf whose box `ray` crosses within
@@ -123,87 +177,125 @@ impl Bvh {
     /// the new limit or asks to stop.
     #[inline]
     pub fn traverse(&self, ray: &Ray, t_max: f32, leaf: impl FnMut(usize, usize, f32) -> Visit) {
-        if self.stack_need <= SMALL_STACK {
-            self.traverse_with_stack::<SMALL_STACK>(ray, t_max, leaf)
-        } else if self.stack_need <= MEDIUM_STACK {
-            self.traverse_with_stack::<MEDIUM_STACK>(ray, t_max, leaf)
-        } else {
-            self.traverse_with_stack::<STACK_SIZE>(ray, t_max, leaf)
-        }
-    }
-
-    /// [`Bvh::traverse`] with a stack of `N ≥ stack_need` entries.
-    #[inline]
-    fn traverse_with_stack<const N: usize>(
-        &self,
-        ray: &Ray,
-        t_max: f32,
-        mut leaf: impl FnMut(usize, usize, f32) -> Visit,
-    ) {
         if self.root_bounds.is_empty() {
             return;
         }
         let inverse = Vec3A::from(safe_inverse(ray.direction));
         let origin = Vec3A::from(ray.origin);
-        let mut limit = t_max;
-        if self.root_bounds.hit_distance(origin, inverse, 0.0, limit).is_none() {
+        if self.root_bounds.hit_distance(origin, inverse, 0.0, t_max).is_none() {
             return;
         }
-        let wide_origin = [origin.x, origin.y, origin.z].map(Vec4::splat);
-        let wide_inverse = [inverse.x, inverse.y, inverse.z].map(Vec4::splat);
-        // Entries (subtree, entry distance); all-zero, so clearing is one memset.
-        let mut stack = [(Child { index: 0, count: 0 }, 0.0f32); N];
-        let mut depth = 0;
-        let mut next = Some(self.root);
-        loop {
-            // The next subtree to enter: the nearest crossed child, else the stack.
-            let child = match next.take() {
-                Some(child) => child,
-                None => loop {
-                    if depth == 0 {
-                        return;
-                    }
-                    depth -= 1;
-                    let (child, entry) = stack[depth];
-                    if entry <= limit {
-                        break child;
-                    }
-                },
-            };
-            if child.is_leaf() {
-                match leaf(child.index as usize, child.count as usize, limit) {
-                    Visit::Continue(new_limit) => limit = new_limit,
-                    Visit::Stop => return,
-                }
-                continue;
+        match &self.nodes {
+            Nodes::Four(nodes) => {
+                let wide_origin = [origin.x, origin.y, origin.z].map(Vec4::splat);
+                let wide_inverse = [inverse.x, inverse.y, inverse.z].map(Vec4::splat);
+                let hit = |node: &WideNode<4>, limit: f32| node.hit(&wide_origin, &wide_inverse, limit);
+                walk_sized(
+                    nodes,
+                    self.root,
+                    self.stack_need,
+                    t_max,
+                    hit,
+                    |entries| entries.to_array(),
+                    leaf,
+                );
             }
-            let node = &self.nodes[child.index as usize];
-            let (mut crossed, entries) = node.hit(&wide_origin, &wide_inverse, limit);
-            if crossed == 0 {
-                continue;
-            }
-            if crossed & (crossed - 1) == 0 {
-                next = Some(node.child(crossed.trailing_zeros() as usize));
-                continue;
-            }
-            // Push every crossed child, sorted so the nearest is on top, then take it.
-            let entries = entries.to_array();
-            let bottom = depth;
-            while crossed != 0 {
-                let lane = crossed.trailing_zeros() as usize;
-                crossed &= crossed - 1;
-                let entry = (node.child(lane), entries[lane]);
-                let mut position = depth;
-                while position > bottom && stack[position - 1].1 < entry.1 {
-                    stack[position] = stack[position - 1];
-                    position -= 1;
-                }
-                stack[position] = entry;
-                depth += 1;
-            }
-            depth -= 1;
-            next = Some(stack[depth].0);
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: eight-wide nodes are only built when the CPU has AVX2 (`Layout::current`).
+            Nodes::Eight(nodes) => unsafe {
+                wide8::traverse(nodes, self.root, self.stack_need, origin, inverse, t_max, leaf)
+            },
         }
+    }
+}
+
+/// [`walk`] with the smallest of the stack sizes that holds `stack_need`
+/// entries.
+#[inline(always)]
+fn walk_sized<const W: usize, E>(
+    nodes: &[WideNode<W>],
+    root: Child,
+    stack_need: usize,
+    t_max: f32,
+    hit: impl Fn(&WideNode<W>, f32) -> (u32, E),
+    lanes: impl Fn(E) -> [f32; W],
+    leaf: impl FnMut(usize, usize, f32) -> Visit,
+) {
+    if stack_need <= SMALL_STACK {
+        walk::<W, SMALL_STACK, E>(nodes, root, t_max, hit, lanes, leaf)
+    } else if stack_need <= MEDIUM_STACK {
+        walk::<W, MEDIUM_STACK, E>(nodes, root, t_max, hit, lanes, leaf)
+    } else {
+        walk::<W, STACK_SIZE, E>(nodes, root, t_max, hit, lanes, leaf)
+    }
+}
+
+/// The single-ray traversal below a root the ray crosses, with a stack of
+/// `N ≥ stack_need` entries: `hit(node, limit)` says which children the ray
+/// crosses within `[0, limit]` and their entry distances, which `lanes`
+/// turns into one float per child.
+#[inline(always)]
+fn walk<const W: usize, const N: usize, E>(
+    nodes: &[WideNode<W>],
+    root: Child,
+    t_max: f32,
+    hit: impl Fn(&WideNode<W>, f32) -> (u32, E),
+    lanes: impl Fn(E) -> [f32; W],
+    mut leaf: impl FnMut(usize, usize, f32) -> Visit,
+) {
+    let mut limit = t_max;
+    // Entries (subtree, entry distance); all-zero, so clearing is one memset.
+    let mut stack = [(Child { index: 0, count: 0 }, 0.0f32); N];
+    let mut depth = 0;
+    let mut next = Some(root);
+    loop {
+        // The next subtree to enter: the nearest crossed child, else the stack.
+        let child = match next.take() {
+            Some(child) => child,
+            None => loop {
+                if depth == 0 {
+                    return;
+                }
+                depth -= 1;
+                let (child, entry) = stack[depth];
+                if entry <= limit {
+                    break child;
+                }
+            },
+        };
+        if child.is_leaf() {
+            match leaf(child.index as usize, child.count as usize, limit) {
+                Visit::Continue(new_limit) => limit = new_limit,
+                Visit::Stop => return,
+            }
+            continue;
+        }
+        let node = &nodes[child.index as usize];
+        let (mut crossed, entries) = hit(node, limit);
+        if crossed == 0 {
+            continue;
+        }
+        if crossed & (crossed - 1) == 0 {
+            next = Some(node.child(crossed.trailing_zeros() as usize));
+            continue;
+        }
+        // Push every crossed child, sorted so the nearest is on top, then take it.
+        let entries = lanes(entries);
+        let bottom = depth;
+        while crossed != 0 {
+            let lane = crossed.trailing_zeros() as usize;
+            crossed &= crossed - 1;
+            let entry = (node.child(lane), entries[lane]);
+            let mut position = depth;
+            while position > bottom && stack[position - 1].1 < entry.1 {
+                stack[position] = stack[position - 1];
+                position -= 1;
+            }
+            stack[position] = entry;
+            depth += 1;
+        }
+        depth -= 1;
+        next = Some(stack[depth].0);
     }
 }
 #[cfg(test)]
@@ -223,9 +315,34 @@ mod tests {
             .collect()
     }
 
+    /// Both widths this CPU runs (eight only with AVX2).
+    fn layouts() -> Vec<Layout> {
+        let mut layouts = vec![Layout::Four];
+        if Layout::best() == Layout::Eight {
+            layouts.push(Layout::Eight);
+        }
+        layouts
+    }
+
+    /// [`Bvh::build`] with `layout`'s width, checking it got that width.
+    fn build_as(layout: Layout, boxes: &[Aabb]) -> (Bvh, Vec<u32>) {
+        let (bvh, order) = with_layout(layout, || Bvh::build(boxes));
+        assert_eq!(bvh.layout(), layout);
+        (bvh, order)
+    }
+
     /// Checks the tree: every primitive in exactly one leaf, leaves small,
     /// every primitive inside its leaf's box, every child box inside its parent's.
     fn check(bvh: &Bvh, order: &[u32], boxes: &[Aabb]) {
+        match &bvh.nodes {
+            Nodes::Four(nodes) => check_nodes(bvh, nodes, order, boxes),
+            #[cfg(target_arch = "x86_64")]
+            Nodes::Eight(nodes) => check_nodes(bvh, nodes, order, boxes),
+        }
+    }
+
+    /// [`check`] for `W`-wide `nodes`.
+    fn check_nodes<const W: usize>(bvh: &Bvh, nodes: &[WideNode<W>], order: &[u32], boxes: &[Aabb]) {
         let mut seen = vec![false; boxes.len()];
         let mut stack = vec![(bvh.root, bvh.root_bounds, 0)];
         let mut deepest = 0;
@@ -240,8 +357,8 @@ mod tests {
                     assert!(child_bounds.contains(b.min) && child_bounds.contains(b.max));
                 }
             } else {
-                let node = bvh.nodes[child.index as usize];
-                assert!((2..=WIDTH).contains(&node.lanes()));
+                let node = nodes[child.index as usize];
+                assert!((2..=W).contains(&node.lanes()));
                 for lane in 0..node.lanes() {
                     let inner = node.child_bounds(lane);
                     assert!(child_bounds.contains(inner.min) && child_bounds.contains(inner.max));
@@ -250,17 +367,19 @@ mod tests {
             }
         }
         assert!(seen.iter().all(|&s| s), "some primitive is in no leaf");
-        // Each wide node on the deepest path may leave up to WIDTH − 1 entries.
-        assert!(bvh.stack_need >= deepest && bvh.stack_need <= (WIDTH - 1) * deepest + 1);
+        // Each wide node on the deepest path may leave up to W − 1 entries.
+        assert!(bvh.stack_need >= deepest && bvh.stack_need <= (W - 1) * deepest + 1);
         assert!(bvh.stack_need <= STACK_SIZE);
     }
 
     #[test]
     fn build_covers_every_primitive_once() {
-        for count in [1, 3, 4, 5, 17, 100, 1000] {
-            let boxes = unit_boxes_along_x(count);
-            let (bvh, order) = Bvh::build(&boxes);
-            check(&bvh, &order, &boxes);
+        for layout in layouts() {
+            for count in [1, 3, 4, 5, 17, 100, 1000] {
+                let boxes = unit_boxes_along_x(count);
+                let (bvh, order) = build_as(layout, &boxes);
+                check(&bvh, &order, &boxes);
+            }
         }
     }
 
@@ -274,21 +393,49 @@ mod tests {
                 Aabb::from_corners(Vec3::new(x, y, 0.0), Vec3::new(x + 1.5, y + 0.5, 1.0))
             })
             .collect();
-        let (bvh, order) = Bvh::build(&boxes);
-        check(&bvh, &order, &boxes);
-        let (again, order_again) = Bvh::build(&boxes);
-        assert_eq!(order, order_again);
-        assert_eq!(bvh.node_count(), again.node_count());
+        for layout in layouts() {
+            let (bvh, order) = build_as(layout, &boxes);
+            check(&bvh, &order, &boxes);
+            let (again, order_again) = build_as(layout, &boxes);
+            assert_eq!(order, order_again);
+            assert_eq!(bvh.node_count(), again.node_count());
+        }
     }
 
     #[test]
     fn identical_boxes_still_split_into_small_leaves() {
         let boxes = vec![Aabb::from_corners(Vec3::ZERO, Vec3::ONE); 1000];
-        let (bvh, order) = Bvh::build(&boxes);
-        check(&bvh, &order, &boxes);
-        // At least 250 leaves, and a wide node joins at most four subtrees.
-        assert!(bvh.node_count() >= (1000 / MAX_LEAF_SIZE - 1) / (WIDTH - 1));
-        assert_eq!(std::mem::size_of::<WideNode>(), 128);
+        for layout in layouts() {
+            let (bvh, order) = build_as(layout, &boxes);
+            check(&bvh, &order, &boxes);
+            // At least 250 leaves, and a wide node joins at most `width` subtrees.
+            let width = layout.width();
+            assert!(bvh.node_count() >= (1000 / MAX_LEAF_SIZE - 1) / (width - 1));
+        }
+        assert_eq!(std::mem::size_of::<WideNode<4>>(), 128);
+        assert_eq!(std::mem::size_of::<WideNode<8>>(), 256);
+    }
+
+    #[test]
+    fn the_eight_wide_layout_is_chosen_where_the_cpu_has_avx2() {
+        let boxes = unit_boxes_along_x(100);
+        let (bvh, _) = Bvh::build(&boxes);
+        #[cfg(target_arch = "x86_64")]
+        let expected = if std::arch::is_x86_feature_detected!("avx2") {
+            Layout::Eight
+        } else {
+            Layout::Four
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let expected = Layout::Four;
+        assert_eq!(bvh.layout(), expected);
+        // Asking for four lanes on one thread leaves other threads' choice alone.
+        with_layout(Layout::Four, || {
+            assert_eq!(Bvh::build(&boxes).0.layout(), Layout::Four);
+            let moved = boxes.clone();
+            let other = std::thread::spawn(move || Bvh::build(&moved).0.layout());
+            assert_eq!(other.join().ok(), Some(expected));
+        });
     }
 
     #[test]
@@ -299,49 +446,53 @@ mod tests {
                 Aabb::from_corners(Vec3::splat(x), Vec3::splat(x * 1.01))
             })
             .collect();
-        let (bvh, order) = Bvh::build(&boxes);
-        check(&bvh, &order, &boxes);
-        // Every leaf is reachable by traversal along the diagonal (no stack overflow).
-        let ray = Ray {
-            origin: Vec3::splat(-1.0),
-            direction: Vec3::ONE.normalize(),
-        };
-        let mut visited = 0;
-        bvh.traverse(&ray, f32::INFINITY, |_, count, limit| {
-            visited += count;
-            Visit::Continue(limit)
-        });
-        assert_eq!(visited, 120);
+        for layout in layouts() {
+            let (bvh, order) = build_as(layout, &boxes);
+            check(&bvh, &order, &boxes);
+            // Every leaf is reachable by traversal along the diagonal (no stack overflow).
+            let ray = Ray {
+                origin: Vec3::splat(-1.0),
+                direction: Vec3::ONE.normalize(),
+            };
+            let mut visited = 0;
+            bvh.traverse(&ray, f32::INFINITY, |_, count, limit| {
+                visited += count;
+                Visit::Continue(limit)
+            });
+            assert_eq!(visited, 120);
+        }
     }
 
     #[test]
     fn traversal_visits_crossed_leaves_nearest_first_and_stops() {
         let boxes = unit_boxes_along_x(64);
-        let (bvh, order) = Bvh::build(&boxes);
-        let ray = Ray {
-            origin: Vec3::new(-5.0, 0.5, 0.5),
-            direction: Vec3::X,
-        };
-        let mut firsts = Vec::new();
-        let mut visited = 0;
-        bvh.traverse(&ray, f32::INFINITY, |first, count, limit| {
-            firsts.push(order[first..first + count].iter().copied().min().unwrap());
-            visited += count;
-            Visit::Continue(limit)
-        });
-        assert_eq!(visited, 64);
-        assert!(firsts.windows(2).all(|w| w[0] < w[1]), "{firsts:?}");
-        let mut calls = 0;
-        bvh.traverse(&ray, f32::INFINITY, |_, _, _| {
-            calls += 1;
-            Visit::Stop
-        });
-        assert_eq!(calls, 1);
-        // A ray above every box visits nothing.
-        let above = Ray {
-            origin: Vec3::new(-5.0, 3.0, 0.5),
-            direction: Vec3::X,
-        };
-        bvh.traverse(&above, f32::INFINITY, |_, _, _| panic!("no leaf is crossed"));
+        for layout in layouts() {
+            let (bvh, order) = build_as(layout, &boxes);
+            let ray = Ray {
+                origin: Vec3::new(-5.0, 0.5, 0.5),
+                direction: Vec3::X,
+            };
+            let mut firsts = Vec::new();
+            let mut visited = 0;
+            bvh.traverse(&ray, f32::INFINITY, |first, count, limit| {
+                firsts.push(order[first..first + count].iter().copied().min().unwrap());
+                visited += count;
+                Visit::Continue(limit)
+            });
+            assert_eq!(visited, 64);
+            assert!(firsts.windows(2).all(|w| w[0] < w[1]), "{firsts:?}");
+            let mut calls = 0;
+            bvh.traverse(&ray, f32::INFINITY, |_, _, _| {
+                calls += 1;
+                Visit::Stop
+            });
+            assert_eq!(calls, 1);
+            // A ray above every box visits nothing.
+            let above = Ray {
+                origin: Vec3::new(-5.0, 3.0, 0.5),
+                direction: Vec3::X,
+            };
+            bvh.traverse(&above, f32::INFINITY, |_, _, _| panic!("no leaf is crossed"));
+        }
     }
 }

@@ -12,7 +12,7 @@
 //! order in which candidates are tried).
 
 use super::wide::WideNode;
-use super::{Bvh, Child, MEDIUM_STACK, SMALL_STACK, STACK_SIZE};
+use super::{Bvh, Child, Nodes, MEDIUM_STACK, SMALL_STACK, STACK_SIZE};
 use crate::geometry::aabb::{safe_inverse, Aabb, ROUNDING_GUARD};
 use crate::geometry::Ray;
 use glam::{BVec4A, Vec3, Vec4};
@@ -64,7 +64,7 @@ impl PacketRays {
     /// of a zero may differ; entries are only compared). This needs NaN-free
     /// slabs: finite origins (`safe_inverse` is never 0 or infinite).
     #[inline(always)]
-    fn hit_child(&self, node: &WideNode, lane: usize, limits: Vec4) -> (BVec4A, Vec4) {
+    fn hit_child<const W: usize>(&self, node: &WideNode<W>, lane: usize, limits: Vec4) -> (BVec4A, Vec4) {
         let Some(planes) = self.entry_planes else {
             return self.hit(&node.child_bounds(lane), limits);
         };
@@ -151,26 +151,46 @@ impl Bvh {
         limits: Vec4,
         leaf: impl FnMut(usize, usize, u32) -> Vec4,
     ) {
-        if self.stack_need <= SMALL_STACK {
-            self.traverse_packet_with_stack::<SMALL_STACK, SORTED>(rays, limits, leaf)
-        } else if self.stack_need <= MEDIUM_STACK {
-            self.traverse_packet_with_stack::<MEDIUM_STACK, SORTED>(rays, limits, leaf)
-        } else {
-            self.traverse_packet_with_stack::<STACK_SIZE, SORTED>(rays, limits, leaf)
+        if self.root_bounds.is_empty() {
+            return;
+        }
+        match &self.nodes {
+            Nodes::Four(nodes) => self.traverse_packet_sized::<4, SORTED>(nodes, rays, limits, leaf),
+            #[cfg(target_arch = "x86_64")]
+            Nodes::Eight(nodes) => self.traverse_packet_sized::<8, SORTED>(nodes, rays, limits, leaf),
         }
     }
 
-    /// [`Bvh::traverse_packet`] with a stack of `N ≥ stack_need` entries.
-    #[inline]
-    fn traverse_packet_with_stack<const N: usize, const SORTED: bool>(
+    /// [`Bvh::traverse_packet_with_stack`] with the smallest of the stack
+    /// sizes that holds `stack_need` entries.
+    #[inline(always)]
+    fn traverse_packet_sized<const W: usize, const SORTED: bool>(
         &self,
+        nodes: &[WideNode<W>],
+        rays: &[Ray; PACKET_SIZE],
+        limits: Vec4,
+        leaf: impl FnMut(usize, usize, u32) -> Vec4,
+    ) {
+        if self.stack_need <= SMALL_STACK {
+            self.traverse_packet_with_stack::<W, SMALL_STACK, SORTED>(nodes, rays, limits, leaf)
+        } else if self.stack_need <= MEDIUM_STACK {
+            self.traverse_packet_with_stack::<W, MEDIUM_STACK, SORTED>(nodes, rays, limits, leaf)
+        } else {
+            self.traverse_packet_with_stack::<W, STACK_SIZE, SORTED>(nodes, rays, limits, leaf)
+        }
+    }
+
+    /// [`Bvh::traverse_packet`] over `nodes` (this BVH's, `W` wide) with a
+    /// stack of `N ≥ stack_need` entries; each child box is tested against
+    /// the four rays in one 4-wide pass, child after child.
+    #[inline(always)]
+    fn traverse_packet_with_stack<const W: usize, const N: usize, const SORTED: bool>(
+        &self,
+        nodes: &[WideNode<W>],
         rays: &[Ray; PACKET_SIZE],
         mut limits: Vec4,
         mut leaf: impl FnMut(usize, usize, u32) -> Vec4,
     ) {
-        if self.root_bounds.is_empty() {
-            return;
-        }
         let packet = PacketRays::new(rays);
         let (crossed, entry) = packet.hit(&self.root_bounds, limits);
         if !crossed.any() {
@@ -208,7 +228,7 @@ impl Bvh {
             }
             // Rays that do not want this subtree get a limit no box passes.
             let node_limits = Vec4::select(wanted, limits, Vec4::NEG_INFINITY);
-            let node = &self.nodes[child.index as usize];
+            let node = &nodes[child.index as usize];
             let bottom = depth;
             for lane in 0..node.lanes() {
                 let (crossed, near) = packet.hit_child(node, lane, node_limits);
@@ -236,6 +256,7 @@ impl Bvh {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::bvh::{with_layout, Layout};
     use glam::Vec3;
 
     #[test]
@@ -248,40 +269,42 @@ mod tests {
                 )
             })
             .collect();
-        let (bvh, _) = Bvh::build(&boxes);
-        let along = |y: f32| Ray {
-            origin: Vec3::new(-5.0, y, 0.5),
-            direction: Vec3::X,
-        };
-        // Ray 1 passes above every box; its limit, like a camera ray's, is +∞.
-        let rays = [along(0.5), along(3.0), along(0.25), along(0.75)];
-        let mut visits = [0; PACKET_SIZE];
-        bvh.traverse_packet(&rays, Vec4::INFINITY, |_, count, wanted| {
-            for (lane, visit) in visits.iter_mut().enumerate() {
-                if wanted & (1 << lane) != 0 {
-                    *visit += count;
+        for layout in [Layout::Four, Layout::best()] {
+            let (bvh, _) = with_layout(layout, || Bvh::build(&boxes));
+            let along = |y: f32| Ray {
+                origin: Vec3::new(-5.0, y, 0.5),
+                direction: Vec3::X,
+            };
+            // Ray 1 passes above every box; its limit, like a camera ray's, is +∞.
+            let rays = [along(0.5), along(3.0), along(0.25), along(0.75)];
+            let mut visits = [0; PACKET_SIZE];
+            bvh.traverse_packet(&rays, Vec4::INFINITY, |_, count, wanted| {
+                for (lane, visit) in visits.iter_mut().enumerate() {
+                    if wanted & (1 << lane) != 0 {
+                        *visit += count;
+                    }
                 }
-            }
-            Vec4::INFINITY
-        });
-        assert_eq!(visits, [64, 0, 64, 64]);
-        // Without the sorting: the same leaves for the same rays.
-        let mut unordered = [0; PACKET_SIZE];
-        bvh.traverse_packet_any_order(&rays, Vec4::INFINITY, |_, count, wanted| {
-            for (lane, visit) in unordered.iter_mut().enumerate() {
-                if wanted & (1 << lane) != 0 {
-                    *visit += count;
+                Vec4::INFINITY
+            });
+            assert_eq!(visits, [64, 0, 64, 64]);
+            // Without the sorting: the same leaves for the same rays.
+            let mut unordered = [0; PACKET_SIZE];
+            bvh.traverse_packet_any_order(&rays, Vec4::INFINITY, |_, count, wanted| {
+                for (lane, visit) in unordered.iter_mut().enumerate() {
+                    if wanted & (1 << lane) != 0 {
+                        *visit += count;
+                    }
                 }
-            }
-            Vec4::INFINITY
-        });
-        assert_eq!(unordered, visits);
-        // Once every limit is negative the traversal stops.
-        let mut calls = 0;
-        bvh.traverse_packet(&rays, Vec4::INFINITY, |_, _, _| {
-            calls += 1;
-            Vec4::splat(-1.0)
-        });
-        assert_eq!(calls, 1);
+                Vec4::INFINITY
+            });
+            assert_eq!(unordered, visits);
+            // Once every limit is negative the traversal stops.
+            let mut calls = 0;
+            bvh.traverse_packet(&rays, Vec4::INFINITY, |_, _, _| {
+                calls += 1;
+                Vec4::splat(-1.0)
+            });
+            assert_eq!(calls, 1);
+        }
     }
 }

@@ -1,43 +1,48 @@
-//! The four-wide nodes the traversal walks: each binary node is merged with
-//! its children (the largest-area one first) until it has four, and the four
-//! children's boxes are stored lane by lane, one 4-float row per bound and
-//! axis, so one pass of 4-wide instructions tests them all (and a packet
-//! reads one child's bounds as plain floats). The tree is half as deep as the
-//! binary one and a ray visits fewer, fuller nodes.
+//! The wide nodes the traversal walks: each binary node is merged with its
+//! children (the largest-area one first) until it has `W` (four, or eight
+//! where the CPU has AVX2, see [`super::layout`]), and the children's boxes
+//! are stored lane by lane, one `W`-float row per bound and axis, so one pass
+//! of `W`-wide instructions tests them all (and a packet reads one child's
+//! bounds as plain floats). A four-wide tree is half as deep as the binary
+//! one, an eight-wide one a third, and a ray visits fewer, fuller nodes.
+//!
+//! The four-wide box test is here (SSE, or wasm's `simd128`, through glam);
+//! the eight-wide one is in [`super::wide8`].
 
 use super::build::BinaryNodes;
 use super::{Child, MAX_LEAF_SIZE};
 use crate::geometry::aabb::{Aabb, ROUNDING_GUARD};
 use glam::Vec4;
 
-/// Children per wide node.
-pub(super) const WIDTH: usize = 4;
+/// The most children a wide node of either width has.
+pub(super) const MAX_WIDTH: usize = 8;
 
-/// An interior node with two to four children: their boxes lane by lane
+/// An interior node with two to `W` children: their boxes lane by lane
 /// (`bounds` = min x, y, z then max x, y, z), the children themselves (index
-/// and leaf count per lane), and how many lanes are in use. 128 bytes: two
-/// cache lines.
+/// and leaf count per lane), and how many lanes are in use. 128 bytes (two
+/// cache lines) for `W = 4`, 256 for `W = 8`; each row of an eight-wide
+/// node is 32 bytes, aligned for AVX loads.
 #[derive(Debug, Clone, Copy)]
 #[repr(C, align(64))]
-pub(super) struct WideNode {
-    bounds: [[f32; WIDTH]; 6],
-    index: [u32; WIDTH],
-    count: [u8; WIDTH],
+pub(super) struct WideNode<const W: usize> {
+    pub(super) bounds: [[f32; W]; 6],
+    index: [u32; W],
+    count: [u8; W],
     lanes: u8,
 }
 
-impl WideNode {
-    /// The node over `slots` (two to four children with their boxes).
-    fn new(slots: &[(Child, Aabb)]) -> WideNode {
+impl<const W: usize> WideNode<W> {
+    /// The node over `slots` (two to `W` children with their boxes).
+    fn new(slots: &[(Child, Aabb)]) -> WideNode<W> {
         let lane = |pick: fn(&Aabb) -> f32| {
-            let mut values = [0.0f32; WIDTH];
+            let mut values = [0.0f32; W];
             for (value, (_, bounds)) in values.iter_mut().zip(slots) {
                 *value = pick(bounds);
             }
             values
         };
-        let mut index = [0; WIDTH];
-        let mut count = [0; WIDTH];
+        let mut index = [0; W];
+        let mut count = [0; W];
         for (lane, (child, _)) in slots.iter().enumerate() {
             index[lane] = child.index;
             debug_assert!(child.count as usize <= MAX_LEAF_SIZE);
@@ -58,7 +63,7 @@ impl WideNode {
         }
     }
 
-    /// Number of children (2 to 4).
+    /// Number of children (2 to `W`).
     #[inline]
     pub fn lanes(&self) -> usize {
         self.lanes as usize
@@ -77,7 +82,7 @@ impl WideNode {
     /// hold at once, given the `nodes` it indexes into: visiting a node pushes
     /// each crossed child and pops the nearest, so an ancestor leaves at most
     /// `lanes − 1` entries behind.
-    pub fn stack_need(&self, nodes: &[WideNode]) -> usize {
+    pub fn stack_need(&self, nodes: &[WideNode<W>]) -> usize {
         let below = (0..self.lanes as usize)
             .map(|lane| self.child(lane))
             .filter(|child| !child.is_leaf())
@@ -105,6 +110,14 @@ impl WideNode {
         }
     }
 
+    /// The mask of lanes in use (bit `i` for child `i`).
+    #[inline(always)]
+    pub fn in_use(&self) -> u32 {
+        (1u32 << self.lanes as u32) - 1
+    }
+}
+
+impl WideNode<4> {
     /// Which children's boxes the ray crosses within `[0, t_max]` (bit `i`
     /// for child `i`) and their entry distances. Per lane, the same
     /// arithmetic as [`Aabb::hit_distance`], so the answers are identical.
@@ -121,15 +134,14 @@ impl WideNode {
             .max(Vec4::ZERO);
         let far =
             (near_x.max(far_x).min(near_y.max(far_y)).min(near_z.max(far_z)) * ROUNDING_GUARD).min(Vec4::splat(t_max));
-        let in_use = (1u32 << self.lanes as u32) - 1;
-        (near.cmple(far).bitmask() & in_use, near)
+        (near.cmple(far).bitmask() & self.in_use(), near)
     }
 }
 
-/// The wide tree over a binary one: its nodes (parent before children) and
-/// the new root (a leaf root stays a leaf).
-pub(super) fn widen(binary: &BinaryNodes, root: Child) -> (Vec<WideNode>, Child) {
-    let mut nodes = Vec::with_capacity(binary.len() / 2 + 1);
+/// The `W`-wide tree over a binary one: its nodes (parent before children)
+/// and the new root (a leaf root stays a leaf).
+pub(super) fn widen<const W: usize>(binary: &BinaryNodes, root: Child) -> (Vec<WideNode<W>>, Child) {
+    let mut nodes = Vec::with_capacity(binary.len() / (W - 1) + 1);
     if root.is_leaf() || binary.len() == 0 {
         return (nodes, root);
     }
@@ -139,14 +151,14 @@ pub(super) fn widen(binary: &BinaryNodes, root: Child) -> (Vec<WideNode>, Child)
 
 /// Appends the wide node made from binary node `index` and its subtrees to
 /// `nodes`; returns its index there.
-fn widen_node(binary: &BinaryNodes, index: u32, nodes: &mut Vec<WideNode>) -> u32 {
+fn widen_node<const W: usize>(binary: &BinaryNodes, index: u32, nodes: &mut Vec<WideNode<W>>) -> u32 {
     let node = binary.get(index);
-    let mut slots = [(Child { index: 0, count: 0 }, Aabb::EMPTY); WIDTH];
+    let mut slots = [(Child { index: 0, count: 0 }, Aabb::EMPTY); W];
     slots[0] = (node.children[0], node.bounds[0]);
     slots[1] = (node.children[1], node.bounds[1]);
     let mut used = 2;
     // Open the interior child with the largest box until the node is full.
-    while used < WIDTH {
+    while used < W {
         let widest = slots[..used]
             .iter()
             .enumerate()
