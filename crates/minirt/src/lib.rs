@@ -76,6 +76,7 @@
 //! (the browser's live error markers use [`format::parse`] alone; ray-casting
 //! benchmarks use [`geometry::Accelerator`]).
 
+pub(crate) mod chunks;
 pub mod diagnostic;
 pub mod extent;
 pub mod format;

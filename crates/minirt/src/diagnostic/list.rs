@@ -60,6 +60,17 @@ impl Diagnostics {
         }
     }
 
+    /// Records every diagnostic of `later` (found after all of these), in
+    /// its order: the same list and counts as if they had been pushed here
+    /// one by one. (`later` dropped only diagnostics beyond its own first
+    /// [`MAX_KEPT_DIAGNOSTICS`], which would not be kept here either.)
+    pub fn append(&mut self, later: Diagnostics) {
+        let Diagnostics { kept, dropped } = later;
+        self.extend(kept);
+        self.dropped.errors += dropped.errors;
+        self.dropped.warnings += dropped.warnings;
+    }
+
     /// Errors and warnings found so far, kept or not.
     pub fn counts(&self) -> Counts {
         let mut counts = self.dropped;

@@ -60,6 +60,18 @@ pub fn lines(text: &str) -> Lines<'_> {
     }
 }
 
+/// The element-bearing lines of `chunk`, a part of a scene text that
+/// starts at a line's start, `lines_before` lines and `offset` bytes into
+/// the text: numbered and placed as [`lines`] of the whole text numbers and
+/// places them (the chunked reader's lines).
+pub fn lines_after(chunk: &str, lines_before: u32, offset: usize) -> Lines<'_> {
+    Lines {
+        rest: chunk,
+        number: lines_before,
+        offset,
+    }
+}
+
 impl<'a> Iterator for Lines<'a> {
     type Item = Line<'a>;
 

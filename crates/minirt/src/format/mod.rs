@@ -7,6 +7,10 @@
 //! - `scene_wide`, `objects`, `appearance`: one function per identifier,
 //!   each documenting its `.rt` line.
 //! - [`desc`]: the [`SceneDesc`] they fill, with its [`Rgb`] colors.
+//! - `chunked`: a large text read in chunks of lines on all threads, each
+//!   chunk into a `SceneDesc` of its own, put together in file order by
+//!   `desc_append` exactly as one thread reads on (the same elements,
+//!   spans, `tr` runs and diagnostics).
 //! - [`elements`]: the element docs (`element_table`): every identifier's
 //!   fields with their kinds, rules, defaults and meanings. The readers
 //!   name fields from it; editors and `docs/format.md` describe the format
@@ -32,6 +36,8 @@ pub mod identifiers;
 pub mod lexer;
 
 mod appearance;
+mod chunked;
+mod desc_append;
 mod element_table;
 mod objects;
 mod reader;
@@ -54,51 +60,68 @@ type ElementResult<'a> = Result<(), Option<&'a str>>;
 
 /// Parses scene `text` into its elements. Problems are appended to
 /// `diagnostics`; elements with problems are left out of the result (and
-/// listed in [`SceneDesc::unreadable`]).
+/// listed in [`SceneDesc::unreadable`]). A large text is read in chunks of
+/// lines on all threads (`chunked`), with the same result as
+/// [`parse_lines`] gives.
 pub fn parse<'a>(text: &'a str, diagnostics: &mut Diagnostics) -> SceneDesc<'a> {
+    chunked::parse(text, diagnostics)
+}
+
+/// [`parse`] line by line on the calling thread, whatever the text's size.
+pub fn parse_lines<'a>(text: &'a str, diagnostics: &mut Diagnostics) -> SceneDesc<'a> {
     let mut desc = SceneDesc::default();
-    for line in lexer::lines(text) {
-        desc.element_lines += 1;
-        let mut fields = line.fields();
-        let Some(first) = fields.next() else { continue };
-        let Some(identifier) = identifiers::find(first.text) else {
-            diagnostics.push(unknown_identifier(first.text, first.span));
-            continue;
-        };
-        let reader = LineReader::new(fields, first.span, identifier, diagnostics);
-        let span = first.span;
-        let result = match identifier.element {
-            Element::Ambient => scene_wide::ambient(reader, span, &mut desc),
-            Element::Camera => scene_wide::camera(reader, span, &mut desc, false),
-            Element::OldCamera => scene_wide::camera(reader, span, &mut desc, true),
-            Element::Light => scene_wide::light(reader, span, &mut desc),
-            Element::Resolution => scene_wide::resolution(reader, span, &mut desc),
-            Element::PathMode => scene_wide::path_mode(reader, span, &mut desc),
-            Element::DepthOfField => scene_wide::depth_of_field(reader, span, &mut desc),
-            Element::Sphere => objects::sphere(reader, span, &mut desc),
-            Element::Plane => objects::plane(reader, span, &mut desc),
-            Element::Cylinder => objects::cylinder(reader, span, &mut desc),
-            Element::Cone => objects::cone(reader, span, &mut desc),
-            Element::Triangle => objects::triangle(reader, span, &mut desc),
-            Element::Square => objects::square(reader, span, &mut desc),
-            Element::Mesh => objects::mesh(reader, span, &mut desc),
-            Element::Material => appearance::material(reader, span, &mut desc),
-            Element::AdvancedMaterial => appearance::advanced_material(reader, span, &mut desc),
-            Element::PhysicalMaterial => appearance::physical_material(reader, span, &mut desc),
-            Element::ImageTexture => appearance::image_texture(reader, span, &mut desc),
-            Element::CheckerTexture => appearance::checker_texture(reader, span, &mut desc),
-            Element::UvCheckerTexture => appearance::uv_checker_texture(reader, span, &mut desc),
-            Element::BumpMap => appearance::bump_map(reader, span, &mut desc),
-        };
-        if let Err(name) = result {
-            desc.unreadable.push(Unreadable {
-                element: identifier.element,
-                name,
-                line: span.line,
-            });
-        }
-    }
+    read_lines(lexer::lines(text), &mut desc, diagnostics);
     desc
+}
+
+/// Reads `lines` in order into `desc`, appending their problems to `diagnostics`.
+fn read_lines<'a>(lines: lexer::Lines<'a>, desc: &mut SceneDesc<'a>, diagnostics: &mut Diagnostics) {
+    for line in lines {
+        read_line(line, desc, diagnostics);
+    }
+}
+
+/// Reads one element-bearing line into `desc`.
+fn read_line<'a>(line: lexer::Line<'a>, desc: &mut SceneDesc<'a>, diagnostics: &mut Diagnostics) {
+    desc.element_lines += 1;
+    let mut fields = line.fields();
+    let Some(first) = fields.next() else { return };
+    let Some(identifier) = identifiers::find(first.text) else {
+        diagnostics.push(unknown_identifier(first.text, first.span));
+        return;
+    };
+    let reader = LineReader::new(fields, first.span, identifier, diagnostics);
+    let span = first.span;
+    let result = match identifier.element {
+        Element::Ambient => scene_wide::ambient(reader, span, desc),
+        Element::Camera => scene_wide::camera(reader, span, desc, false),
+        Element::OldCamera => scene_wide::camera(reader, span, desc, true),
+        Element::Light => scene_wide::light(reader, span, desc),
+        Element::Resolution => scene_wide::resolution(reader, span, desc),
+        Element::PathMode => scene_wide::path_mode(reader, span, desc),
+        Element::DepthOfField => scene_wide::depth_of_field(reader, span, desc),
+        Element::Sphere => objects::sphere(reader, span, desc),
+        Element::Plane => objects::plane(reader, span, desc),
+        Element::Cylinder => objects::cylinder(reader, span, desc),
+        Element::Cone => objects::cone(reader, span, desc),
+        Element::Triangle => objects::triangle(reader, span, desc),
+        Element::Square => objects::square(reader, span, desc),
+        Element::Mesh => objects::mesh(reader, span, desc),
+        Element::Material => appearance::material(reader, span, desc),
+        Element::AdvancedMaterial => appearance::advanced_material(reader, span, desc),
+        Element::PhysicalMaterial => appearance::physical_material(reader, span, desc),
+        Element::ImageTexture => appearance::image_texture(reader, span, desc),
+        Element::CheckerTexture => appearance::checker_texture(reader, span, desc),
+        Element::UvCheckerTexture => appearance::uv_checker_texture(reader, span, desc),
+        Element::BumpMap => appearance::bump_map(reader, span, desc),
+    };
+    if let Err(name) = result {
+        desc.unreadable.push(Unreadable {
+            element: identifier.element,
+            name,
+            line: span.line,
+        });
+    }
 }
 
 /// The error for a line starting with an identifier the format does not know.

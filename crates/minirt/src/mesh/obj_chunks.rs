@@ -18,6 +18,7 @@ use super::obj::{
     Limits, ObjModel, IGNORED_STATEMENTS, NORMAL_NUMBERS, UV_NUMBERS, VERTEX_NUMBERS,
 };
 use super::NO_INDEX;
+use crate::chunks::chunk_ranges;
 use glam::{DVec3, Vec2};
 use std::io::Read;
 use std::ops::Range;
@@ -124,23 +125,6 @@ fn both<A: Send, B: Send>(left: impl FnOnce() -> A + Send, right: impl FnOnce() 
     {
         (left(), right())
     }
-}
-
-/// `bytes` cut into ranges of about `chunk_bytes`, each ending just after a
-/// line end (the last one at the end of the file).
-fn chunk_ranges(bytes: &[u8], chunk_bytes: usize) -> Vec<Range<usize>> {
-    let mut ranges = Vec::new();
-    let mut start = 0;
-    while start < bytes.len() {
-        let cut = (start + chunk_bytes.max(1)).min(bytes.len());
-        let end = bytes[cut..]
-            .iter()
-            .position(|&byte| byte == b'\n')
-            .map_or(bytes.len(), |offset| cut + offset + 1);
-        ranges.push(start..end);
-        start = end;
-    }
-    ranges
 }
 
 /// Parses each of `ranges` of `bytes`, side by side on rayon's threads with
@@ -468,19 +452,5 @@ mod tests {
             read_in_chunks(&b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 3 2 1\n"[..], small, 4),
             None
         );
-    }
-
-    #[test]
-    fn chunks_end_at_line_ends_and_cover_the_file() {
-        let text = b"v 1 2 3\nv 4 5 6\n\nf 1 2 3";
-        for size in [1, 3, 8, 100] {
-            let ranges = chunk_ranges(text, size);
-            assert_eq!(ranges.first().map(|r| r.start), Some(0));
-            assert_eq!(ranges.last().map(|r| r.end), Some(text.len()));
-            for pair in ranges.windows(2) {
-                assert_eq!(pair[0].end, pair[1].start);
-                assert_eq!(text[pair[0].end - 1], b'\n');
-            }
-        }
     }
 }

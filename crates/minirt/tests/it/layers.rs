@@ -2,7 +2,9 @@
 //! `mesh` (triangle storage, the OBJ reader), `maths` (the one
 //! implementation of transcendental functions) and `extent` (each analytic
 //! shape's box) are leaves, the parse stage (`format/`) builds on the first
-//! two alone, the resolve stage (`scene/`) on all of them. A `use` pointing the other way is a seam coming
+//! two alone, the resolve stage (`scene/`) on all of them. `chunks` (text
+//! cut into chunks of lines) and `threads` are ground-floor helpers that
+//! import nothing of the crate, which the parse stage and `mesh` may use. A `use` pointing the other way is a seam coming
 //! apart, so this reads the sources and says which file holds it.
 
 use std::path::{Path, PathBuf};
@@ -55,8 +57,8 @@ fn diagnostics_import_nothing_else_of_the_crate() {
 }
 
 #[test]
-fn extents_and_maths_import_nothing_else_of_the_crate() {
-    for leaf in ["extent.rs", "maths.rs"] {
+fn extents_maths_chunks_and_threads_import_nothing_else_of_the_crate() {
+    for leaf in ["extent.rs", "maths.rs", "chunks.rs", "threads.rs"] {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("src").join(leaf);
         let text = std::fs::read_to_string(&path).expect("readable source");
         assert!(!text.contains("crate::"), "{leaf} imports the crate");
@@ -65,13 +67,16 @@ fn extents_and_maths_import_nothing_else_of_the_crate() {
 
 #[test]
 fn meshes_import_nothing_else_of_the_crate() {
-    assert_eq!(imports_outside("mesh", &["mesh"]), Vec::<String>::new());
+    assert_eq!(
+        imports_outside("mesh", &["mesh", "chunks", "threads"]),
+        Vec::<String>::new()
+    );
 }
 
 #[test]
 fn the_parse_stage_imports_only_diagnostics_and_meshes() {
     assert_eq!(
-        imports_outside("format", &["diagnostic", "mesh", "format"]),
+        imports_outside("format", &["diagnostic", "mesh", "format", "chunks", "threads"]),
         Vec::<String>::new()
     );
 }
