@@ -74,7 +74,7 @@ fn main() {
             std::process::exit(1);
         }
     };
-    let layouts = [BvhLayout::Four, BvhLayout::best()];
+    let layouts = [BvhLayout::Four, BvhLayout::widest()];
     let prepared: Vec<PreparedScene> = layouts
         .iter()
         .map(|&layout| with_bvh_layout(layout, || PreparedScene::new(&scene)))

@@ -69,7 +69,7 @@ pub(crate) fn random_scene(rng: &mut Rng, count: usize, extent: f32, offset: Vec
 /// Compares the BVH, of each width, against the linear scan for
 /// `ray_count` random rays.
 fn compare(shapes: Vec<Shape>, rng: &mut Rng, ray_count: usize, extent: f32, offset: Vec3) {
-    for layout in [BvhLayout::best(), BvhLayout::Four] {
+    for layout in [BvhLayout::widest(), BvhLayout::Four] {
         let accelerator = with_bvh_layout(layout, || Accelerator::new(shapes.clone()));
         assert_eq!(accelerator.bvh_layout(), layout);
         compare_with(&accelerator, rng, ray_count, extent, offset);

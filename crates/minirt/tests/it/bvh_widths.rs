@@ -117,7 +117,7 @@ fn same_single(eight: &Accelerator, four: &Accelerator, ray: &Ray, t_max: f32, w
 /// Compares the two widths on `count` incoherent rays and `count / 4`
 /// coherent packets of scene `seed`.
 fn compare(seed: u64, count: usize) {
-    let eight = scene(seed, BvhLayout::best());
+    let eight = scene(seed, BvhLayout::widest());
     let four = scene(seed, BvhLayout::Four);
     let mut rng = Rng(seed + 100);
     let mut hits = 0;

@@ -39,7 +39,7 @@ fn diff_dir() -> PathBuf {
 /// RGB, with this CPU's BVH width and again with four-wide nodes, which
 /// must give the same bytes.
 fn render_scene(name: &str) -> (u32, u32, Vec<u8>) {
-    let picture = render_scene_as(name, BvhLayout::best());
+    let picture = render_scene_as(name, BvhLayout::widest());
     let four_wide = render_scene_as(name, BvhLayout::Four);
     assert!(picture == four_wide, "{name}: four-wide BVH nodes change the picture");
     picture

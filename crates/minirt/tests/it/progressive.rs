@@ -85,7 +85,7 @@ fn packets_give_the_picture_of_single_rays_bit_for_bit() {
 /// equals tracing every sample ray by ray, bit for bit, and counts the same
 /// rays; with this CPU's BVH width and with four-wide nodes.
 fn packets_equal_single_rays(scene: &Scene, settings: &RenderSettings) {
-    let best = packets_equal_single_rays_as(scene, settings, BvhLayout::best());
+    let best = packets_equal_single_rays_as(scene, settings, BvhLayout::widest());
     let four_wide = packets_equal_single_rays_as(scene, settings, BvhLayout::Four);
     assert!(best == four_wide, "four-wide BVH nodes change the picture");
 }

@@ -1,12 +1,17 @@
-//! Which node width a BVH is built with, chosen once per build: eight-wide
-//! nodes tested with AVX2 where the CPU has it (`is_x86_feature_detected!`,
-//! which caches its answer for the process), four-wide nodes (SSE, or wasm's
-//! `simd128`) everywhere else. Both give every ray the same answer, bit for
-//! bit; only the speed differs.
+//! Which node width a BVH is built with: four-wide nodes (SSE, or wasm's
+//! `simd128`), or eight-wide nodes tested with AVX2 where the CPU has it
+//! (`is_x86_feature_detected!`, which caches its answer for the process).
+//! Both give every ray the same answer, bit for bit; only the speed differs.
 //!
-//! Tests (and benchmarks) can ask for a width with [`with_layout`], which
-//! applies to the BVHs built on the calling thread inside it; the library
-//! reads no environment variable.
+//! Renders use four-wide nodes: measured on the project's benchmarks
+//! (`docs/benchmarks.md`, 2026-12-22), eight-wide ones made single rays on
+//! a 1M-triangle mesh 9–15 % faster but the four-ray packets that classic
+//! mode casts 7 % slower, and whole classic renders 4–9 % slower with up to
+//! a quarter more node memory. The eight-wide layout stays, tested, for the
+//! work that would make it win (two children per AVX instruction in the
+//! packet traversal): tests and benchmarks ask for it with [`with_layout`],
+//! which applies to the BVHs built on the calling thread inside it; the
+//! library reads no environment variable.
 
 use std::cell::Cell;
 
@@ -25,8 +30,8 @@ thread_local! {
 }
 
 impl Layout {
-    /// The fastest width this CPU runs.
-    pub fn best() -> Layout {
+    /// The widest layout this CPU runs: eight-wide with AVX2, else four-wide.
+    pub fn widest() -> Layout {
         if eight_wide_supported() {
             Layout::Eight
         } else {
@@ -34,12 +39,12 @@ impl Layout {
         }
     }
 
-    /// The width the next BVH built on this thread gets: the one asked for
-    /// with [`with_layout`] if this CPU runs it, else [`Layout::best`].
+    /// The width the next BVH built on this thread gets: four-wide, unless
+    /// [`with_layout`] asked for eight and this CPU runs it.
     pub(super) fn current() -> Layout {
         match REQUESTED.with(Cell::get) {
-            Some(Layout::Four) => Layout::Four,
-            _ => Layout::best(),
+            Some(Layout::Eight) => Layout::widest(),
+            _ => Layout::Four,
         }
     }
 

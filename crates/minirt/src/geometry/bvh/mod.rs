@@ -1,6 +1,6 @@
 //! Bounding volume hierarchy over primitive boxes: a binary tree built with
 //! binned SAH ([`build`]), collapsed into wide nodes ([`wide`]: four
-//! children, or eight where the CPU has AVX2, [`layout`], [`wide8`]) whose
+//! children, or on request eight tested with AVX2, [`layout`], [`wide8`]) whose
 //! child boxes one SIMD pass tests, traversed iteratively with a small
 //! stack, nearer children first — one ray at a time, or four coherent rays
 //! together ([`packet`]).
@@ -112,8 +112,8 @@ fn stack_need<const W: usize>(nodes: &[WideNode<W>], root: Child) -> usize {
 }
 
 impl Bvh {
-    /// Builds the hierarchy over one box per primitive, with the node width
-    /// of [`Layout::best`] (or the one [`with_layout`] asks for). Returns it
+    /// Builds the hierarchy over one box per primitive, four-wide (or as
+    /// [`with_layout`] asks, see [`Layout`]). Returns it
     /// and the primitive order: leaf ranges index into that order, whose
     /// entries are indices into `boxes`.
     pub fn build(boxes: &[Aabb]) -> (Bvh, Vec<u32>) {
@@ -318,7 +318,7 @@ mod tests {
     /// Both widths this CPU runs (eight only with AVX2).
     fn layouts() -> Vec<Layout> {
         let mut layouts = vec![Layout::Four];
-        if Layout::best() == Layout::Eight {
+        if Layout::widest() == Layout::Eight {
             layouts.push(Layout::Eight);
         }
         layouts
@@ -417,25 +417,26 @@ mod tests {
     }
 
     #[test]
-    fn the_eight_wide_layout_is_chosen_where_the_cpu_has_avx2() {
+    fn renders_get_four_wide_nodes_and_eight_where_asked_and_the_cpu_has_avx2() {
         let boxes = unit_boxes_along_x(100);
-        let (bvh, _) = Bvh::build(&boxes);
+        assert_eq!(Bvh::build(&boxes).0.layout(), Layout::Four);
         #[cfg(target_arch = "x86_64")]
-        let expected = if std::arch::is_x86_feature_detected!("avx2") {
+        let widest = if std::arch::is_x86_feature_detected!("avx2") {
             Layout::Eight
         } else {
             Layout::Four
         };
         #[cfg(not(target_arch = "x86_64"))]
-        let expected = Layout::Four;
-        assert_eq!(bvh.layout(), expected);
-        // Asking for four lanes on one thread leaves other threads' choice alone.
-        with_layout(Layout::Four, || {
-            assert_eq!(Bvh::build(&boxes).0.layout(), Layout::Four);
+        let widest = Layout::Four;
+        assert_eq!(Layout::widest(), widest);
+        // Asking for eight lanes on one thread leaves other threads' choice alone.
+        with_layout(Layout::Eight, || {
+            assert_eq!(Bvh::build(&boxes).0.layout(), widest);
             let moved = boxes.clone();
             let other = std::thread::spawn(move || Bvh::build(&moved).0.layout());
-            assert_eq!(other.join().ok(), Some(expected));
+            assert_eq!(other.join().ok(), Some(Layout::Four));
         });
+        assert_eq!(Bvh::build(&boxes).0.layout(), Layout::Four, "the request ends with its closure");
     }
 
     #[test]

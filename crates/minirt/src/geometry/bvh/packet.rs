@@ -269,7 +269,7 @@ mod tests {
                 )
             })
             .collect();
-        for layout in [Layout::Four, Layout::best()] {
+        for layout in [Layout::Four, Layout::widest()] {
             let (bvh, _) = with_layout(layout, || Bvh::build(&boxes));
             let along = |y: f32| Ray {
                 origin: Vec3::new(-5.0, y, 0.5),
