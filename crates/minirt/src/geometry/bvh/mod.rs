@@ -436,7 +436,11 @@ mod tests {
             let other = std::thread::spawn(move || Bvh::build(&moved).0.layout());
             assert_eq!(other.join().ok(), Some(Layout::Four));
         });
-        assert_eq!(Bvh::build(&boxes).0.layout(), Layout::Four, "the request ends with its closure");
+        assert_eq!(
+            Bvh::build(&boxes).0.layout(),
+            Layout::Four,
+            "the request ends with its closure"
+        );
     }
 
     #[test]
