@@ -15,31 +15,15 @@ use std::time::Instant;
 
 const USAGE: &str = "usage: camera_rays SCENE.rt [WIDTH HEIGHT [PASSES [single|packets]]] (numbers at least 1)";
 
-/// Stops with the usage line.
-fn usage() -> ! {
-    eprintln!("{USAGE}");
-    std::process::exit(2);
-}
+mod support;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let Some(path) = args.first() else { usage() };
-    let number = |index: usize, default: u32| match args.get(index) {
-        None => default,
-        Some(text) => text.parse().ok().filter(|&n| n >= 1).unwrap_or_else(|| usage()),
-    };
-    let (width, height, passes) = (number(1, 1920), number(2, 1080), number(3, 5));
     let only = args.get(4).map(String::as_str);
     if only.is_some_and(|only| only != "single" && only != "packets") || args.len() > 5 {
-        usage();
+        support::usage(USAGE);
     }
-    let scene = match minirt::Scene::from_file(path) {
-        Ok(scene) => scene,
-        Err(error) => {
-            eprintln!("{error}");
-            std::process::exit(1);
-        }
-    };
+    let (scene, width, height, passes) = support::scene_and_size(&args, USAGE);
     let prepared = PreparedScene::new(&scene);
     let camera = prepared.camera();
     let accelerator = prepared.accelerator();

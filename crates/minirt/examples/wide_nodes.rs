@@ -11,6 +11,7 @@
 //! (default 1920 1080 5). Prints Mrays/s per width and eight ÷ four.
 
 use glam::Vec3;
+use minirt::geometry::warp::uniform_sphere;
 use minirt::geometry::{lane_mask, with_bvh_layout, Accelerator, BvhLayout, Ray};
 use minirt::render::PreparedScene;
 use rayon::prelude::*;
@@ -18,11 +19,7 @@ use std::time::Instant;
 
 const USAGE: &str = "usage: wide_nodes SCENE.rt [WIDTH HEIGHT [PASSES]] (numbers at least 1)";
 
-/// Stops with the usage line.
-fn usage() -> ! {
-    eprintln!("{USAGE}");
-    std::process::exit(2);
-}
+mod support;
 
 /// A unit vector from two 64-bit hashes, uniform on the sphere.
 fn direction(seed: u64) -> Vec3 {
@@ -33,11 +30,7 @@ fn direction(seed: u64) -> Vec3 {
         z ^ (z >> 31)
     };
     let unit = |z: u64| (z >> 40) as f32 / (1u64 << 24) as f32;
-    let (a, b) = (mix(seed), mix(seed ^ 0x5555_5555));
-    let z = 1.0 - 2.0 * unit(a);
-    let phi = std::f32::consts::TAU * unit(b);
-    let r = (1.0 - z * z).max(0.0).sqrt();
-    Vec3::new(r * phi.cos(), r * phi.sin(), z)
+    uniform_sphere((unit(mix(seed)), unit(mix(seed ^ 0x5555_5555))))
 }
 
 /// The best of `passes` timings of `work` over `0..count` on rayon's pool:
@@ -58,22 +51,10 @@ type Rows = Vec<(&'static str, f64, Vec<f64>, Vec<usize>)>;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let Some(path) = args.first() else { usage() };
-    let number = |index: usize, default: u32| match args.get(index) {
-        None => default,
-        Some(text) => text.parse().ok().filter(|&n| n >= 1).unwrap_or_else(|| usage()),
-    };
-    let (width, height, passes) = (number(1, 1920), number(2, 1080), number(3, 5));
     if args.len() > 4 {
-        usage();
+        support::usage(USAGE);
     }
-    let scene = match minirt::Scene::from_file(path) {
-        Ok(scene) => scene,
-        Err(error) => {
-            eprintln!("{error}");
-            std::process::exit(1);
-        }
-    };
+    let (scene, width, height, passes) = support::scene_and_size(&args, USAGE);
     let layouts = [BvhLayout::Four, BvhLayout::widest()];
     let prepared: Vec<PreparedScene> = layouts
         .iter()
@@ -173,7 +154,8 @@ fn main() {
         }
     }
     println!(
-        "{path}, {width}x{height}, best of {passes}, {} threads; widths {:?}",
+        "{}, {width}x{height}, best of {passes}, {} threads; widths {:?}",
+        args[0],
         rayon::current_num_threads(),
         layouts.map(BvhLayout::width)
     );
